@@ -1,0 +1,23 @@
+# Test suites, one executable per folder, every GoogleTest case registered with ctest.
+include(GoogleTest)
+
+function(tt_test_suite name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE TT_TRACER_EXE="$<TARGET_FILE:tracer>"
+                                             TT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             TT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+tt_test_suite(texture_tests texture texture OpenImageIO::OpenImageIO)
+tt_test_suite(tracer_tests tracer tracer_core)
+tt_test_suite(cli_tests cli texture OpenImageIO::OpenImageIO)
+if(TARGET cli_tests)
+  add_dependencies(cli_tests tracer)
+endif()

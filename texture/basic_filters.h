@@ -1,0 +1,68 @@
+#pragma once
+// The classic filters: point and bilinear on level 0, and the two MIP-map filters.
+//
+//   point        the nearest level-0 texel; no footprint.
+//   bilinear     level 0, bilinear; no footprint.
+//   mip-nearest  the level nearest to the footprint's lod (round half up), bilinear inside it.
+//   trilinear    bilinear in the two levels around lod, blended linearly in lod (Williams 1983).
+//                Blending is continuous at every level boundary, 0 -> 1 included (pbrt-v4 returns level
+//                0 unblended for lod < 1).
+#include "texture/filter.h"
+#include "texture/texture.h"
+
+namespace tt {
+
+class PointFilter final : public TextureFilter {
+ public:
+  PointFilter(TexturePtr tex, const FilterOptions& opt) : tex_(std::move(tex)), wrap_(opt.wrap) {}
+  Texel lookup(const Footprint& fp, LookupStats* stats) const override;
+  std::string_view name() const override { return "point"; }
+  size_t bytes() const override { return tex_->base().bytes(); }
+
+ private:
+  TexturePtr tex_;
+  WrapMode wrap_;
+};
+
+class BilinearFilter final : public TextureFilter {
+ public:
+  BilinearFilter(TexturePtr tex, const FilterOptions& opt) : tex_(std::move(tex)), wrap_(opt.wrap) {}
+  Texel lookup(const Footprint& fp, LookupStats* stats) const override;
+  std::string_view name() const override { return "bilinear"; }
+  size_t bytes() const override { return tex_->base().bytes(); }
+
+ private:
+  TexturePtr tex_;
+  WrapMode wrap_;
+};
+
+class MipNearestFilter final : public TextureFilter {
+ public:
+  MipNearestFilter(TexturePtr tex, const FilterOptions& opt);
+  Texel lookup(const Footprint& fp, LookupStats* stats) const override;
+  std::string_view name() const override { return "mip-nearest"; }
+  size_t bytes() const override { return pyramid_->bytes(); }
+
+ private:
+  TexturePtr tex_;
+  const MipPyramid* pyramid_;
+  WrapMode wrap_;
+};
+
+class TrilinearFilter final : public TextureFilter {
+ public:
+  TrilinearFilter(TexturePtr tex, const FilterOptions& opt);
+  Texel lookup(const Footprint& fp, LookupStats* stats) const override;
+  std::string_view name() const override { return "trilinear"; }
+  size_t bytes() const override { return pyramid_->bytes(); }
+
+  // Trilinear at an explicit lod: the building block of the anisotropic probes.
+  Texel at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const;
+
+ private:
+  TexturePtr tex_;
+  const MipPyramid* pyramid_;
+  WrapMode wrap_;
+};
+
+}  // namespace tt

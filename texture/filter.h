@@ -1,0 +1,52 @@
+#pragma once
+// The filter interface: one footprint in, one linear RGBA colour out.
+//
+// A filter is made for one texture with its options (FilterOptions plays the part of OIIO's TextureOpt)
+// and is immutable afterwards, so one filter serves any number of threads. `lookup` may fill a
+// LookupStats with what it did: the continuous level it chose, the levels it read with their weights, and
+// the texels it read. Passing nullptr costs one predictable branch per texel group.
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string_view>
+#include <vector>
+
+#include "texture/footprint.h"
+#include "texture/image.h"
+#include "texture/wrap.h"
+
+namespace tt {
+
+struct FilterOptions {
+  WrapMode wrap;
+  int max_aniso = 16;         // anisotropic filters: the longest major/minor ratio honoured
+  double ewa_alpha = 2.0;     // EWA: Gaussian falloff exp(-alpha * r^2) on the unit ellipse
+  int reference_samples = 1024;  // reference: samples over the footprint's parallelogram
+};
+
+// One level read by a lookup. For a rip-map, `level` is the u index and `level_v` the v index.
+struct LevelWeight {
+  int level = 0;
+  int level_v = -1;  // -1: a pyramid level, not a rip-map image
+  double weight = 0.0;
+};
+
+struct LookupStats {
+  double lod = std::numeric_limits<double>::quiet_NaN();  // NaN: the filter has no level
+  std::vector<LevelWeight> levels;
+  long long texels = 0;
+
+  void add_level(int level, double weight) { levels.push_back({level, -1, weight}); }
+};
+
+class TextureFilter {
+ public:
+  virtual ~TextureFilter() = default;
+
+  virtual Texel lookup(const Footprint& fp, LookupStats* stats = nullptr) const = 0;
+  virtual std::string_view name() const = 0;
+  // Bytes of the structure the filter reads (the base texture alone, the pyramid, the tables ...).
+  virtual size_t bytes() const = 0;
+};
+
+}  // namespace tt

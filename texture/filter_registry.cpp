@@ -1,0 +1,48 @@
+#include "texture/filter_registry.h"
+
+#include "texture/basic_filters.h"
+#include "texture/error.h"
+
+namespace tt {
+namespace {
+
+template <class F>
+FilterEntry entry(std::string name, std::string summary, bool non_negative) {
+  return {std::move(name), std::move(summary), non_negative,
+          [](TexturePtr t, const FilterOptions& o) -> std::unique_ptr<TextureFilter> {
+            return std::make_unique<F>(std::move(t), o);
+          }};
+}
+
+}  // namespace
+
+const std::vector<FilterEntry>& filter_catalog() {
+  static const std::vector<FilterEntry> catalog = {
+      entry<PointFilter>("point", "nearest level-0 texel", true),
+      entry<BilinearFilter>("bilinear", "bilinear at level 0", true),
+      entry<MipNearestFilter>("mip-nearest", "nearest MIP level, bilinear inside it", true),
+      entry<TrilinearFilter>("trilinear", "two MIP levels blended by lod (Williams 1983)", true),
+  };
+  return catalog;
+}
+
+std::string filter_names() {
+  std::string s;
+  for (const FilterEntry& e : filter_catalog()) s += (s.empty() ? "" : ", ") + e.name;
+  return s;
+}
+
+void require_filter_name(std::string_view name) {
+  for (const FilterEntry& e : filter_catalog())
+    if (e.name == name) return;
+  throw Error("unknown filter '" + std::string(name) + "' (valid: " + filter_names() + ")");
+}
+
+std::unique_ptr<TextureFilter> make_filter(std::string_view name, TexturePtr tex, const FilterOptions& opt) {
+  for (const FilterEntry& e : filter_catalog())
+    if (e.name == name) return e.make(std::move(tex), opt);
+  require_filter_name(name);  // throws
+  return nullptr;
+}
+
+}  // namespace tt

@@ -1,0 +1,53 @@
+#pragma once
+// Level of detail: which pyramid level a footprint asks for.
+//
+// The footprint's width in level-0 texels is the longer of its two axes, |J dx| and |J dy|, each scaled
+// by the level-0 size (du * W, dv * H). The continuous level is lod = log2(width): a footprint one texel
+// wide reads level 0, two texels wide level 1. A 256^2 texture covering 40 x 40 pixels has width 6.4 and
+// lod 2.678, which blends the 64^2 and 32^2 levels with weight 0.678 on 32^2.
+//
+// Degenerate widths: 0 gives lod = -inf (magnification: level 0); NaN or inf give lod = +inf (the
+// coarsest level, the texture's average: NaN differentials come from grazing or overflowed rays, where
+// the footprint is enormous, and the average is the only answer that cannot alias).
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+#include "texture/footprint.h"
+
+namespace tt {
+
+// Length of one footprint axis in level-0 texels.
+inline double axis_texels(glm::dvec2 axis, int w, int h) { return glm::length(axis * glm::dvec2(w, h)); }
+
+// The footprint's width in level-0 texels: the longer axis. NaN is mapped to +inf.
+inline double footprint_width_texels(const Footprint& fp, int w, int h) {
+  double a = axis_texels(fp.dx, w, h), b = axis_texels(fp.dy, w, h);
+  if (std::isnan(a) || std::isnan(b)) return std::numeric_limits<double>::infinity();
+  return a > b ? a : b;
+}
+
+inline double lod_from_width(double width_texels) {
+  if (std::isnan(width_texels)) return std::numeric_limits<double>::infinity();
+  return std::log2(width_texels);  // log2(0) = -inf, log2(inf) = inf
+}
+
+// Two neighbouring levels and the weight of the coarser one, for a continuous lod and n levels.
+// lod <= 0 gives level 0 alone; lod >= n - 1 gives the coarsest alone; in between the blend is linear in
+// lod, continuous at every integer including 0 -> 1.
+struct LevelBlend {
+  int fine = 0;
+  int coarse = 0;
+  double t = 0.0;  // weight of `coarse`
+};
+
+inline LevelBlend blend_levels(double lod, int levels) {
+  if (!(lod > 0.0)) return {0, 0, 0.0};  // also NaN, which cannot reach here but must not index
+  if (lod >= double(levels - 1)) return {levels - 1, levels - 1, 0.0};
+  int fine = int(std::floor(lod));
+  return {fine, fine + 1, lod - double(fine)};
+}
+
+}  // namespace tt

@@ -1,0 +1,51 @@
+#pragma once
+// A texture: its level-0 image in linear light, what it was loaded from, and the structures built from
+// it on first use (shared by every filter that needs them, built once even when asked from many threads).
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "texture/color_space.h"
+#include "texture/image.h"
+#include "texture/pyramid.h"
+
+namespace tt {
+
+struct TextureInfo {
+  std::string source;            // file path, or a description for generated textures
+  int channels = 4;              // channels in the source (1..4); storage always holds 4
+  std::string source_type = "float";  // "uint8", "uint16", "half", "float", ...
+  ColorSpace color_space = ColorSpace::Linear;  // how the source was encoded (storage is linear)
+};
+
+class Texture {
+ public:
+  Texture(Image base, TextureInfo info) : base_(std::move(base)), info_(std::move(info)) {}
+  Texture(const Texture&) = delete;
+  Texture& operator=(const Texture&) = delete;
+
+  const Image& base() const { return base_; }
+  const TextureInfo& info() const { return info_; }
+  int width() const { return base_.width; }
+  int height() const { return base_.height; }
+
+  const MipPyramid& pyramid() const;
+
+ private:
+  Image base_;
+  TextureInfo info_;
+  mutable std::once_flag pyramid_once_;
+  mutable std::unique_ptr<MipPyramid> pyramid_;
+};
+
+using TexturePtr = std::shared_ptr<const Texture>;
+
+// Reads any image OpenImageIO reads (PNG, JPEG, TIFF, EXR, HDR, ...; 8/16-bit, half, float; 1-4
+// channels, more are cut to the first four). Auto colour: integer formats are sRGB, float formats linear.
+// Throws Error naming the file for a missing, unreadable or empty image.
+TexturePtr load_texture(const std::string& path, ColorSpaceChoice color = ColorSpaceChoice::Auto);
+
+// A texture from texels already in linear light (generated textures, tests).
+TexturePtr make_texture(Image base, std::string description = "generated");
+
+}  // namespace tt

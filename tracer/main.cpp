@@ -1,0 +1,25 @@
+// `tracer`: a ray tracer built around filtered texture lookup. See README.md for the commands.
+#include <cstdio>
+#include <exception>
+
+#include "texture/error.h"
+#include "tracer/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tracer: a ray tracer built around filtered texture lookup"};
+  app.require_subcommand(1);
+  tt::add_texinfo_command(app);
+  tt::add_lookup_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const tt::Error& e) {
+    std::fprintf(stderr, "tracer: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tracer: internal error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

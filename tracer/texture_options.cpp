@@ -1,0 +1,49 @@
+#include "tracer/texture_options.h"
+
+#include "texture/error.h"
+#include "texture/filter_registry.h"
+
+namespace tt {
+
+void TextureCommandOptions::add_filter_options(CLI::App& cmd) {
+  cmd.add_option("--filter", filter, "texture filter (" + filter_names() + ")")->capture_default_str();
+  cmd.add_option("--wrap", wrap, "wrap mode, one for both axes or U,V: repeat, clamp, mirror, black")
+      ->capture_default_str();
+  cmd.add_option("--max-aniso", max_aniso, "anisotropic filters: largest major/minor ratio honoured")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+}
+
+void TextureCommandOptions::add_color_option(CLI::App& cmd) {
+  cmd.add_option("--color-space", color_space, "texture encoding: auto (integer files sRGB), linear, srgb")
+      ->capture_default_str();
+}
+
+WrapMode parse_wrap_mode(const std::string& text) {
+  auto one = [&](const std::string& s) {
+    auto w = parse_wrap(s);
+    if (!w) throw Error("--wrap: unknown wrap mode '" + s + "' (valid: repeat, clamp, mirror, black)");
+    return *w;
+  };
+  auto comma = text.find(',');
+  if (comma == std::string::npos) {
+    Wrap w = one(text);
+    return {w, w};
+  }
+  return {one(text.substr(0, comma)), one(text.substr(comma + 1))};
+}
+
+FilterOptions TextureCommandOptions::filter_options() const {
+  FilterOptions o;
+  o.wrap = parse_wrap_mode(wrap);
+  o.max_aniso = max_aniso;
+  return o;
+}
+
+ColorSpaceChoice TextureCommandOptions::color_choice() const {
+  auto c = parse_color_space(color_space);
+  if (!c) throw Error("--color-space: unknown value '" + color_space + "' (valid: auto, linear, srgb)");
+  return *c;
+}
+
+}  // namespace tt

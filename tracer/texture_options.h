@@ -1,0 +1,29 @@
+#pragma once
+// Command-line options that every texture-reading command shares: filter, wrap, colour space, and the
+// filters' own options. One place, so `lookup`, `texinfo` and `render` spell them the same way.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "texture/color_space.h"
+#include "texture/filter.h"
+
+namespace tt {
+
+struct TextureCommandOptions {
+  std::string filter = "trilinear";
+  std::string wrap = "repeat";         // "MODE" for both axes or "U,V"
+  std::string color_space = "auto";
+  int max_aniso = 16;
+
+  void add_filter_options(CLI::App& cmd);  // --filter, --wrap, --max-aniso
+  void add_color_option(CLI::App& cmd);    // --color-space
+
+  FilterOptions filter_options() const;    // throws Error for a bad --wrap
+  ColorSpaceChoice color_choice() const;   // throws Error for a bad --color-space
+};
+
+// Parses "repeat" or "repeat,clamp"; throws Error naming the value and the valid modes.
+WrapMode parse_wrap_mode(const std::string& text);
+
+}  // namespace tt
