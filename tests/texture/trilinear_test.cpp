@@ -1,0 +1,134 @@
+// Level selection and blending: the seed's 40-pixel example, continuity at every level boundary, and the
+// degenerate footprints (zero, enormous, NaN, inf).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/random_image.h"
+#include "texture/basic_filters.h"
+#include "texture/lod.h"
+#include "texture/sample.h"
+
+namespace tt {
+namespace {
+
+// An isotropic footprint `pixels_across` pixels wide on a square texture of size n: J = I / pixels_across.
+Footprint iso(glm::dvec2 uv, double texels_per_pixel, int n) {
+  double d = texels_per_pixel / n;
+  return {uv, {d, 0.0}, {0.0, d}};
+}
+
+TEST(Lod, TextureOf256SeenIn40PixelsBlends64And32) {
+  auto tex = make_texture(test::random_image(256, 256));
+  TrilinearFilter f(tex, {});
+  Footprint fp{{0.3, 0.6}, {1.0 / 40.0, 0.0}, {0.0, 1.0 / 40.0}};
+  LookupStats s;
+  f.lookup(fp, &s);
+  EXPECT_NEAR(s.lod, std::log2(256.0 / 40.0), 1e-12);
+  EXPECT_NEAR(s.lod, 2.678, 5e-4);
+  ASSERT_EQ(s.levels.size(), 2u);
+  EXPECT_EQ(s.levels[0].level, 2);  // 64 x 64
+  EXPECT_EQ(s.levels[1].level, 3);  // 32 x 32
+  EXPECT_NEAR(s.levels[1].weight, 0.678, 5e-4);
+  EXPECT_EQ(tex->pyramid().level(2).width, 64);
+  EXPECT_EQ(tex->pyramid().level(3).width, 32);
+}
+
+TEST(Lod, WidthIsTheLongerAxisInTexelsOfEachDimension) {
+  // 512 x 128 texture: du = 1/512 is one texel, dv = 4/128 is four texels -> width 4, lod 2.
+  Footprint fp{{0.5, 0.5}, {1.0 / 512, 0.0}, {0.0, 4.0 / 128}};
+  EXPECT_DOUBLE_EQ(footprint_width_texels(fp, 512, 128), 4.0);
+  EXPECT_DOUBLE_EQ(lod_from_width(4.0), 2.0);
+}
+
+TEST(Trilinear, BlendsBetweenLevelZeroAndOne) {
+  // pbrt-v4 returns level 0 alone for lod < 1. Here lod 0.5 must be the midpoint of levels 0 and 1.
+  auto tex = make_texture(test::random_image(64, 64, 3));
+  TrilinearFilter tri(tex, {});
+  const glm::dvec2 uv{0.37, 0.71};
+  const WrapMode wrap;
+  Texel l0 = sample_bilinear(tex->pyramid().level(0), uv, wrap);
+  Texel l1 = sample_bilinear(tex->pyramid().level(1), uv, wrap);
+  LookupStats s;
+  Texel mid = tri.lookup(iso(uv, std::exp2(0.5), 64), &s);
+  for (int c = 0; c < 4; ++c) EXPECT_NEAR(mid[c], 0.5f * (l0[c] + l1[c]), 1e-6f);
+  ASSERT_EQ(s.levels.size(), 2u);
+  EXPECT_NEAR(s.levels[1].weight, 0.5, 1e-12);
+  // And the difference is real: l0 and l1 differ at this uv, so a level-0-only answer would fail above.
+  EXPECT_GT(std::abs(l0.r - l1.r) + std::abs(l0.g - l1.g), 1e-3f);
+}
+
+TEST(Trilinear, ContinuousAcrossEveryLevelBoundary) {
+  // At each integer lod k the result from just below equals the one from just above: the blend weight
+  // runs 0 -> 1 on [k-1, k] and the coarse level of one interval is the fine level of the next.
+  auto tex = make_texture(test::random_image(128, 128, 5));
+  TrilinearFilter tri(tex, {});
+  const glm::dvec2 uv{0.123, 0.456};
+  for (int k = 0; k <= 7; ++k) {
+    const double eps = 1e-9;
+    Texel below = tri.at_lod(uv, k - eps, nullptr), above = tri.at_lod(uv, k + eps, nullptr);
+    // A lod step of 2e-9 moves the blend by 2e-9 of a level difference (< 1): far below float precision.
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(below[c], above[c], 1e-6f) << "lod " << k;
+  }
+}
+
+TEST(Trilinear, MagnificationIsBilinearAtLevelZero) {
+  auto tex = make_texture(test::random_image(32, 32, 9));
+  TrilinearFilter tri(tex, {});
+  BilinearFilter bil(tex, {});
+  for (double d : {0.0, 1e-30, 1e-6, 0.5 / 32}) {
+    Footprint fp{{0.61, 0.29}, {d, 0.0}, {0.0, d}};
+    Texel a = tri.lookup(fp, nullptr), b = bil.lookup(fp, nullptr);
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(a[c], b[c]) << "d = " << d;
+  }
+}
+
+TEST(Trilinear, BeyondTheCoarsestLevelIsTheMean) {
+  auto img = test::random_image(16, 8, 11);
+  const glm::dvec4 mean = texel_mean(img);
+  auto tex = make_texture(std::move(img));
+  TrilinearFilter tri(tex, {});
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
+  for (double d : {1.0, 1e3, 1e30, inf, nan}) {
+    Footprint fp{{0.2, 0.9}, {d, 0.0}, {0.0, 0.0}};
+    Texel t = tri.lookup(fp, nullptr);
+    // The 1 x 1 level is the exact mean up to float rounding of 128 texels (~1e-7 relative).
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(t[c], mean[c], 1e-6) << "d = " << d;
+  }
+}
+
+TEST(Trilinear, NonFiniteUvGivesAFiniteColour) {
+  auto tex = make_texture(test::random_image(8, 8, 2));
+  TrilinearFilter tri(tex, {});
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
+  for (double u : {nan, inf, -inf, 1e300, -1e300}) {
+    Texel t = tri.lookup({{u, 0.5}, {0.01, 0.0}, {0.0, 0.01}}, nullptr);
+    for (int c = 0; c < 4; ++c) EXPECT_TRUE(std::isfinite(t[c])) << "u = " << u;
+  }
+}
+
+TEST(MipNearest, PicksTheNearestLevel) {
+  auto tex = make_texture(test::random_image(64, 64, 4));
+  MipNearestFilter f(tex, {});
+  for (auto [lod, expect] : {std::pair{-3.0, 0}, {0.49, 0}, {0.51, 1}, {2.5, 3}, {5.7, 6}, {40.0, 6}}) {
+    LookupStats s;
+    f.lookup(iso({0.5, 0.5}, std::exp2(lod), 64), &s);
+    ASSERT_EQ(s.levels.size(), 1u);
+    EXPECT_EQ(s.levels[0].level, expect) << "lod " << lod;
+  }
+}
+
+TEST(BlendLevels, ClampsAtBothEnds) {
+  EXPECT_EQ(blend_levels(-1.0, 9).fine, 0);
+  EXPECT_EQ(blend_levels(-1.0, 9).t, 0.0);
+  EXPECT_EQ(blend_levels(8.0, 9).fine, 8);
+  EXPECT_EQ(blend_levels(8.0, 9).t, 0.0);
+  EXPECT_EQ(blend_levels(std::nan(""), 9).fine, 0);
+  LevelBlend b = blend_levels(7.25, 9);
+  EXPECT_EQ(b.fine, 7);
+  EXPECT_EQ(b.coarse, 8);
+  EXPECT_DOUBLE_EQ(b.t, 0.25);
+}
+
+}  // namespace
+}  // namespace tt
