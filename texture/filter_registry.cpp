@@ -1,7 +1,9 @@
 #include "texture/filter_registry.h"
 
+#include "texture/aniso_filter.h"
 #include "texture/basic_filters.h"
 #include "texture/error.h"
+#include "texture/reference_filter.h"
 
 namespace tt {
 namespace {
@@ -22,6 +24,8 @@ const std::vector<FilterEntry>& filter_catalog() {
       entry<BilinearFilter>("bilinear", "bilinear at level 0", true),
       entry<MipNearestFilter>("mip-nearest", "nearest MIP level, bilinear inside it", true),
       entry<TrilinearFilter>("trilinear", "two MIP levels blended by lod (Williams 1983)", true),
+      entry<AnisoFilter>("aniso", "N trilinear probes along the major axis, N <= max_aniso (GPU rule)", true),
+      entry<ReferenceFilter>("reference", "footprint parallelogram integrated at level 0 (ground truth)", true),
   };
   return catalog;
 }
