@@ -21,6 +21,7 @@ struct FilterOptions {
   WrapMode wrap;
   int max_aniso = 16;         // anisotropic filters: the longest major/minor ratio honoured
   double ewa_alpha = 2.0;     // EWA: Gaussian falloff exp(-alpha * r^2) on the unit ellipse
+  int ewa_max_texels = 4096;  // EWA: most texels one level of one lookup may read (else a coarser level)
   int reference_samples = 1024;  // reference: samples over the footprint's parallelogram
 };
 

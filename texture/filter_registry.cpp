@@ -3,10 +3,20 @@
 #include "texture/aniso_filter.h"
 #include "texture/basic_filters.h"
 #include "texture/error.h"
+#include "texture/oiio_filter.h"
+#include "texture/ewa_filter.h"
 #include "texture/reference_filter.h"
 
 namespace tt {
 namespace {
+
+template <auto Mode>
+FilterEntry oiio_entry(std::string name, std::string summary) {
+  return {std::move(name), std::move(summary), true,
+          [](TexturePtr t, const FilterOptions& o) -> std::unique_ptr<TextureFilter> {
+            return std::make_unique<OiioFilter>(std::move(t), o, Mode);
+          }};
+}
 
 template <class F>
 FilterEntry entry(std::string name, std::string summary, bool non_negative) {
@@ -25,7 +35,10 @@ const std::vector<FilterEntry>& filter_catalog() {
       entry<MipNearestFilter>("mip-nearest", "nearest MIP level, bilinear inside it", true),
       entry<TrilinearFilter>("trilinear", "two MIP levels blended by lod (Williams 1983)", true),
       entry<AnisoFilter>("aniso", "N trilinear probes along the major axis, N <= max_aniso (GPU rule)", true),
+      entry<EwaFilter>("ewa", "elliptical weighted average, Gaussian, anisotropy-clamped (Greene-Heckbert)", true),
       entry<ReferenceFilter>("reference", "footprint parallelogram integrated at level 0 (ground truth)", true),
+      oiio_entry<OiioFilter::Mode::Trilinear>("oiio-trilinear", "the peer: OpenImageIO TextureSystem, trilinear"),
+      oiio_entry<OiioFilter::Mode::Aniso>("oiio-aniso", "the peer: OpenImageIO TextureSystem, anisotropic (max_aniso)"),
   };
   return catalog;
 }

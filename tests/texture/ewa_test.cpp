@@ -1,0 +1,67 @@
+// EWA: the level of the clamped minor axis, the reconstruction term at magnification, and the caps.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/random_image.h"
+#include "texture/ewa_filter.h"
+
+namespace tt {
+namespace {
+
+TEST(Ewa, LevelIsTheClampedMinorAxis) {
+  TexturePtr tex = make_texture(test::random_image(64, 64, 4));
+  EwaFilter f(tex, FilterOptions{});
+  LookupStats a;
+  f.lookup({{0.5, 0.5}, {16.0 / 64, 0.0}, {0.0, 2.0 / 64}}, &a);  // ratio 8 <= 16: minor 2 texels
+  EXPECT_NEAR(a.lod, 1.0, 1e-12);  // closed-form axes in double
+  LookupStats b;
+  f.lookup({{0.5, 0.5}, {64.0 / 64, 0.0}, {0.0, 1.0 / 64}}, &b);  // ratio 64: minor raised to 64 / 16
+  EXPECT_NEAR(b.lod, 2.0, 1e-12);
+}
+
+// J = 0 on a single bright texel: the response must be a smooth bump, no holes (every lookup reads a
+// texel) and no pops (a texel entering the ellipse adds weight from 0). Sweeping uv in steps of 1/1000
+// texel, the Gaussian's steepest slope (~2 alpha r e^(-alpha r^2) normalised by a weight sum >= ~0.9,
+// well under 3 per texel) bounds each step's change by ~0.003; a cut without the lowering jumps by ~0.05.
+TEST(Ewa, MagnificationIsContinuousAndHasNoHoles) {
+  Image img(8, 8, Texel(0.0f));
+  img.at(4, 4) = Texel(1.0f);
+  EwaFilter f(make_texture(std::move(img)), FilterOptions{});
+  double prev = -1.0, peak = 0.0;
+  for (int k = 0; k <= 3000; ++k) {
+    const double x = 2.5 + k / 1000.0;  // texel-index units across texels 3, 4, 5
+    LookupStats st;
+    const double v = f.lookup({{(x + 0.5) / 8, 4.5 / 8}, {0.0, 0.0}, {1e-30, 0.0}}, &st).r;
+    ASSERT_GE(st.texels, 1) << x;
+    ASSERT_LE(st.texels, 5) << x;  // the unit disc holds at most 5 lattice points
+    if (prev >= 0.0) {
+      ASSERT_LT(std::abs(v - prev), 0.004) << "pop at x = " << x;
+    }
+    prev = v;
+    peak = std::max(peak, v);
+  }
+  EXPECT_GT(peak, 0.5);  // at the texel's centre its own weight dominates (neighbours sit at r = 1: 0)
+}
+
+// A footprint far larger than the texture reads at most 2 * ewa_max_texels texels.
+TEST(Ewa, TexelsReadPerLookupAreCapped) {
+  TexturePtr tex = make_texture(test::random_image(256, 256, 8));
+  FilterOptions opt;
+  opt.ewa_max_texels = 500;
+  EwaFilter f(tex, opt);
+  for (double s : {0.01, 0.1, 1.0, 10.0, 1e6}) {
+    LookupStats st;
+    f.lookup({{0.3, 0.4}, {s, s}, {-s / 3, s / 2}}, &st);
+    EXPECT_LE(st.texels, 2 * 500) << s;
+  }
+}
+
+TEST(Ewa, ConstantTextureGivesTheConstant) {
+  EwaFilter f(make_texture(Image(16, 16, Texel(0.25f))), FilterOptions{});
+  for (double s : {0.0, 0.01, 0.3, 3.0})
+    EXPECT_NEAR(f.lookup({{0.1, 0.9}, {s, 0.5 * s}, {0.0, 0.1 * s}}, nullptr).g, 0.25, 1e-6);  // float sum
+}
+
+}  // namespace
+}  // namespace tt

@@ -1,0 +1,59 @@
+#pragma once
+// `ewa`: the elliptical weighted average (Greene and Heckbert 1986) with Gaussian weights.
+//
+// The ellipse. In level-0 texels the footprint is M = diag(W, H) * J with semi-axes s1 >= s2 along the
+// singular vectors (texture/footprint_axes.h). Anisotropy clamp: s2' = max(s2, s1 / max_aniso), so no
+// lookup reads more than ~max_aniso texels per minor-axis width. The level is lod = log2(s2'); the two
+// levels around it are filtered and blended linearly in lod (continuous across levels, like trilinear).
+//
+// The weights. In the texels of the level read, the footprint ellipse with semi-axes (s1, s2') (a full
+// pixel step, as lod.h measures width) has the quadratic form E_fp = S (s1^2 u1 u1^T + s2'^2 u2 u2^T) S,
+// S = diag(level w / W, level h / H). The weight of a texel at offset x from uv is
+// exp(-alpha r^2) - exp(-alpha), r^2 = x^T E^-1 x, for r < 1: the Gaussian lowered by its value at the
+// cut so that weights reach 0 continuously and a texel entering the ellipse does not pop (a plain cut
+// Gaussian jumps by e^-2 of a weight, ~5 % of the contrast at magnification). Read as a Gaussian,
+// exp(-alpha r^2) has covariance E / (2 alpha); the lowering narrows it slightly.
+//
+// Reconstruction term (the fix of pbrt-v2 issue #25). When J -> 0 the ellipse shrinks below a texel and
+// the average would read no texel centre at all (holes) or one (blocky). We therefore add a texel-sized
+// Gaussian reconstruction filter of variance (1/2)^2 per axis, in the texels of the level read, to the
+// covariance: E / (2 alpha) = E_fp / (2 alpha) + I / 4, i.e. E = E_fp + (alpha / 2) I. Standard
+// deviation 1/2 texel is close to the bilinear tent's sqrt(1/6) = 0.41; at the default alpha = 2 the cut
+// ellipse at J = 0 is the unit disc, which holds every texel centre within one texel of uv: always the
+// nearest one (at most sqrt(2)/2 away) and the four around any point between centres. Because the term
+// is a covariance it adds to the footprint's smoothly: for footprints of many texels it changes little.
+//
+// Guards. NaN or infinite J read the coarsest level (the texture's average). A level whose ellipse's
+// bounding box holds more than `ewa_max_texels` texels is replaced by the next coarser one (the cap on
+// texels read per lookup is 2 * ewa_max_texels); at the coarsest level a bilinear read. A weight sum of
+// zero (possible only for alpha < 1, where the cut disc at J = 0 has radius sqrt(alpha / 2) < sqrt(2) / 2
+// and can miss every centre) falls back to bilinear at
+// that level, so no lookup divides by zero.
+#include "texture/filter.h"
+#include "texture/texture.h"
+
+namespace tt {
+
+class EwaFilter final : public TextureFilter {
+ public:
+  EwaFilter(TexturePtr tex, const FilterOptions& opt);
+  Texel lookup(const Footprint& fp, LookupStats* stats) const override;
+  std::string_view name() const override { return "ewa"; }
+  size_t bytes() const override { return pyramid_->bytes(); }
+
+ private:
+  // The Gaussian-weighted average at one level for the level-0 quadratic form e0 (symmetric 2x2: xx, xy,
+  // yy). Adds the texels read to *texels.
+  Texel at_level(int level, glm::dvec2 uv, const double e0[3], long long* texels) const;
+  // Texels in the bounding box of the level's ellipse (with the reconstruction term).
+  double box_texels(int level, const double e0[3]) const;
+
+  TexturePtr tex_;
+  const MipPyramid* pyramid_;
+  WrapMode wrap_;
+  int max_aniso_;
+  double alpha_;
+  double max_texels_;
+};
+
+}  // namespace tt
