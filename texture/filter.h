@@ -13,12 +13,14 @@
 
 #include "texture/footprint.h"
 #include "texture/image.h"
+#include "texture/mip_filter.h"
 #include "texture/wrap.h"
 
 namespace tt {
 
 struct FilterOptions {
   WrapMode wrap;
+  MipFilter mip_filter = MipFilter::Box;  // the low-pass filter the pyramid (and rip-map) is built with
   int max_aniso = 16;         // anisotropic filters: the longest major/minor ratio honoured
   double ewa_alpha = 2.0;     // EWA: Gaussian falloff exp(-alpha * r^2) on the unit ellipse
   int ewa_max_texels = 4096;  // EWA: most texels one level of one lookup may read (else a coarser level)

@@ -2,55 +2,42 @@
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
+#include <limits>
 #include <cmath>
 
+#include <glm/common.hpp>
 #include <tbb/parallel_for.h>
 
 namespace tt {
 namespace {
-
-// One source interval's contribution to a destination texel: index into the source and its weight.
-struct Tap {
-  int index;
-  double weight;
-};
-
-// For an axis of n source texels resampled to m <= n, the taps of each destination texel: the source
-// texels overlapping [i * n / m, (i + 1) * n / m), weighted by overlap / (n / m). Computed in integer
-// units of 1/m so that the boundaries are exact.
-std::vector<std::vector<Tap>> box_taps(int n, int m) {
-  std::vector<std::vector<Tap>> taps(static_cast<size_t>(m));
-  for (int i = 0; i < m; ++i) {
-    int64_t lo = int64_t(i) * n, hi = int64_t(i + 1) * n;  // interval in units of 1/m source texels
-    for (int64_t s = lo / m; s * m < hi; ++s) {
-      int64_t a = std::max(lo, s * m), b = std::min(hi, (s + 1) * m);
-      if (b > a) taps[size_t(i)].push_back({int(s), double(b - a) / double(n)});
-    }
-  }
-  return taps;
-}
-
+constexpr float kHuge = std::numeric_limits<float>::max();
+const Texel kNoRingingAbove(kHuge, kHuge, kHuge, 1.0f);  // RGB unbounded above, alpha at most 1
 }  // namespace
 
-Image box_downsample(const Image& src, int new_w, int new_h) {
-  const auto tx = box_taps(src.width, new_w);
-  const auto ty = box_taps(src.height, new_h);
-  // Pass 1: x. Accumulate in double so that long taps (4096 -> 1) stay exact to float precision.
-  Image mid(new_w, src.height);
+Image downsample(const Image& src, int new_w, int new_h, MipFilter filter, WrapMode wrap) {
+  const auto tx = resample_taps(filter, src.width, new_w, wrap.u);
+  const auto ty = resample_taps(filter, src.height, new_h, wrap.v);
+  const bool ringing = filter == MipFilter::Lanczos3 || filter == MipFilter::Kaiser;
+  // Accumulate in double so that long taps (4096 -> 1) stay exact to float precision.
+  auto apply = [](const std::vector<ResampleTap>& taps, auto&& texel_at) {
+    glm::dvec4 sum(0.0);
+    for (const ResampleTap& t : taps)
+      if (t.index >= 0) sum += t.weight * glm::dvec4(texel_at(t.index));
+    return sum;
+  };
+  Image mid(new_w, src.height);  // pass 1: x
   tbb::parallel_for(0, src.height, [&](int y) {
-    for (int x = 0; x < new_w; ++x) {
-      glm::dvec4 sum(0.0);
-      for (const Tap& t : tx[size_t(x)]) sum += t.weight * glm::dvec4(src.at(t.index, y));
-      mid.at(x, y) = Texel(sum);
-    }
+    for (int x = 0; x < new_w; ++x)
+      mid.at(x, y) = Texel(apply(tx[size_t(x)], [&](int i) -> const Texel& { return src.at(i, y); }));
   });
-  // Pass 2: y.
-  Image dst(new_w, new_h);
+  Image dst(new_w, new_h);  // pass 2: y
   tbb::parallel_for(0, new_h, [&](int y) {
     for (int x = 0; x < new_w; ++x) {
-      glm::dvec4 sum(0.0);
-      for (const Tap& t : ty[size_t(y)]) sum += t.weight * glm::dvec4(mid.at(x, t.index));
-      dst.at(x, y) = Texel(sum);
+      Texel t(apply(ty[size_t(y)], [&](int i) -> const Texel& { return mid.at(x, i); }));
+      // Negative lobes can ring below zero: light and coverage cannot be negative (see mip_filter.h).
+      if (ringing) t = glm::clamp(t, Texel(0.0f), kNoRingingAbove);
+      dst.at(x, y) = t;
     }
   });
   return dst;
@@ -61,14 +48,16 @@ int mip_level_count(int w, int h) {
   return int(std::bit_width(m));  // floor(log2(m)) + 1
 }
 
-MipPyramid::MipPyramid(const Image& base) : base_(&base) {
+MipPyramid::MipPyramid(const Image& base, MipFilter filter, WrapMode wrap) : base_(&base), filter_(filter) {
+  const auto start = std::chrono::steady_clock::now();
   const int n = mip_level_count(base.width, base.height);
   coarser_.reserve(size_t(n - 1));
   const Image* prev = &base;
   for (int i = 1; i < n; ++i) {
-    coarser_.push_back(box_downsample(*prev, std::max(1, prev->width / 2), std::max(1, prev->height / 2)));
+    coarser_.push_back(downsample(*prev, std::max(1, prev->width / 2), std::max(1, prev->height / 2), filter, wrap));
     prev = &coarser_.back();
   }
+  build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 size_t MipPyramid::texel_count() const {

@@ -8,9 +8,12 @@
 
 namespace tt {
 
-const MipPyramid& Texture::pyramid() const {
-  std::call_once(pyramid_once_, [this] { pyramid_ = std::make_unique<MipPyramid>(base_); });
-  return *pyramid_;
+const MipPyramid& Texture::pyramid(MipFilter filter, WrapMode wrap) const {
+  if (filter == MipFilter::Box) wrap = {};
+  std::lock_guard lock(pyramids_mutex_);
+  auto& slot = pyramids_[{filter, wrap.u, wrap.v}];
+  if (!slot) slot = std::make_unique<MipPyramid>(base_, filter, wrap);
+  return *slot;
 }
 
 TexturePtr make_texture(Image base, std::string description) {

@@ -1,9 +1,11 @@
 #pragma once
 // A texture: its level-0 image in linear light, what it was loaded from, and the structures built from
 // it on first use (shared by every filter that needs them, built once even when asked from many threads).
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <tuple>
 
 #include "texture/color_space.h"
 #include "texture/image.h"
@@ -29,13 +31,15 @@ class Texture {
   int width() const { return base_.width; }
   int height() const { return base_.height; }
 
-  const MipPyramid& pyramid() const;
+  // The pyramid built with `filter`; taps beyond the edge follow `wrap` (box never leaves the image, so
+  // its pyramid is one whatever the wrap). Built on first request, then shared; safe from any thread.
+  const MipPyramid& pyramid(MipFilter filter = MipFilter::Box, WrapMode wrap = {}) const;
 
  private:
   Image base_;
   TextureInfo info_;
-  mutable std::once_flag pyramid_once_;
-  mutable std::unique_ptr<MipPyramid> pyramid_;
+  mutable std::mutex pyramids_mutex_;
+  mutable std::map<std::tuple<MipFilter, Wrap, Wrap>, std::unique_ptr<MipPyramid>> pyramids_;
 };
 
 using TexturePtr = std::shared_ptr<const Texture>;
