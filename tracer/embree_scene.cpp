@@ -1,0 +1,325 @@
+#include "tracer/embree_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "texture/error.h"
+
+namespace tt {
+namespace {
+
+std::string shape_key(int i) { return "shapes[" + std::to_string(i) + "]"; }
+
+void check_device(RTCDevice device, const std::string& what) {
+  RTCError e = rtcGetDeviceError(device);
+  if (e != RTC_ERROR_NONE) throw Error("Embree: " + what + " failed (error code " + std::to_string(int(e)) + ")");
+}
+
+// Embree user-geometry callbacks for AnalyticShape (the user pointer). They run on the float ray Embree
+// holds; the hit is recomputed in double afterwards (EmbreeScene::refine).
+void analytic_bounds(const RTCBoundsFunctionArguments* args) {
+  auto* shape = static_cast<const AnalyticShape*>(args->geometryUserPtr);
+  glm::dvec3 lo, hi;
+  shape->bounds(lo, hi);
+  // Widen by a float ulp or two so rounding the box to float never cuts the surface.
+  glm::dvec3 pad = 1e-6 * (glm::abs(lo) + glm::abs(hi)) + 1e-30;
+  args->bounds_o->lower_x = float(lo.x - pad.x);
+  args->bounds_o->lower_y = float(lo.y - pad.y);
+  args->bounds_o->lower_z = float(lo.z - pad.z);
+  args->bounds_o->upper_x = float(hi.x + pad.x);
+  args->bounds_o->upper_y = float(hi.y + pad.y);
+  args->bounds_o->upper_z = float(hi.z + pad.z);
+}
+
+template <bool kOcclusion, typename Args>
+void analytic_query(const Args* args) {
+  auto* shape = static_cast<const AnalyticShape*>(args->geometryUserPtr);
+  RTCRayN* ray;
+  if constexpr (kOcclusion) {
+    ray = args->ray;
+  } else {
+    ray = RTCRayHitN_RayN(args->rayhit, args->N);
+  }
+  const unsigned N = args->N;
+  for (unsigned i = 0; i < N; ++i) {
+    if (args->valid[i] != -1) continue;
+    glm::dvec3 o{RTCRayN_org_x(ray, N, i), RTCRayN_org_y(ray, N, i), RTCRayN_org_z(ray, N, i)};
+    glm::dvec3 d{RTCRayN_dir_x(ray, N, i), RTCRayN_dir_y(ray, N, i), RTCRayN_dir_z(ray, N, i)};
+    auto t = shape->intersect(o, d, RTCRayN_tnear(ray, N, i), RTCRayN_tfar(ray, N, i));
+    if (!t) continue;
+    if constexpr (kOcclusion) {
+      RTCRayN_tfar(ray, N, i) = -std::numeric_limits<float>::infinity();
+    } else {
+      RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, N);
+      RTCRayN_tfar(ray, N, i) = float(*t);
+      RTCHitN_Ng_x(hit, N, i) = 0.0f;
+      RTCHitN_Ng_y(hit, N, i) = 1.0f;
+      RTCHitN_Ng_z(hit, N, i) = 0.0f;
+      RTCHitN_u(hit, N, i) = 0.0f;
+      RTCHitN_v(hit, N, i) = 0.0f;
+      RTCHitN_primID(hit, N, i) = args->primID;
+      RTCHitN_geomID(hit, N, i) = args->geomID;
+      RTCHitN_instID(hit, N, i, 0) = args->context->instID[0];
+    }
+  }
+}
+
+void analytic_intersect(const RTCIntersectFunctionNArguments* args) { analytic_query<false>(args); }
+void analytic_occluded(const RTCOccludedFunctionNArguments* args) { analytic_query<true>(args); }
+
+// Moller-Trumbore in double: t and barycentrics (b1, b2) of o + t d on the triangle's plane.
+bool triangle_hit(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& p0, const glm::dvec3& p1,
+                  const glm::dvec3& p2, double& t, double& b1, double& b2) {
+  glm::dvec3 e1 = p1 - p0, e2 = p2 - p0, s = o - p0;
+  glm::dvec3 pv = glm::cross(d, e2);
+  double det = glm::dot(e1, pv);
+  if (det == 0.0 || !std::isfinite(det)) return false;
+  double inv = 1.0 / det;
+  b1 = glm::dot(s, pv) * inv;
+  glm::dvec3 qv = glm::cross(s, e1);
+  b2 = glm::dot(d, qv) * inv;
+  t = glm::dot(e2, qv) * inv;
+  return std::isfinite(t);
+}
+
+RTCRayHit make_rayhit(const Ray& ray, float tnear) {
+  RTCRayHit rh;
+  rh.ray.org_x = float(ray.o.x);
+  rh.ray.org_y = float(ray.o.y);
+  rh.ray.org_z = float(ray.o.z);
+  rh.ray.dir_x = float(ray.d.x);
+  rh.ray.dir_y = float(ray.d.y);
+  rh.ray.dir_z = float(ray.d.z);
+  rh.ray.tnear = tnear;
+  rh.ray.tfar = float(std::min(ray.tmax, double(std::numeric_limits<float>::max())));
+  rh.ray.time = 0.0f;
+  rh.ray.mask = ~0u;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+}  // namespace
+
+EmbreeScene::EmbreeScene(const SceneDescription& scene) {
+  device_ = rtcNewDevice(nullptr);
+  if (!device_) throw Error("Embree: cannot create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+  scene_ = rtcNewScene(device_);
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (int i = 0; i < int(scene.shapes.size()); ++i) {
+    const ShapeDesc& s = scene.shapes[i];
+    if (s.material < 0 || s.material >= int(scene.materials.size())) {
+      throw Error(shape_key(i) + ".material: index " + std::to_string(s.material) + " out of range (" +
+                  std::to_string(scene.materials.size()) + " materials)");
+    }
+    if (s.kind == ShapeDesc::Kind::Sphere || s.kind == ShapeDesc::Kind::Cylinder) {
+      add_analytic(s, i);
+      glm::dvec3 a, b;
+      analytic_.back()->bounds(a, b);
+      lo = glm::min(lo, a);
+      hi = glm::max(hi, b);
+      continue;
+    }
+    Mesh m;
+    m.shape = i;
+    m.material = s.material;
+    glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(s.transform)));
+    auto to_world = [&](const glm::dvec3& p) { return glm::dvec3(s.transform * glm::dvec4(p, 1.0)); };
+    if (s.kind == ShapeDesc::Kind::Quad) {
+      double hx = 0.5 * s.size.x, hz = 0.5 * s.size.y;
+      // Wound so that (p1 - p0) x (p2 - p0) is +y, the contract's normal.
+      const glm::dvec3 corners[4] = {{-hx, 0, -hz}, {-hx, 0, hz}, {hx, 0, hz}, {hx, 0, -hz}};
+      for (const auto& c : corners) {
+        m.positions.push_back(to_world(c));
+        m.normals.push_back(glm::normalize(normal_matrix * glm::dvec3(0, 1, 0)));
+        m.uvs.push_back(glm::dvec2(c.x / s.size.x + 0.5, c.z / s.size.y + 0.5) * s.uv_scale);
+      }
+      m.indices = {0, 1, 2, 0, 2, 3};
+    } else {
+      const MeshData& md = s.mesh;
+      if (md.indices.size() % 3 != 0 || md.indices.empty()) {
+        throw Error(shape_key(i) + ".mesh: " + std::to_string(md.indices.size()) +
+                    " indices, expected a non-zero multiple of 3" + (s.file.empty() ? "" : " (" + s.file + ")"));
+      }
+      for (uint32_t idx : md.indices) {
+        if (idx >= md.positions.size()) {
+          throw Error(shape_key(i) + ".mesh: index " + std::to_string(idx) + " out of range (" +
+                      std::to_string(md.positions.size()) + " vertices)" + (s.file.empty() ? "" : " in " + s.file));
+        }
+      }
+      if (!md.normals.empty() && md.normals.size() != md.positions.size()) {
+        throw Error(shape_key(i) + ".mesh: " + std::to_string(md.normals.size()) + " normals for " +
+                    std::to_string(md.positions.size()) + " vertices, expected one per vertex or none");
+      }
+      if (!md.uvs.empty() && md.uvs.size() != md.positions.size()) {
+        throw Error(shape_key(i) + ".mesh: " + std::to_string(md.uvs.size()) + " uvs for " +
+                    std::to_string(md.positions.size()) + " vertices, expected one per vertex or none");
+      }
+      for (const auto& p : md.positions) m.positions.push_back(to_world(p));
+      for (const auto& n : md.normals) {
+        glm::dvec3 w = normal_matrix * n;
+        double len = glm::length(w);
+        m.normals.push_back(len > 0.0 ? w / len : glm::dvec3(0.0));
+      }
+      m.uvs = md.uvs;
+      m.indices = md.indices;
+    }
+    for (const auto& p : m.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    add_mesh(std::move(m));
+  }
+  rtcCommitScene(scene_);
+  check_device(device_, "building the scene");
+  if (!geometries_.empty()) {
+    double extent = std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y),
+                              std::abs(hi.z), glm::length(hi - lo)});
+    if (std::isfinite(extent)) epsilon_ = std::max(1e-9, 1e-9 * extent);
+  }
+}
+
+EmbreeScene::~EmbreeScene() {
+  if (scene_) rtcReleaseScene(scene_);
+  if (device_) rtcReleaseDevice(device_);
+}
+
+void EmbreeScene::add_mesh(Mesh m) {
+  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), m.positions.size()));
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    v[3 * i] = float(m.positions[i].x);
+    v[3 * i + 1] = float(m.positions[i].y);
+    v[3 * i + 2] = float(m.positions[i].z);
+  }
+  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                             3 * sizeof(unsigned), m.indices.size() / 3));
+  std::copy(m.indices.begin(), m.indices.end(), idx);
+  rtcCommitGeometry(g);
+  unsigned id = rtcAttachGeometry(scene_, g);
+  rtcReleaseGeometry(g);
+  check_device(device_, "adding " + shape_key(m.shape));
+  if (geometries_.size() <= id) geometries_.resize(id + 1);
+  geometries_[id].mesh = int(meshes_.size());
+  meshes_.push_back(std::move(m));
+}
+
+void EmbreeScene::add_analytic(const ShapeDesc& desc, int index) {
+  analytic_.push_back(std::make_unique<AnalyticShape>(desc, index));
+  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(g, 1);
+  rtcSetGeometryUserData(g, analytic_.back().get());
+  rtcSetGeometryBoundsFunction(g, analytic_bounds, nullptr);
+  rtcSetGeometryIntersectFunction(g, analytic_intersect);
+  rtcSetGeometryOccludedFunction(g, analytic_occluded);
+  rtcCommitGeometry(g);
+  unsigned id = rtcAttachGeometry(scene_, g);
+  rtcReleaseGeometry(g);
+  check_device(device_, "adding " + shape_key(index));
+  if (geometries_.size() <= id) geometries_.resize(id + 1);
+  geometries_[id].analytic = int(analytic_.size()) - 1;
+}
+
+SurfaceHit EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, double t, double b1, double b2,
+                                       const Ray& ray) const {
+  const uint32_t i0 = m.indices[3 * prim], i1 = m.indices[3 * prim + 1], i2 = m.indices[3 * prim + 2];
+  const glm::dvec3 &p0 = m.positions[i0], &p1 = m.positions[i1], &p2 = m.positions[i2];
+  const double b0 = 1.0 - b1 - b2;
+  SurfaceHit hit;
+  hit.t = t;
+  hit.p = ray.o + t * ray.d;
+  hit.shape = m.shape;
+  hit.material = m.material;
+  hit.ng = glm::normalize(glm::cross(p1 - p0, p2 - p0));
+  glm::dvec3 N = hit.ng, dN1{0.0}, dN2{0.0};  // interpolated normal and its change along p0->p1, p0->p2
+  if (!m.normals.empty()) {
+    const glm::dvec3 &n0 = m.normals[i0], &n1 = m.normals[i1], &n2 = m.normals[i2];
+    glm::dvec3 Ni = b0 * n0 + b1 * n1 + b2 * n2;
+    if (glm::dot(Ni, Ni) > 0.0) {
+      N = Ni;
+      dN1 = n1 - n0;
+      dN2 = n2 - n0;
+    }
+  }
+  hit.ns = glm::normalize(N);
+  if (glm::dot(hit.ns, hit.ng) < 0.0) hit.ng = -hit.ng;  // the authored normals say which side is outside
+  // Barycentric parameterisation first (always regular for a non-degenerate triangle) ...
+  glm::dvec3 dpdb1 = p1 - p0, dpdb2 = p2 - p0;
+  glm::dvec3 dndb1 = normalized_derivative(N, dN1), dndb2 = normalized_derivative(N, dN2);
+  hit.dpdu = dpdb1;
+  hit.dpdv = dpdb2;
+  hit.dndu = dndb1;
+  hit.dndv = dndb2;
+  hit.uv_valid = false;
+  if (m.uvs.empty()) return hit;
+  const glm::dvec2 &t0 = m.uvs[i0], &t1 = m.uvs[i1], &t2 = m.uvs[i2];
+  hit.uv = b0 * t0 + b1 * t1 + b2 * t2;
+  // ... then to uv: (u, v) = t0 + b1 (t1 - t0) + b2 (t2 - t0) is the 2x2 map A; d/du = A^-1 applied to
+  // the barycentric derivatives (the triangle-edge solution in the header, written once for p and n).
+  glm::dvec2 e1 = t1 - t0, e2 = t2 - t0;
+  double det = e1.x * e2.y - e2.x * e1.y;
+  double scale = std::max(glm::dot(e1, e1), glm::dot(e2, e2));
+  if (!(std::abs(det) > 1e-12 * scale) || !std::isfinite(det)) return hit;
+  // (b1, b2) as functions of (u, v): db/du = ( e2.y, -e1.y) / det, db/dv = (-e2.x, e1.x) / det.
+  double b1u = e2.y / det, b2u = -e1.y / det, b1v = -e2.x / det, b2v = e1.x / det;
+  hit.dpdu = b1u * dpdb1 + b2u * dpdb2;
+  hit.dpdv = b1v * dpdb1 + b2v * dpdb2;
+  hit.dndu = b1u * dndb1 + b2u * dndb2;
+  hit.dndv = b1v * dndb1 + b2v * dndb2;
+  hit.uv_valid = true;
+  return hit;
+}
+
+std::optional<SurfaceHit> EmbreeScene::refine(const Ray& ray, unsigned geom, unsigned prim) const {
+  const Geometry& g = geometries_[geom];
+  if (g.analytic >= 0) {
+    const AnalyticShape& s = *analytic_[g.analytic];
+    auto t = s.intersect(ray.o, ray.d, ray.tmin, ray.tmax);
+    if (!t) return std::nullopt;
+    return s.frame(ray.o, ray.d, *t);
+  }
+  const Mesh& m = meshes_[g.mesh];
+  const uint32_t* ix = &m.indices[3 * prim];
+  double t, b1, b2;
+  if (!triangle_hit(ray.o, ray.d, m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], t, b1, b2)) {
+    return std::nullopt;
+  }
+  if (!(t > ray.tmin && t < ray.tmax)) return std::nullopt;
+  return triangle_frame(m, prim, t, b1, b2, ray);
+}
+
+std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  float tnear = float(std::max(ray.tmin, 0.0));
+  // A hit rejected in double precision is a float artefact; look again beyond it (a few times at most:
+  // each retry moves tnear past one surface).
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    RTCRayHit rh = make_rayhit(ray, tnear);
+    rtcIntersect1(scene_, &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    if (auto hit = refine(ray, rh.hit.geomID, rh.hit.primID)) return hit;
+    tnear = std::nextafter(rh.ray.tfar, std::numeric_limits<float>::infinity());
+  }
+  return std::nullopt;
+}
+
+bool EmbreeScene::occluded(const Ray& ray) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh = make_rayhit(ray, float(std::max(ray.tmin, 0.0)));
+  rtcOccluded1(scene_, &ctx, &rh.ray);
+  return rh.ray.tfar < 0.0f;
+}
+
+}  // namespace tt

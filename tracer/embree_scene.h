@@ -1,0 +1,77 @@
+#pragma once
+// The scene's geometry in Embree 3, and closest-hit / any-hit queries that return double-precision frames.
+//
+//  - meshes: Embree triangles, vertices in world space (positions by the transform, normals by its inverse
+//    transpose); uv and shading normals interpolated barycentrically. dp/du, dp/dv come from solving the
+//    triangle's two edge equations p_i - p_2 = dp/du (u_i - u_2) + dp/dv (v_i - v_2), i = 0, 1 (exact for
+//    a planar triangle with linear uv); dn/du, dn/dv the same way from the vertex normals, then through
+//    the normalisation.
+//  - quads: two such triangles with the contract's uv (linear across the quad, so exact).
+//  - spheres, cylinders: Embree user geometry calling AnalyticShape (shapes_analytic.h).
+//
+// Precision. Embree traces in float. Every hit it reports is recomputed in double against the same
+// primitive (Moller-Trumbore for triangles, the analytic roots for spheres and cylinders); a hit whose
+// double-precision t falls outside (tmin, tmax) was a float artefact (typically the surface a secondary
+// ray starts on) and the query continues past it. So secondary rays start exactly on the surface with a
+// tiny tmin and no offset along the normal, and the frames are accurate enough for the finite-difference
+// tests of the differentials (tests/tracer/specular_differentials_test.cpp).
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <embree3/rtcore.h>
+
+#include "tracer/ray.h"
+#include "tracer/scene_description.h"
+#include "tracer/shapes_analytic.h"
+#include "tracer/surface_hit.h"
+
+namespace tt {
+
+class EmbreeScene {
+ public:
+  explicit EmbreeScene(const SceneDescription& scene);
+  ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  // The closest hit with t in (ray.tmin, ray.tmax), d of unit length.
+  std::optional<SurfaceHit> intersect(const Ray& ray) const;
+  // True when anything lies on the ray within (tmin, tmax).
+  bool occluded(const Ray& ray) const;
+
+  // A length below which two points count as one: 1e-9 of the scene's extent (at least 1e-9). Secondary
+  // rays use it as tmin.
+  double epsilon() const { return epsilon_; }
+  // How far a shadow ray's origin is moved off the surface along the normal: 1e-5 of the scene's extent,
+  // far above the float error of Embree's traversal (~6e-8 of the coordinates) at any angle, far below
+  // any feature of the scene. Shadow rays go through rtcOccluded1, which has no double-precision check.
+  double shadow_offset() const { return 1e4 * epsilon_; }
+  RTCScene handle() const { return scene_; }
+
+ private:
+  struct Mesh {
+    std::vector<glm::dvec3> positions, normals;
+    std::vector<glm::dvec2> uvs;
+    std::vector<uint32_t> indices;
+    int shape = -1, material = -1;
+  };
+  struct Geometry {
+    int mesh = -1;      // index into meshes_, or
+    int analytic = -1;  // index into analytic_
+  };
+
+  void add_mesh(Mesh mesh);
+  void add_analytic(const ShapeDesc& desc, int index);
+  std::optional<SurfaceHit> refine(const Ray& ray, unsigned geom, unsigned prim) const;
+  SurfaceHit triangle_frame(const Mesh& m, unsigned prim, double t, double b1, double b2, const Ray& ray) const;
+
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+  std::vector<Mesh> meshes_;
+  std::vector<std::unique_ptr<AnalyticShape>> analytic_;
+  std::vector<Geometry> geometries_;  // by Embree geometry id
+  double epsilon_ = 1e-9;
+};
+
+}  // namespace tt
