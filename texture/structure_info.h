@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "texture/filter.h"
 #include "texture/texture.h"
 
 namespace tt {
@@ -15,9 +16,11 @@ struct StructureInfo {
   size_t texels = 0;                          // entries held (texels or table cells), all images
   std::string element;                        // storage of one entry, e.g. "float32 x 4"
   std::vector<std::pair<int, int>> images;    // width x height of each image, in order
+  double build_ms = 0.0;                      // wall time to build it (0 for the base, which is loaded)
 };
 
-// Builds (or reuses) every structure of `tex` and describes it.
-std::vector<StructureInfo> describe_structures(const Texture& tex);
+// Builds (or reuses) every structure of `tex` as the filters would with `opt` (its mip filter and wrap)
+// and describes it.
+std::vector<StructureInfo> describe_structures(const Texture& tex, const FilterOptions& opt = {});
 
 }  // namespace tt

@@ -37,6 +37,7 @@ nlohmann::json to_json(const Texture& t, const std::vector<StructureInfo>& struc
                                {"entries", s.texels},
                                {"element", s.element},
                                {"ratio", double(s.bytes) / base},
+                               {"build_ms", s.build_ms},
                                {"images", images}});
   }
   return j;
@@ -51,9 +52,11 @@ void print_text(const Texture& t, const std::vector<StructureInfo>& structures) 
   std::printf("storage   float32 RGBA, %zu bytes per texel\n", kBytesPerTexel);
   const double base = double(structures.front().bytes);
   for (const StructureInfo& s : structures) {
-    std::printf("%-9s %12zu bytes  %6.4fx base  %zu entries of %s in %zu image%s\n", s.name.c_str(), s.bytes,
+    std::printf("%-9s %12zu bytes  %6.4fx base  %zu entries of %s in %zu image%s", s.name.c_str(), s.bytes,
                 double(s.bytes) / base, s.texels, s.element.c_str(), s.images.size(),
                 s.images.size() == 1 ? "" : "s");
+    if (s.build_ms > 0.0) std::printf(", built in %.3f ms", s.build_ms);
+    std::printf("\n");
     if (s.images.size() > 1) {
       std::string line = "          ";
       for (size_t i = 0; i < s.images.size(); ++i) {
@@ -73,9 +76,11 @@ void add_texinfo_command(CLI::App& app) {
   cmd->add_option("TEXTURE", args->path, "image file")->required();
   cmd->add_flag("--json", args->json, "print JSON");
   args->tex.add_color_option(*cmd);
+  args->tex.add_pyramid_options(*cmd);
   cmd->callback([args] {
+    const FilterOptions opt = args->tex.filter_options();
     TexturePtr t = load_texture(args->path, args->tex.color_choice());
-    auto structures = describe_structures(*t);
+    auto structures = describe_structures(*t, opt);
     if (args->json) std::cout << to_json(*t, structures).dump(2) << "\n";
     else print_text(*t, structures);
   });

@@ -7,10 +7,17 @@ namespace tt {
 
 void TextureCommandOptions::add_filter_options(CLI::App& cmd) {
   cmd.add_option("--filter", filter, "texture filter (" + filter_names() + ")")->capture_default_str();
-  cmd.add_option("--wrap", wrap, "wrap mode, one for both axes or U,V: repeat, clamp, mirror, black")
-      ->capture_default_str();
   cmd.add_option("--max-aniso", max_aniso, "anisotropic filters: largest major/minor ratio honoured")
       ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  add_pyramid_options(cmd);
+}
+
+void TextureCommandOptions::add_pyramid_options(CLI::App& cmd) {
+  cmd.add_option("--wrap", wrap, "wrap mode, one for both axes or U,V: repeat, clamp, mirror, black")
+      ->capture_default_str();
+  cmd.add_option("--mip-filter", mip_filter,
+                 "low-pass filter the pyramid and rip-map are built with: " + std::string(kMipFilterNames))
       ->capture_default_str();
 }
 
@@ -37,6 +44,9 @@ FilterOptions TextureCommandOptions::filter_options() const {
   FilterOptions o;
   o.wrap = parse_wrap_mode(wrap);
   o.max_aniso = max_aniso;
+  auto mf = parse_mip_filter(mip_filter);
+  if (!mf) throw Error("--mip-filter: unknown filter '" + mip_filter + "' (valid: " + std::string(kMipFilterNames) + ")");
+  o.mip_filter = *mf;
   return o;
 }
 

@@ -14,9 +14,11 @@ struct TextureCommandOptions {
   std::string filter = "trilinear";
   std::string wrap = "repeat";         // "MODE" for both axes or "U,V"
   std::string color_space = "auto";
+  std::string mip_filter = "box";
   int max_aniso = 16;
 
-  void add_filter_options(CLI::App& cmd);  // --filter, --wrap, --max-aniso
+  void add_filter_options(CLI::App& cmd);  // --filter, --wrap, --max-aniso, --mip-filter
+  void add_pyramid_options(CLI::App& cmd); // --wrap, --mip-filter (what the structures are built with)
   void add_color_option(CLI::App& cmd);    // --color-space
 
   FilterOptions filter_options() const;    // throws Error for a bad --wrap

@@ -117,6 +117,20 @@ TEST(LookupCli, UnknownFilterListsTheValidOnes) {
   EXPECT_NE(err.find("unknown wrap mode 'periodic'"), std::string::npos) << err;
 }
 
+TEST(LookupCli, MipFilterChangesThePyramid) {
+  // At lod 3 (8 texels per pixel) on 16-texel squares, box and lanczos3 pyramids differ near a square's
+  // edge; a constant region (a square's centre at level 3) is the same for both.
+  std::string box, lanczos, err;
+  const std::string in = "0.0625 0.03125 0.03125 0 0 0.03125\n";
+  ASSERT_EQ(test::run(tracer("lookup " + checker_png() + " --mip-filter box"), &box, &err, in), 0) << err;
+  ASSERT_EQ(test::run(tracer("lookup " + checker_png() + " --mip-filter lanczos3"), &lanczos, &err, in), 0) << err;
+  EXPECT_NE(box, lanczos);
+  EXPECT_EQ(test::run(tracer("lookup " + checker_png() + " --mip-filter gauss"), &box, &err, in), 1);
+  EXPECT_NE(err.find("unknown filter 'gauss' (valid: box, tent, lanczos3, kaiser)"), std::string::npos) << err;
+  ASSERT_EQ(test::run(tracer("texinfo --json --mip-filter kaiser " + checker_png()), &box, &err), 0) << err;
+  EXPECT_GT(nlohmann::json::parse(box)["structures"][1]["build_ms"].get<double>(), 0.0);
+}
+
 TEST(LookupCli, MissingTextureIsOneClearError) {
   std::string out, err;
   const std::string missing = test::scratch_dir() + "/absent.png";
