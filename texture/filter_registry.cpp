@@ -6,6 +6,8 @@
 #include "texture/oiio_filter.h"
 #include "texture/ewa_filter.h"
 #include "texture/reference_filter.h"
+#include "texture/sat_filter.h"
+#include "texture/sat_tent_filter.h"
 
 namespace tt {
 namespace {
@@ -36,6 +38,8 @@ const std::vector<FilterEntry>& filter_catalog() {
       entry<TrilinearFilter>("trilinear", "two MIP levels blended by lod (Williams 1983)", true),
       entry<AnisoFilter>("aniso", "N trilinear probes along the major axis, N <= max_aniso (GPU rule)", true),
       entry<EwaFilter>("ewa", "elliptical weighted average, Gaussian, anisotropy-clamped (Greene-Heckbert)", true),
+      entry<SatFilter>("sat", "box over the bounding rectangle, summed-area table (Crow 1984), exact sums", true),
+      entry<SatTentFilter>("sat-tent", "tent over the bounding rectangle, second-order table (Heckbert 1986)", true),
       entry<ReferenceFilter>("reference", "footprint parallelogram integrated at level 0 (ground truth)", true),
       oiio_entry<OiioFilter::Mode::Trilinear>("oiio-trilinear", "the peer: OpenImageIO TextureSystem, trilinear"),
       oiio_entry<OiioFilter::Mode::Aniso>("oiio-aniso", "the peer: OpenImageIO TextureSystem, anisotropic (max_aniso)"),

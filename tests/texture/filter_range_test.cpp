@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <sstream>
 
 #include <glm/common.hpp>
 #include <gtest/gtest.h>
@@ -76,16 +77,18 @@ TEST_P(FilterRange, StaysInsideTheTexelRangeForAnyFootprint) {
       for (int k = 0; k < 400; ++k) {
         const Footprint fp = random_footprint(rng);
         const Texel c = filter->lookup(fp, nullptr);
+        auto where = [&](int ch) {
+          std::ostringstream s;
+          s << entry.name << " channel " << ch << " uv " << fp.uv.x << "," << fp.uv.y << " dx " << fp.dx.x << ","
+            << fp.dx.y << " dy " << fp.dy.x << "," << fp.dy.y << " wrap " << to_string(wu) << "," << to_string(wv);
+          return s.str();
+        };
         for (int ch = 0; ch < 4; ++ch) {
           // A convex combination evaluated in float/double can overshoot by a few ulps of the largest
           // texel (texels are < 1): 1e-6 is ~16 float ulps at 1.
-          ASSERT_TRUE(std::isfinite(c[ch])) << entry.name << " uv " << fp.uv.x << "," << fp.uv.y;
-          ASSERT_GE(c[ch], lo[ch] - 1e-6f)
-              << entry.name << " ch " << ch << " uv " << fp.uv.x << "," << fp.uv.y << " dx " << fp.dx.x << ","
-              << fp.dx.y << " dy " << fp.dy.x << "," << fp.dy.y << " wrap " << to_string(wu) << "," << to_string(wv);
-          ASSERT_LE(c[ch], hi[ch] + 1e-6f)
-              << entry.name << " ch " << ch << " uv " << fp.uv.x << "," << fp.uv.y << " dx " << fp.dx.x << ","
-              << fp.dx.y << " dy " << fp.dy.x << "," << fp.dy.y << " wrap " << to_string(wu) << "," << to_string(wv);
+          ASSERT_TRUE(std::isfinite(c[ch])) << where(ch);
+          ASSERT_GE(c[ch], lo[ch] - 1e-6f) << where(ch);
+          ASSERT_LE(c[ch], hi[ch] + 1e-6f) << where(ch);
         }
       }
     }
