@@ -41,7 +41,7 @@ Texel expand(const float* p, int n) {
 
 }  // namespace
 
-TexturePtr load_texture(const std::string& path, ColorSpaceChoice color) {
+TexturePtr load_texture(const std::string& path, ColorSpaceChoice color, size_t budget_bytes) {
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // colour decode must see straight, not premultiplied
   auto in = OIIO::ImageInput::open(path, &config);
@@ -54,6 +54,13 @@ TexturePtr load_texture(const std::string& path, ColorSpaceChoice color) {
     throw Error(path + ": texture has no texels (" + std::to_string(spec.width) + " x " +
                 std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) + " channels)");
   const int w = spec.width, h = spec.height, nc = spec.nchannels, used = std::min(nc, 4);
+  // Both the float decode buffer and the RGBA storage must fit; computed in double so no product overflows.
+  const double texels = double(w) * double(h);
+  const double need = texels * double(kBytesPerTexel + sizeof(float) * size_t(nc));
+  if (need > double(budget_bytes))
+    throw Error(path + ": texture of " + std::to_string(w) + " x " + std::to_string(h) + " x " +
+                std::to_string(nc) + " channels needs " + std::to_string(size_t(need / (1024 * 1024))) +
+                " MiB to load, more than the budget of " + std::to_string(budget_bytes / (1024 * 1024)) + " MiB");
   std::vector<float> raw(size_t(w) * size_t(h) * size_t(nc));
   if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, raw.data())) {
     throw Error(path + ": cannot decode texture: " + in->geterror());

@@ -44,10 +44,16 @@ class Texture {
 
 using TexturePtr = std::shared_ptr<const Texture>;
 
+// The default limit on one texture's level-0 storage: 4 GiB, a 16384 x 16384 texture. Checked against the
+// size the file declares, before anything is allocated.
+inline constexpr size_t kDefaultTextureBudgetBytes = size_t(4) << 30;
+
 // Reads any image OpenImageIO reads (PNG, JPEG, TIFF, EXR, HDR, ...; 8/16-bit, half, float; 1-4
 // channels, more are cut to the first four). Auto colour: integer formats are sRGB, float formats linear.
-// Throws Error naming the file for a missing, unreadable or empty image.
-TexturePtr load_texture(const std::string& path, ColorSpaceChoice color = ColorSpaceChoice::Auto);
+// Throws Error naming the file for a missing, unreadable, empty or truncated image, and for one whose
+// declared size would need more than `budget_bytes` of storage (the message gives both sizes).
+TexturePtr load_texture(const std::string& path, ColorSpaceChoice color = ColorSpaceChoice::Auto,
+                        size_t budget_bytes = kDefaultTextureBudgetBytes);
 
 // A texture from texels already in linear light (generated textures, tests).
 TexturePtr make_texture(Image base, std::string description = "generated");

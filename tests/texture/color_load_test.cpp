@@ -82,6 +82,28 @@ TEST(Load, RowZeroIsTheTopOfTheFile) {
   EXPECT_EQ(t->base().at(0, 1).r, 1.0f);
 }
 
+TEST(Load, OversizedTextureIsRefusedBeforeAllocation) {
+  // 64 x 64 x 3 channels needs 64*64*(16 + 12) = 114688 bytes: a budget of 100000 refuses it.
+  auto path = write("big.exr", 64, 64, 3, OIIO::TypeDesc::HALF, std::vector<float>(64 * 64 * 3, 0.5f));
+  try {
+    load_texture(path, ColorSpaceChoice::Auto, 100000);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("64 x 64 x 3 channels"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("budget"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(load_texture(path, ColorSpaceChoice::Auto, 114688));
+}
+
+TEST(Load, TruncatedFileIsAnError) {
+  auto good = write("whole.png", 64, 64, 3, OIIO::TypeDesc::UINT8, std::vector<float>(64 * 64 * 3, 0.25f));
+  std::ifstream in(good, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string cut = test::scratch_dir() + "/cut.png";
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  EXPECT_THROW(load_texture(cut), Error);
+}
+
 TEST(Load, MissingAndCorruptFilesNameThePath) {
   const std::string missing = test::scratch_dir() + "/no-such.png";
   try {
