@@ -11,3 +11,14 @@ target_compile_definitions(tracer_core PUBLIC TT_SOURCE_DIR="${PROJECT_SOURCE_DI
 
 add_executable(tracer main.cpp ${command_sources})
 target_link_libraries(tracer PRIVATE tracer_core CLI11::CLI11)
+
+# The scene schema, embedded at build time (docs/scene.schema.json is the one source of truth).
+set(tt_schema_header ${CMAKE_CURRENT_BINARY_DIR}/generated/tracer/scene_schema_text.h)
+add_custom_command(OUTPUT ${tt_schema_header}
+  COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/docs/scene.schema.json -DOUT=${tt_schema_header}
+          -DNAME=kSceneSchema -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/docs/scene.schema.json ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  COMMENT "Embedding docs/scene.schema.json")
+target_sources(tracer_core PRIVATE ${tt_schema_header})
+target_include_directories(tracer_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(tracer_core PRIVATE valijson)

@@ -113,6 +113,7 @@ struct SceneDescription {
   std::vector<MaterialDesc> materials;
   std::vector<ShapeDesc> shapes;
   std::vector<LightDesc> lights;
+  std::vector<std::string> warnings;  // things that load but look unintended ("mesh has no uvs"), for the user
 };
 
 }  // namespace tt
