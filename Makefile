@@ -4,7 +4,7 @@ ASAN_BUILD ?= build-asan
 JOBS       ?= $(shell nproc)
 CMAKE_GEN  := -G Ninja
 
-.PHONY: deps configure build render test sanitize bench clean
+.PHONY: deps configure build render test sanitize bench bench-smoke clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -30,6 +30,10 @@ sanitize: deps
 
 bench: build
 	@bash bench/run.sh $(BUILD)
+
+# The sweep on one scene at 48x48: what CI runs so the benchmark cannot rot.
+bench-smoke: build
+	@BENCH_SMOKE=1 bash bench/run.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) out

@@ -8,6 +8,7 @@ packages=(
   libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libtbb-dev libglm-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libvalijson-dev
   libtinyobjloader-dev libtinygltf-dev assimp-testmodels
+  python3 python3-venv
 )
 
 missing=()

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# `make bench`: the micro-benchmarks, then the quality-vs-speed sweep and its report.
+# BENCH_SMOKE=1 runs the tiny CI version of the sweep only.
+set -euo pipefail
+build=${1:-build}
+root=$(cd "$(dirname "$0")/.." && pwd)
+venv="$root/$build/bench-venv"
+if [ ! -x "$venv/bin/python" ]; then
+  python3 -m venv "$venv"
+fi
+"$venv/bin/pip" install -q --disable-pip-version-check -r "$root/bench/requirements.txt"
+mkdir -p "$root/bench/results"
+if [ "${BENCH_SMOKE:-0}" = 1 ]; then
+  "$venv/bin/python" "$root/bench/sweep.py" --tracer "$root/$build/tracer/tracer" --smoke --out "$root/$build/bench-smoke"
+  exit 0
+fi
+for exe in "$root/$build"/bench/*_bench; do
+  [ -x "$exe" ] || continue
+  name=$(basename "$exe")
+  echo "bench: $name"
+  "$exe" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+    --benchmark_out="$root/bench/results/$name.json" --benchmark_out_format=json
+done
+"$venv/bin/python" "$root/bench/sweep.py" --tracer "$root/$build/tracer/tracer"
+"$venv/bin/python" "$root/bench/report.py"

@@ -1,0 +1,155 @@
+#!/usr/bin/env python3
+"""The quality-vs-speed sweep: every filter at 1 spp and supersampled point/bilinear, against a reference.
+
+For each scene: a high-sample reference (the tracer caches it under out/refs/), then each configuration
+rendered `--runs` times (the render time is the renderer's own, from `--stats`, so process start and scene
+load are not counted; the median is kept), compared with `tracer compare --json` (RMSE, PSNR, SSIM) and with
+FLIP (flip-evaluator, LDR, on the sRGB PNGs). One CSV per scene goes to bench/results/.
+
+Every task is keyed by its inputs (scene file bytes, options, tracer binary), and its result stored under
+that key, so a rerun repeats no finished work and a changed input invalidates only what it touches.
+"""
+import argparse
+import csv
+import hashlib
+import json
+import os
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+# The scenes of the sweep, and the smoke subset CI runs.
+SCENES = ["checker-plane", "tunnel", "zone-plate", "mirror-sphere", "default"]
+SMOKE_SCENES = ["checker-plane"]
+SUPERSAMPLED = ["point", "bilinear"]
+SUPERSAMPLE_SPP = [1, 4, 16, 64]
+
+
+def run(cmd, **kw):
+    proc = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    if proc.returncode != 0:
+        sys.exit(f"sweep: command failed ({proc.returncode}): {' '.join(map(str, cmd))}\n{proc.stderr}")
+    return proc.stdout
+
+
+def file_hash(*paths):
+    h = hashlib.sha256()
+    for p in paths:
+        h.update(Path(p).read_bytes())
+    return h.hexdigest()[:16]
+
+
+class Sweep:
+    def __init__(self, args):
+        self.tracer = str(Path(args.tracer).resolve())
+        self.res = args.res
+        self.runs = args.runs
+        self.ref_spp = args.ref_spp
+        self.threads = args.threads
+        self.out = Path(args.out)
+        self.work = ROOT / "out" / "bench"
+        self.cache = self.work / "cache"
+        self.cache.mkdir(parents=True, exist_ok=True)
+        self.tracer_key = file_hash(self.tracer)
+
+    def filters(self):
+        listing = json.loads(run([self.tracer, "filters", "--json"]))
+        # The peer filters are in the sweep like any other; the per-lookup reference is not a 1-spp filter.
+        return [f["name"] for f in listing if f["name"] != "reference"]
+
+    def key(self, *parts):
+        return hashlib.sha256("|".join(map(str, (self.tracer_key,) + parts)).encode()).hexdigest()[:20]
+
+    def reference(self, scene_path):
+        out = self.work / scene_path.stem / f"reference-{self.res}-{self.ref_spp}.exr"
+        out.parent.mkdir(parents=True, exist_ok=True)
+        png = out.with_suffix(".png")
+        if not out.exists() or not png.exists():
+            run([self.tracer, "render", str(scene_path), "--reference", "--spp", str(self.ref_spp), "--res", self.res,
+                 "--threads", str(self.threads), "-o", str(out), "-o", str(png)])
+        return out, png
+
+    def measure(self, scene_path, ref_exr, ref_png, filt, spp):
+        key = self.key(file_hash(scene_path), filt, spp, self.res, self.runs, self.ref_spp, self.threads)
+        cached = self.cache / f"{key}.json"
+        if cached.exists():
+            return json.loads(cached.read_text())
+        stem = self.work / scene_path.stem / f"{filt}-{spp}spp"
+        exr, png, stats_file = stem.with_suffix(".exr"), stem.with_suffix(".png"), stem.with_suffix(".stats.json")
+        times, stats = [], None
+        for _ in range(self.runs):
+            run([self.tracer, "render", str(scene_path), "--filter", filt, "--spp", str(spp), "--res", self.res,
+                 "--threads", str(self.threads), "-o", str(exr), "-o", str(png), "--stats", str(stats_file)])
+            stats = json.loads(stats_file.read_text())
+            times.append(stats["render_ms"])
+        heat = stem.parent / f"{filt}-{spp}spp-heat.png"
+        cmp = json.loads(run([self.tracer, "compare", str(exr), str(ref_exr), "--json", "--heatmap", str(heat)]))
+        row = {
+            "scene": scene_path.stem, "filter": filt, "spp": spp, "res": self.res,
+            "render_ms_median": statistics.median(times), "render_ms_runs": ";".join(f"{t:.3f}" for t in times),
+            "mrays_per_s": stats["rays"] / (statistics.median(times) * 1e3),
+            "texture_bytes": stats["texture_bytes"], "texture_base_bytes": stats["texture_base_bytes"],
+            "memory_ratio": stats["texture_bytes"] / stats["texture_base_bytes"] if stats["texture_base_bytes"] else 0.0,
+            "rmse": cmp["rmse"], "psnr_db": cmp["psnr_db"] if cmp["psnr_db"] is not None else float("inf"),
+            "ssim": cmp["ssim"], "flip": self.flip(ref_png, png),
+            "image": str(png.relative_to(ROOT)), "heatmap": str(heat.relative_to(ROOT)),
+        }
+        cached.write_text(json.dumps(row))
+        return row
+
+    def flip(self, ref_png, test_png):
+        import flip_evaluator
+        _, mean, _ = flip_evaluator.evaluate(str(ref_png), str(test_png), "LDR")
+        return float(mean)
+
+    def scene(self, name, filters):
+        scene_path = ROOT / "scenes" / f"{name}.json"
+        if not scene_path.exists():
+            print(f"sweep: skipping {name}: {scene_path} does not exist", file=sys.stderr)
+            return []
+        ref_exr, ref_png = self.reference(scene_path)
+        configs = [(f, 1) for f in filters] + [(f, s) for f in SUPERSAMPLED for s in SUPERSAMPLE_SPP if s > 1]
+        rows = []
+        for filt, spp in configs:
+            row = self.measure(scene_path, ref_exr, ref_png, filt, spp)
+            print(f"  {name:14s} {filt:15s} {spp:3d} spp  {row['render_ms_median']:9.2f} ms  "
+                  f"PSNR {row['psnr_db']:6.2f} dB  SSIM {row['ssim']:.4f}  FLIP {row['flip']:.4f}", flush=True)
+            rows.append(row)
+        return rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--tracer", default=str(ROOT / "build" / "tracer" / "tracer"))
+    ap.add_argument("--scenes", default=",".join(SCENES))
+    ap.add_argument("--smoke", action="store_true", help="one scene, small image, one run: the CI check")
+    ap.add_argument("--res", default="256x256")
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--ref-spp", type=int, default=1024)
+    ap.add_argument("--threads", type=int, default=os.cpu_count())
+    ap.add_argument("--out", default=str(ROOT / "bench" / "results"))
+    args = ap.parse_args()
+    scenes = args.scenes.split(",")
+    if args.smoke:
+        scenes, args.res, args.runs, args.ref_spp = SMOKE_SCENES, "48x48", 1, 16
+    sweep = Sweep(args)
+    filters = sweep.filters()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    for name in scenes:
+        rows = sweep.scene(name, filters)
+        if not rows:
+            continue
+        suffix = "-smoke" if args.smoke else ""
+        with open(out / f"{name}{suffix}.csv", "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            w.writeheader()
+            w.writerows(rows)
+        print(f"sweep: wrote {out / f'{name}{suffix}.csv'}")
+
+
+if __name__ == "__main__":
+    main()
