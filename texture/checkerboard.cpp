@@ -50,7 +50,9 @@ glm::dvec3 Checkerboard::value(glm::dvec2 uv) const {
 glm::dvec3 Checkerboard::box_mean(glm::dvec2 lo, glm::dvec2 hi) const {
   const double k = double(checks_);
   const double m = square_wave_mean(lo.x * k, hi.x * k) * square_wave_mean(lo.y * k, hi.y * k);
-  return 0.5 * (a_ + b_) + 0.5 * (a_ - b_) * m;
+  // The same as (a + b) / 2 + (a - b) / 2 * m, written as weights so a single cell (m = +-1) gives its
+  // colour exactly.
+  return (0.5 + 0.5 * m) * a_ + (0.5 - 0.5 * m) * b_;
 }
 
 glm::dvec3 Checkerboard::box_filtered(const Footprint& fp) const {
