@@ -1,0 +1,124 @@
+#include "tracer/integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+#include "tracer/specular.h"
+
+namespace tt {
+namespace {
+
+double max_component(const glm::dvec3& v) { return std::max({v.x, v.y, v.z}); }
+
+}  // namespace
+
+Integrator::Integrator(const SceneDescription& scene, const EmbreeScene& geometry,
+                       const std::vector<std::unique_ptr<SurfaceTexture>>& textures)
+    : scene_(scene), geometry_(geometry), textures_(textures) {}
+
+glm::dvec3 Integrator::radiance(const RayDifferential& ray, FirstHit* first, uint64_t& rays) const {
+  glm::dvec3 L = trace(ray, 0, 1.0, first, rays);
+  // A last guard; every step above is written to stay finite.
+  if (!(std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z))) return glm::dvec3(0.0);
+  return L;
+}
+
+glm::dvec3 Integrator::direct(const SurfaceHit& hit, const glm::dvec3& n, const glm::dvec3& ng,
+                              const glm::dvec3& albedo, uint64_t& rays) const {
+  glm::dvec3 L(0.0);
+  const glm::dvec3 origin = hit.p + geometry_.shadow_offset() * ng;
+  for (const LightDesc& light : scene_.lights) {
+    if (light.kind == LightDesc::Kind::Ambient) {
+      L += albedo * light.intensity;
+      continue;
+    }
+    glm::dvec3 wi;
+    double tmax, falloff;
+    if (light.kind == LightDesc::Kind::Point) {
+      glm::dvec3 to = light.position - origin;
+      double r2 = glm::dot(to, to);
+      if (!(r2 > 0.0)) continue;
+      tmax = std::sqrt(r2);
+      wi = to / tmax;
+      falloff = 1.0 / r2;
+    } else {
+      double len = glm::length(light.direction);
+      if (!(len > 0.0)) continue;
+      wi = -light.direction / len;
+      tmax = 1e30;
+      falloff = 1.0;
+    }
+    double cos_s = glm::dot(n, wi);
+    // Light from behind the geometric surface cannot reach it, whatever the interpolated normal says.
+    if (cos_s <= 0.0 || glm::dot(ng, wi) <= 0.0) continue;
+    Ray shadow{origin, wi, 0.0, tmax};
+    ++rays;
+    if (geometry_.occluded(shadow)) continue;
+    L += albedo * (cos_s * falloff / std::numbers::pi) * light.intensity;
+  }
+  return L;
+}
+
+glm::dvec3 Integrator::trace(const RayDifferential& ray, int depth, double weight, FirstHit* first,
+                             uint64_t& rays) const {
+  ++rays;
+  auto hit = geometry_.intersect(ray.ray);
+  if (!hit) return scene_.film.background;
+  HitDifferentials diff = compute_differentials(ray, *hit);
+  const MaterialDesc& m = scene_.materials[hit->material];
+  const bool back = glm::dot(ray.ray.d, hit->ng) > 0.0;
+  const glm::dvec3 ng = back ? -hit->ng : hit->ng;
+  const glm::dvec3 n = glm::dot(ray.ray.d, hit->ns) > 0.0 ? -hit->ns : hit->ns;
+  if (first) {
+    first->hit = true;
+    first->depth = hit->t;
+    first->n = n;
+    first->uv = hit->uv;
+    Footprint fp = hit_footprint(*hit, diff);
+    first->dx = fp.dx;
+    first->dy = fp.dy;
+    first->aniso = footprint_info(fp, 1.0, 1.0).aniso;
+  }
+  switch (m.kind) {
+    case MaterialDesc::Kind::Diffuse: {
+      glm::dvec3 albedo = m.albedo;
+      if (m.texture >= 0 && textures_[m.texture]) {
+        TextureLookupInfo info;
+        albedo *= textures_[m.texture]->eval(hit_footprint(*hit, diff), &info);
+        if (first) {
+          first->lod = info.lod;
+          first->aniso = info.aniso;
+        }
+      }
+      return direct(*hit, n, ng, albedo, rays);
+    }
+    case MaterialDesc::Kind::Mirror: {
+      if (depth >= scene_.film.max_depth) return glm::dvec3(0.0);
+      double w = weight * max_component(m.reflectance);
+      if (w < kMinWeight) return glm::dvec3(0.0);
+      return m.reflectance * trace(reflect_ray(ray, *hit, diff, geometry_.epsilon()), depth + 1, w, nullptr, rays);
+    }
+    case MaterialDesc::Kind::Glass: {
+      if (depth >= scene_.film.max_depth) return glm::dvec3(0.0);
+      const double eta = back ? m.ior : 1.0 / m.ior;
+      auto refracted = refract_ray(ray, *hit, diff, eta, geometry_.epsilon());
+      const double F = refracted ? fresnel_dielectric(-glm::dot(ray.ray.d, n), eta) : 1.0;
+      glm::dvec3 L(0.0);
+      double wr = weight * F * max_component(m.reflectance);
+      if (wr >= kMinWeight) {
+        L += (F * m.reflectance) * trace(reflect_ray(ray, *hit, diff, geometry_.epsilon()), depth + 1, wr, nullptr, rays);
+      }
+      double wt = weight * (1.0 - F) * max_component(m.transmittance);
+      if (refracted && wt >= kMinWeight) {
+        L += ((1.0 - F) * m.transmittance) * trace(*refracted, depth + 1, wt, nullptr, rays);
+      }
+      return L;
+    }
+  }
+  return glm::dvec3(0.0);
+}
+
+}  // namespace tt

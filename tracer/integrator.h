@@ -1,0 +1,63 @@
+#pragma once
+// Whitted-style shading: direct light on diffuse surfaces, perfect mirrors, and glass traced along both
+// the reflected and the refracted branch weighted by Fresnel, up to the film's max_depth bounces.
+//
+// Diffuse (Lambertian, BRDF albedo / pi), shaded on the side the ray arrives from:
+//   point light       L += albedo / pi * I cos(theta) / r^2       (I the intensity, r the distance)
+//   directional light L += albedo / pi * E cos(theta)             (E the intensity, as irradiance)
+//   ambient light     L += albedo * L_a                           (uniform radiance L_a, unshadowed: the
+//                                                                  Lambertian integral of L_a / pi cos)
+// each unless a shadow ray (rtcOccluded1) finds the light blocked. albedo = tint x texture(footprint).
+// Mirror: L = reflectance x L(reflected). Glass (ior inside / outside, entering when d . n_g < 0):
+//   L = reflectance F L(reflected) + transmittance (1 - F) L(refracted), F the dielectric Fresnel term,
+//   F = 1 under total internal reflection. A branch whose accumulated weight falls below kMinWeight is
+//   not traced (Hall and Greenberg's adaptive tree depth): it cannot change an 8-bit result, and without
+//   it a glass sphere costs 2^max_depth rays a sample. Past max_depth a specular branch returns black.
+// Rays that escape return the film's background radiance.
+//
+// The camera ray's differentials arrive already scaled for spp (camera.h); every footprint along the
+// path is then per sample. Secondary rays inherit the differentials (specular.h).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "tracer/embree_scene.h"
+#include "tracer/ray.h"
+#include "tracer/scene_description.h"
+#include "tracer/surface_texture.h"
+
+namespace tt {
+
+inline constexpr double kMinWeight = 1e-3;
+
+// What the first hit of a camera ray shows in the AOVs (all zero for a miss).
+struct FirstHit {
+  bool hit = false;
+  glm::dvec2 uv{0.0};
+  glm::dvec2 dx{0.0}, dy{0.0};  // the uv footprint handed to the shading, per sample
+  double lod = 0.0, aniso = 0.0, depth = 0.0;
+  glm::dvec3 n{0.0};            // shading normal turned towards the camera
+};
+
+class Integrator {
+ public:
+  // `textures` is indexed like scene.textures (null where unused); both outlive the integrator.
+  Integrator(const SceneDescription& scene, const EmbreeScene& geometry,
+             const std::vector<std::unique_ptr<SurfaceTexture>>& textures);
+
+  // Radiance along `ray`. `first` (optional) receives the first hit; `rays` counts every ray traced.
+  glm::dvec3 radiance(const RayDifferential& ray, FirstHit* first, uint64_t& rays) const;
+
+ private:
+  glm::dvec3 trace(const RayDifferential& ray, int depth, double weight, FirstHit* first, uint64_t& rays) const;
+  glm::dvec3 direct(const SurfaceHit& hit, const glm::dvec3& n, const glm::dvec3& ng, const glm::dvec3& albedo,
+                    uint64_t& rays) const;
+
+  const SceneDescription& scene_;
+  const EmbreeScene& geometry_;
+  const std::vector<std::unique_ptr<SurfaceTexture>>& textures_;
+};
+
+}  // namespace tt

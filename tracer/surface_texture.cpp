@@ -1,0 +1,77 @@
+#include "tracer/surface_texture.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "texture/filter_registry.h"
+#include "texture/lod.h"
+#include "tracer/scene_textures.h"
+
+namespace tt {
+namespace {
+
+class FilteredImage final : public SurfaceTexture {
+ public:
+  FilteredImage(const TextureDesc& desc, TexturePtr tex, const std::string& filter, int max_aniso)
+      : uv_(desc.uv), w_(tex->width()), h_(tex->height()) {
+    FilterOptions opt;
+    opt.wrap = desc.wrap;
+    opt.max_aniso = max_aniso;
+    filter_ = make_filter(filter, std::move(tex), opt);
+  }
+  glm::dvec3 eval(const Footprint& surface_fp, TextureLookupInfo* info) const override {
+    Footprint fp = apply_uv_transform(uv_, surface_fp);
+    if (info) *info = footprint_info(fp, w_, h_);
+    Texel t = filter_->lookup(fp);
+    return {t.r, t.g, t.b};
+  }
+
+ private:
+  UvTransform uv_;
+  double w_, h_;
+  std::unique_ptr<TextureFilter> filter_;
+};
+
+class ProceduralChecker final : public SurfaceTexture {
+ public:
+  ProceduralChecker(const TextureDesc& desc, bool point) : uv_(desc.uv), board_(checkerboard_of(desc)), point_(point) {}
+  glm::dvec3 eval(const Footprint& surface_fp, TextureLookupInfo* info) const override {
+    Footprint fp = apply_uv_transform(uv_, surface_fp);
+    if (info) *info = footprint_info(fp, board_.checks(), board_.checks());
+    return point_ ? board_.value(fp.uv) : board_.box_filtered(fp);
+  }
+
+ private:
+  UvTransform uv_;
+  Checkerboard board_;
+  bool point_;
+};
+
+}  // namespace
+
+TextureLookupInfo footprint_info(const Footprint& fp, double w, double h) {
+  TextureLookupInfo info;
+  glm::dvec2 a = fp.dx * glm::dvec2(w, h), b = fp.dy * glm::dvec2(w, h);
+  double lod = lod_from_width(footprint_width_texels(fp, int(w), int(h)));
+  info.lod = std::isnan(lod) ? kMaxLod : std::clamp(lod, -kMaxLod, kMaxLod);
+  // Singular values of the 2x2 [a b]: s1^2 + s2^2 = |a|^2 + |b|^2 and s1 s2 = |det|.
+  double sum = glm::dot(a, a) + glm::dot(b, b), det = std::abs(a.x * b.y - a.y * b.x);
+  double disc = std::sqrt(std::max(0.0, sum * sum - 4.0 * det * det));
+  double s1 = std::sqrt(0.5 * (sum + disc)), s2 = std::sqrt(std::max(0.0, 0.5 * (sum - disc)));
+  if (!std::isfinite(s1)) {
+    info.aniso = 1.0;  // a non-finite footprint has no meaningful shape
+  } else if (s1 == 0.0) {
+    info.aniso = 1.0;
+  } else {
+    info.aniso = s2 > s1 / kMaxAniso ? s1 / s2 : kMaxAniso;
+  }
+  return info;
+}
+
+std::unique_ptr<SurfaceTexture> make_surface_texture(const TextureDesc& desc, const std::string& filter, int max_aniso) {
+  require_filter_name(filter);
+  if (desc.kind == TextureDesc::Kind::Checker) return std::make_unique<ProceduralChecker>(desc, filter == "point");
+  return std::make_unique<FilteredImage>(desc, realize_texture(desc), filter, max_aniso);
+}
+
+}  // namespace tt

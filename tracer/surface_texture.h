@@ -1,0 +1,43 @@
+#pragma once
+// A material's texture as the renderer reads it: a footprint in the shape's uv in, linear RGB out.
+//
+// The footprint first goes through the texture's own uv transform (apply_uv_transform), then:
+//  - image and generated textures: through the chosen filter (make_filter by name, so every filter in the
+//    catalogue works, with the texture's wrap modes and the film's max anisotropy);
+//  - the procedural checker (no texels): its closed form, the exact box-filtered mean over the footprint
+//    for every filter except "point", which reads the point value (the unfiltered reference).
+//
+// The lookup also reports what the AOVs show: the footprint's width in texels (lod.h: the longer axis;
+// for the checker one check counts as a texel) and its anisotropy (the ratio of the singular values of
+// J scaled to texels; 1 for a zero footprint; capped at kMaxAniso so the AOV stays finite).
+#include <memory>
+#include <string>
+
+#include <glm/vec3.hpp>
+
+#include "texture/filter.h"
+#include "tracer/scene_description.h"
+
+namespace tt {
+
+struct TextureLookupInfo {
+  double lod = 0.0;    // log2 of the footprint width in texels, clamped to [-kMaxLod, kMaxLod]
+  double aniso = 1.0;  // major / minor axis in texels, in [1, kMaxAniso]
+};
+
+inline constexpr double kMaxLod = 64.0;
+inline constexpr double kMaxAniso = 1e6;
+
+class SurfaceTexture {
+ public:
+  virtual ~SurfaceTexture() = default;
+  virtual glm::dvec3 eval(const Footprint& fp, TextureLookupInfo* info) const = 0;
+};
+
+// `filter` must be a filter_catalog() name (throws Error listing them otherwise).
+std::unique_ptr<SurfaceTexture> make_surface_texture(const TextureDesc& desc, const std::string& filter, int max_aniso);
+
+// lod and anisotropy of a footprint on a w x h texel grid, finite for any input.
+TextureLookupInfo footprint_info(const Footprint& fp, double w, double h);
+
+}  // namespace tt
