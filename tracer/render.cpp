@@ -1,0 +1,194 @@
+#include "tracer/render.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include "texture/error.h"
+#include "tracer/camera.h"
+#include "tracer/embree_scene.h"
+#include "tracer/integrator.h"
+#include "tracer/sampling.h"
+
+namespace tt {
+namespace {
+
+constexpr int kTile = 16;
+
+struct AovGroup {
+  std::string name;
+  std::vector<std::string> channels;
+};
+
+const std::vector<AovGroup>& aov_groups() {
+  static const std::vector<AovGroup> groups = {
+      {"uv", {"uv.u", "uv.v"}},
+      {"J", {"J.dudx", "J.dvdx", "J.dudy", "J.dvdy"}},
+      {"lod", {"lod"}},
+      {"aniso", {"aniso"}},
+      {"depth", {"depth"}},
+      {"N", {"N.x", "N.y", "N.z"}},
+  };
+  return groups;
+}
+
+// The AOV values of one sample, in aov_groups() channel order.
+constexpr int kAovValues = 12;
+void aov_values(const FirstHit& f, double inv_scale, double* v) {
+  if (!f.hit) {
+    std::fill(v, v + kAovValues, 0.0);
+    return;
+  }
+  const double all[kAovValues] = {f.uv.x,  f.uv.y, f.dx.x * inv_scale, f.dx.y * inv_scale, f.dy.x * inv_scale,
+                                  f.dy.y * inv_scale, f.lod, f.aniso, f.depth, f.n.x, f.n.y, f.n.z};
+  std::copy(all, all + kAovValues, v);
+}
+
+// Index of each aov_groups() channel in the full kAovValues list.
+int value_offset(const std::string& group) {
+  int off = 0;
+  for (const auto& g : aov_groups()) {
+    if (g.name == group) return off;
+    off += int(g.channels.size());
+  }
+  return -1;
+}
+
+}  // namespace
+
+const std::vector<std::string>& aov_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& g : aov_groups()) n.push_back(g.name);
+    return n;
+  }();
+  return names;
+}
+
+void require_aov_names(const std::vector<std::string>& names) {
+  for (const auto& n : names) {
+    if (value_offset(n) < 0) {
+      std::string all;
+      for (const auto& a : aov_names()) all += (all.empty() ? "" : ", ") + a;
+      throw Error("unknown AOV '" + n + "'; expected a comma-separated list of: " + all + " (or all, none)");
+    }
+  }
+}
+
+RenderOptions options_from_scene(const SceneDescription& scene) {
+  RenderOptions o;
+  o.filter = scene.film.filter;
+  o.width = scene.film.width;
+  o.height = scene.film.height;
+  o.spp = scene.film.spp;
+  o.seed = scene.film.seed;
+  o.max_aniso = scene.film.max_aniso;
+  o.aovs = aov_names();
+  return o;
+}
+
+OutputImage render(const SceneDescription& scene, const RenderOptions& opt, RenderStats* stats) {
+  if (opt.width <= 0 || opt.height <= 0) {
+    throw Error("render: resolution " + std::to_string(opt.width) + "x" + std::to_string(opt.height) +
+                " must be positive");
+  }
+  if (opt.spp <= 0) throw Error("render: spp " + std::to_string(opt.spp) + " must be at least 1");
+  require_aov_names(opt.aovs);
+  auto start = std::chrono::steady_clock::now();
+  std::optional<tbb::global_control> limit;
+  if (opt.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(opt.threads));
+
+  std::vector<std::unique_ptr<SurfaceTexture>> textures(scene.textures.size());
+  for (const MaterialDesc& m : scene.materials) {
+    if (m.texture < 0) continue;
+    if (m.texture >= int(scene.textures.size())) {
+      throw Error(scene.file + ": material '" + m.name + "': texture index " + std::to_string(m.texture) +
+                  " out of range");
+    }
+    if (!textures[m.texture]) textures[m.texture] = make_surface_texture(scene.textures[m.texture], opt.filter, opt.max_aniso);
+  }
+  EmbreeScene geometry(scene);
+  Integrator integrator(scene, geometry, textures);
+  Camera camera(scene.camera, opt.width, opt.height);
+
+  std::vector<std::string> channels = {"R", "G", "B"};
+  std::vector<int> offsets;  // for each AOV channel, its index in the kAovValues list
+  for (const auto& name : opt.aovs) {
+    int off = value_offset(name);
+    for (const auto& g : aov_groups()) {
+      if (g.name != name) continue;
+      for (size_t c = 0; c < g.channels.size(); ++c) {
+        channels.push_back(g.channels[c]);
+        offsets.push_back(off + int(c));
+      }
+    }
+  }
+  OutputImage img = make_output_image(opt.width, opt.height, channels);
+  const int tiles_x = (opt.width + kTile - 1) / kTile, tiles_y = (opt.height + kTile - 1) / kTile;
+  const double scale = spp_footprint_scale(opt.spp), inv_scale = 1.0 / scale, inv_spp = 1.0 / opt.spp;
+  std::atomic<uint64_t> total_rays{0};
+  std::atomic<long> nonfinite{0};
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& range) {
+    uint64_t rays = 0;
+    long bad = 0;
+    for (int tile = range.begin(); tile != range.end(); ++tile) {
+      const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
+      const int x1 = std::min(x0 + kTile, opt.width), y1 = std::min(y0 + kTile, opt.height);
+      for (int y = y0; y < y1; ++y) {
+        for (int x = x0; x < x1; ++x) {
+          glm::dvec3 sum(0.0);
+          double aov_sum[kAovValues] = {};
+          for (int s = 0; s < opt.spp; ++s) {
+            glm::dvec2 p = pixel_sample(opt.seed, x, y, s, opt.spp);
+            glm::dvec2 lens = lens_sample(opt.seed, x, y, s, opt.spp);
+            RayDifferential ray = camera.generate(x + p.x, y + p.y, lens.x, lens.y);
+            ray.scale_differentials(scale);
+            FirstHit first;
+            glm::dvec3 L = integrator.radiance(ray, &first, rays);
+            double v[kAovValues];
+            aov_values(first, inv_scale, v);
+            for (int i = 0; i < kAovValues; ++i) {
+              if (std::isfinite(v[i])) {
+                aov_sum[i] += v[i];
+              } else {
+                ++bad;
+              }
+            }
+            sum += L;
+          }
+          float* px = img.pixel(x, y);
+          px[0] = float(sum.x * inv_spp);
+          px[1] = float(sum.y * inv_spp);
+          px[2] = float(sum.z * inv_spp);
+          for (size_t c = 0; c < offsets.size(); ++c) px[3 + c] = float(aov_sum[offsets[c]] * inv_spp);
+          for (size_t c = 0; c < channels.size(); ++c) {
+            if (!std::isfinite(px[c])) {
+              px[c] = 0.0f;  // e.g. a float overflow of a huge depth; counted, never written
+              ++bad;
+            }
+          }
+        }
+      }
+      if (opt.on_progress) opt.on_progress(long(x1 - x0) * long(y1 - y0));
+    }
+    total_rays += rays;
+    nonfinite += bad;
+  });
+
+  if (stats) {
+    stats->rays = total_rays.load();
+    stats->nonfinite = nonfinite.load();
+    stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return img;
+}
+
+}  // namespace tt

@@ -1,0 +1,57 @@
+#pragma once
+// The film: a scene rendered into an OutputImage of colour and AOV channels.
+//
+// Pixels are rendered in 16 x 16 tiles spread over TBB's threads. Pixel (x, y) takes spp stratified,
+// jittered samples (sampling.h) whose positions are a hash of (seed, x, y, sample): a pixel's value
+// depends on nothing else, and its samples are summed in a fixed order, so the image is the same bits on
+// any number of threads. The pixel filter is the box: the mean of the pixel's samples.
+//
+// Channels: R, G, B (linear radiance), then the AOVs asked for, each the mean over the pixel's samples of
+// the first hit of the camera ray (misses count as 0):
+//   uv     uv.u uv.v              the shape's uv at the hit
+//   J      J.dudx J.dvdx J.dudy J.dvdy   the uv Jacobian per pixel step (the per-sample footprint handed
+//                                 to the texture divided by the spp scale; the fallback of surface_hit.h
+//                                 shows as the identity divided by that scale)
+//   lod    lod                    log2 of the per-sample footprint's width in texels of the texture hit
+//                                 (after its uv transform), 0 for an untextured surface
+//   aniso  aniso                  major / minor axis of that footprint (in uv units when untextured)
+//   depth  depth                  distance from the camera ray's origin to the hit
+//   N      N.x N.y N.z            world shading normal, turned towards the camera
+// Every channel is finite: the integrator and footprint code never produce NaN (and a last guard in the
+// film zeroes any non-finite sample, counted in RenderStats::nonfinite).
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tracer/image_output.h"
+#include "tracer/scene_description.h"
+
+namespace tt {
+
+struct RenderOptions {
+  std::string filter;                     // texture filter name
+  int width = 0, height = 0, spp = 1;
+  uint64_t seed = 0;
+  int max_aniso = 16;
+  int threads = 0;                        // 0: TBB's default
+  std::vector<std::string> aovs;          // AOV group names (see above), in output order
+  std::function<void(long pixels_done)> on_progress;  // called from worker threads after each tile
+};
+
+// The options a scene file asks for (film and filter), with every AOV.
+RenderOptions options_from_scene(const SceneDescription& scene);
+
+// The AOV group names, in their default order, and a check of a user's list against them.
+const std::vector<std::string>& aov_names();
+void require_aov_names(const std::vector<std::string>& names);
+
+struct RenderStats {
+  uint64_t rays = 0;
+  double seconds = 0.0;
+  long nonfinite = 0;
+};
+
+OutputImage render(const SceneDescription& scene, const RenderOptions& options, RenderStats* stats = nullptr);
+
+}  // namespace tt
