@@ -7,6 +7,7 @@ namespace tt {
 
 void add_texinfo_command(CLI::App& app);
 void add_lookup_command(CLI::App& app);
+void add_render_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 
 }  // namespace tt

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   tt::add_texinfo_command(app);
   tt::add_lookup_command(app);
+  tt::add_render_command(app);
   tt::add_compare_command(app);
   try {
     app.parse(argc, argv);
