@@ -21,7 +21,7 @@ Texel AnisoFilter::lookup(const Footprint& fp, LookupStats* stats) const {
     n = ratio >= double(max_aniso_) ? max_aniso_ : std::max(1, int(std::ceil(ratio)));
     lod = std::log2(ax.major / n);
   }
-  const LevelBlend b = blend_levels(lod, tex_->pyramid().levels());
+  const LevelBlend b = blend_levels(lod, mip_level_count(w, h));
   if (stats) {
     stats->lod = lod;
     stats->add_level(b.fine, 1.0 - b.t);

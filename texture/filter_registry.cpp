@@ -6,6 +6,7 @@
 #include "texture/oiio_filter.h"
 #include "texture/ewa_filter.h"
 #include "texture/reference_filter.h"
+#include "texture/ripmap_filter.h"
 #include "texture/sat_filter.h"
 #include "texture/sat_tent_filter.h"
 
@@ -38,6 +39,7 @@ const std::vector<FilterEntry>& filter_catalog() {
       entry<TrilinearFilter>("trilinear", "two MIP levels blended by lod (Williams 1983)", true),
       entry<AnisoFilter>("aniso", "N trilinear probes along the major axis, N <= max_aniso (GPU rule)", true),
       entry<EwaFilter>("ewa", "elliptical weighted average, Gaussian, anisotropy-clamped (Greene-Heckbert)", true),
+      entry<RipMapFilter>("ripmap", "per-axis levels from the axis-aligned extents, 4 images blended", true),
       entry<SatFilter>("sat", "box over the bounding rectangle, summed-area table (Crow 1984), exact sums", true),
       entry<SatTentFilter>("sat-tent", "tent over the bounding rectangle, second-order table (Heckbert 1986)", true),
       entry<ReferenceFilter>("reference", "footprint parallelogram integrated at level 0 (ground truth)", true),

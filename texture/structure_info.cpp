@@ -1,5 +1,11 @@
 #include "texture/structure_info.h"
 
+#include <chrono>
+
+#include "texture/ripmap.h"
+#include "texture/sat_table.h"
+#include "texture/sat_tent_table.h"
+
 namespace tt {
 
 std::vector<StructureInfo> describe_structures(const Texture& tex, const FilterOptions& opt) {
@@ -11,6 +17,25 @@ std::vector<StructureInfo> describe_structures(const Texture& tex, const FilterO
   StructureInfo p{"pyramid", mip.bytes(), mip.texel_count(), "float32 x 4", {}, mip.build_ms()};
   for (int i = 0; i < mip.levels(); ++i) p.images.emplace_back(mip.level(i).width, mip.level(i).height);
   out.push_back(std::move(p));
+
+  // The rip-map and the tables are owned by their filters; here they are built once more to be measured.
+  auto t0 = std::chrono::steady_clock::now();
+  auto ms_since = [](auto start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
+  const RipMap rip(base, opt.mip_filter, opt.wrap);
+  StructureInfo r{"rip-map", rip.bytes(), rip.texel_count(), "float32 x 4", {}, ms_since(t0)};
+  for (int i = 0; i < rip.levels_u(); ++i)  // 16x16, 16x8, ..., 16x1, 8x16, ..., 1x1
+    for (int j = 0; j < rip.levels_v(); ++j) r.images.emplace_back(rip.image(i, j).width, rip.image(i, j).height);
+  out.push_back(std::move(r));
+
+  t0 = std::chrono::steady_clock::now();
+  const SummedAreaTable sat(base);  // one table of (W+1) x (H+1) nodes
+  out.push_back({"sat", sat.bytes(), sat.entries(), sat.element(), {{base.width + 1, base.height + 1}}, ms_since(t0)});
+  t0 = std::chrono::steady_clock::now();
+  const TentTable tent(base);  // four tables of (W+1) x (H+1) nodes
+  out.push_back({"sat-tent", tent.bytes(), tent.entries(), TentTable::element(),
+                 std::vector<std::pair<int, int>>(4, {base.width + 1, base.height + 1}), ms_since(t0)});
   return out;
 }
 
