@@ -18,7 +18,9 @@ Texel AnisoFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   double lod = lod_from_width(ax.major);  // -inf for J = 0, +inf for NaN / inf
   if (ax.finite() && ax.major > 0.0) {
     const double ratio = ax.minor > 0.0 ? ax.major / ax.minor : std::numeric_limits<double>::infinity();
-    n = ratio >= double(max_aniso_) ? max_aniso_ : std::max(1, int(std::ceil(ratio)));
+    // A ratio within 1e-9 of an integer is that integer: the closed-form axes carry ~1e-15 of rounding,
+    // and a rotated 4:1 footprint must not get 5 probes.
+    n = ratio >= double(max_aniso_) ? max_aniso_ : std::max(1, int(std::ceil(ratio * (1.0 - 1e-9))));
     lod = std::log2(ax.major / n);
   }
   const LevelBlend b = blend_levels(lod, mip_level_count(w, h));
