@@ -49,22 +49,33 @@ void parse_resolution(const std::string& res, int& w, int& h) {
 }
 
 void run_render(const RenderArgs& a) {
-  SceneDescription scene = load_scene_file(a.scene);
-  RenderOptions opt = options_from_scene(scene);
-  if (!a.filter.empty()) opt.filter = a.filter;
-  require_filter_name(opt.filter);
-  if (a.spp > 0) opt.spp = a.spp;
-  if (!a.res.empty()) parse_resolution(a.res, opt.width, opt.height);
-  if (a.seed >= 0) opt.seed = uint64_t(a.seed);
-  if (a.max_aniso > 0) opt.max_aniso = a.max_aniso;
-  opt.threads = a.threads;
+  // Everything that can be checked without the scene first, so a typo fails at once.
+  if (!a.filter.empty()) require_filter_name(a.filter);
+  int width = 0, height = 0;
+  if (!a.res.empty()) parse_resolution(a.res, width, height);
+  std::vector<std::string> aovs = aov_names();
   if (!a.aov.empty()) {
-    opt.aovs = a.aov == "all" ? aov_names() : a.aov == "none" ? std::vector<std::string>{} : split_list(a.aov);
-    require_aov_names(opt.aovs);
+    aovs = a.aov == "all" ? aov_names() : a.aov == "none" ? std::vector<std::string>{} : split_list(a.aov);
+    require_aov_names(aovs);
   }
   std::vector<std::string> outputs = a.outputs;
   if (outputs.empty()) outputs.push_back("out/" + std::filesystem::path(a.scene).stem().string() + ".exr");
   for (const auto& o : outputs) check_output_path(o);
+
+  SceneDescription scene = load_scene_file(a.scene);
+  for (const auto& w : scene.warnings) std::fprintf(stderr, "tracer: warning: %s\n", w.c_str());
+  RenderOptions opt = options_from_scene(scene);
+  if (!a.filter.empty()) opt.filter = a.filter;
+  require_filter_name(opt.filter);
+  if (a.spp > 0) opt.spp = a.spp;
+  if (width > 0) {
+    opt.width = width;
+    opt.height = height;
+  }
+  if (a.seed >= 0) opt.seed = uint64_t(a.seed);
+  if (a.max_aniso > 0) opt.max_aniso = a.max_aniso;
+  opt.threads = a.threads;
+  opt.aovs = aovs;
 
   RenderStats stats;
   OutputImage img = render(scene, opt, &stats);

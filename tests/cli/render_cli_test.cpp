@@ -1,0 +1,93 @@
+// `tracer render` end to end: the files it writes, the options it takes and the errors it gives.
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <OpenImageIO/imageio.h>
+
+#include "tests/support/test_paths.h"
+
+namespace tt {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string scene(const std::string& name) { return test::source_dir() + "/scenes/" + name; }
+
+int render(const std::string& args, std::string* err) {
+  std::string out;
+  return test::run(test::tracer_exe() + " render " + args, &out, err);
+}
+
+TEST(RenderCli, WritesExrWithAovsAndPngInOneRun) {
+  const std::string exr = test::scratch_dir() + "/render_default.exr", png = test::scratch_dir() + "/render_default.png";
+  fs::remove(exr);
+  fs::remove(png);
+  std::string err;
+  ASSERT_EQ(render(scene("default.json") + " --res 40x24 --spp 1 --threads 2 -o " + exr + " -o " + png, &err), 0) << err;
+  // The summary line names rays, the rate and the filter.
+  EXPECT_NE(err.find("Mrays/s"), std::string::npos) << err;
+  EXPECT_NE(err.find("filter trilinear"), std::string::npos) << err;
+
+  auto in = OIIO::ImageInput::open(exr);
+  ASSERT_TRUE(in) << exr;
+  const OIIO::ImageSpec& spec = in->spec();
+  EXPECT_EQ(spec.width, 40);
+  EXPECT_EQ(spec.height, 24);
+  for (const char* c : {"R", "G", "B", "uv.u", "uv.v", "J.dudx", "J.dvdx", "J.dudy", "J.dvdy", "lod", "aniso", "depth",
+                        "N.x", "N.y", "N.z"}) {
+    EXPECT_GE(spec.channelindex(c), 0) << "missing channel " << c;
+  }
+  std::vector<float> px(size_t(spec.width) * spec.height * spec.nchannels);
+  ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()));
+  long bad = 0;
+  for (float v : px) bad += !std::isfinite(v);
+  EXPECT_EQ(bad, 0);
+  // The floor fills the bottom row: depth there is positive; the sky in the top row is a miss (depth 0).
+  const int depth = spec.channelindex("depth");
+  EXPECT_GT(px[(size_t(23) * 40 + 20) * spec.nchannels + depth], 0.0f);
+  EXPECT_EQ(px[(size_t(0) * 40 + 0) * spec.nchannels + depth], 0.0f);
+
+  auto pin = OIIO::ImageInput::open(png);
+  ASSERT_TRUE(pin) << png;
+  EXPECT_EQ(pin->spec().width, 40);
+  EXPECT_EQ(pin->spec().nchannels, 3);
+}
+
+TEST(RenderCli, AovListSelectsChannels) {
+  const std::string exr = test::scratch_dir() + "/render_aov.exr";
+  std::string err;
+  ASSERT_EQ(render(scene("checker-plane.json") + " --res 16x16 --aov depth,N --filter point -o " + exr, &err), 0) << err;
+  auto in = OIIO::ImageInput::open(exr);
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().nchannels, 3 + 1 + 3);
+  EXPECT_LT(in->spec().channelindex("uv.u"), 0);
+  EXPECT_GE(in->spec().channelindex("N.y"), 0);
+}
+
+TEST(RenderCli, BadOutputPathFailsBeforeRendering) {
+  std::string err;
+  EXPECT_EQ(render(scene("default.json") + " -o " + test::scratch_dir() + "/x.bmpx", &err), 1);
+  EXPECT_NE(err.find("x.bmpx"), std::string::npos) << err;
+  EXPECT_EQ(err.find("Mrays/s"), std::string::npos) << "rendered anyway: " << err;
+}
+
+TEST(RenderCli, UnknownFilterAndBadResolutionAreErrors) {
+  std::string err;
+  EXPECT_EQ(render(scene("default.json") + " --filter blurry -o " + test::scratch_dir() + "/f.exr", &err), 1);
+  EXPECT_NE(err.find("blurry"), std::string::npos) << err;
+  EXPECT_NE(err.find("trilinear"), std::string::npos) << "should list the valid names: " << err;
+  EXPECT_EQ(render(scene("default.json") + " --res 64by64 -o " + test::scratch_dir() + "/f.exr", &err), 1);
+  EXPECT_NE(err.find("64by64"), std::string::npos) << err;
+  EXPECT_EQ(render(scene("default.json") + " --aov uv,normals -o " + test::scratch_dir() + "/f.exr", &err), 1);
+  EXPECT_NE(err.find("normals"), std::string::npos) << err;
+}
+
+TEST(RenderCli, MissingSceneNamesTheFile) {
+  std::string err;
+  EXPECT_NE(render(test::scratch_dir() + "/no-such-scene.json", &err), 0);
+  EXPECT_NE(err.find("no-such-scene.json"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace tt

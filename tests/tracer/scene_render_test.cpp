@@ -1,0 +1,62 @@
+// Every scene in scenes/ renders at a tiny size with every channel finite, through every filter on the
+// grazing checker plane (the scene that makes the most degenerate footprints).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "tests/support/test_paths.h"
+#include "texture/filter_registry.h"
+#include "tracer/render.h"
+#include "tracer/scene_file.h"
+
+namespace tt {
+namespace {
+
+namespace fs = std::filesystem;
+
+long nonfinite_values(const OutputImage& img) {
+  long bad = 0;
+  for (float v : img.data) bad += !std::isfinite(v);
+  return bad;
+}
+
+RenderOptions tiny(const SceneDescription& s) {
+  RenderOptions o = options_from_scene(s);
+  o.width = 32;
+  o.height = 24;
+  o.spp = std::min(o.spp, 2);
+  return o;
+}
+
+TEST(SceneRender, EveryShippedSceneRendersFinite) {
+  int scenes = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(test::source_dir()) / "scenes")) {
+    if (entry.path().extension() != ".json") continue;
+    SceneDescription s = load_scene_file(entry.path().string());
+    RenderStats stats;
+    OutputImage img = render(s, tiny(s), &stats);
+    EXPECT_EQ(nonfinite_values(img), 0) << entry.path();
+    EXPECT_EQ(stats.nonfinite, 0) << entry.path();
+    EXPECT_GE(stats.rays, uint64_t(32 * 24)) << entry.path();
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 2);  // default.json and checker-plane.json at least
+}
+
+TEST(SceneRender, EveryFilterOnTheGrazingCheckerPlaneAndTheDefaultScene) {
+  for (const char* name : {"checker-plane.json", "default.json"}) {
+    SceneDescription s = load_scene_file((fs::path(test::source_dir()) / "scenes" / name).string());
+    for (const FilterEntry& f : filter_catalog()) {
+      RenderOptions o = tiny(s);
+      o.width = 16;
+      o.height = 16;
+      o.spp = 1;
+      o.filter = f.name;
+      EXPECT_EQ(nonfinite_values(render(s, o)), 0) << name << " with " << f.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tt
