@@ -5,3 +5,8 @@ foreach(src ${bench_sources})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE tracer_core benchmark::benchmark)
 endforeach()
+
+# The oblique-view picture and error-table tool of docs/filters.md (not a benchmark: plain main).
+add_executable(oblique_view oblique_view.cpp)
+target_include_directories(oblique_view PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(oblique_view PRIVATE texture OpenImageIO::OpenImageIO TBB::tbb)
