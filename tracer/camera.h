@@ -37,6 +37,7 @@ class Camera {
   // an aperture). Differentials are per pixel step, unscaled.
   RayDifferential generate(double x, double y, double lx = 0.5, double ly = 0.5) const;
 
+  bool has_lens() const { return lens_radius_ > 0.0 && type_ == CameraDesc::Type::Perspective; }
   int width() const { return width_; }
   int height() const { return height_; }
 

@@ -87,7 +87,7 @@ glm::dvec3 Integrator::trace(const RayDifferential& ray, int depth, double weigh
       glm::dvec3 albedo = m.albedo;
       if (m.texture >= 0 && textures_[m.texture]) {
         TextureLookupInfo info;
-        albedo *= textures_[m.texture]->eval(hit_footprint(*hit, diff), &info);
+        albedo *= textures_[m.texture]->eval(hit_footprint(*hit, diff), first ? &info : nullptr);
         if (first) {
           first->lod = info.lod;
           first->aniso = info.aniso;

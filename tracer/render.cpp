@@ -94,30 +94,53 @@ RenderOptions options_from_scene(const SceneDescription& scene) {
   return o;
 }
 
-OutputImage render(const SceneDescription& scene, const RenderOptions& opt, RenderStats* stats) {
+struct Renderer::Built {
+  std::vector<std::unique_ptr<SurfaceTexture>> textures;
+  std::unique_ptr<EmbreeScene> geometry;
+  std::unique_ptr<Integrator> integrator;
+  std::unique_ptr<Camera> camera;
+};
+
+Renderer::Renderer(const SceneDescription& scene, const RenderOptions& opt)
+    : scene_(scene), options_(opt), built_(std::make_unique<Built>()) {
   if (opt.width <= 0 || opt.height <= 0) {
     throw Error("render: resolution " + std::to_string(opt.width) + "x" + std::to_string(opt.height) +
                 " must be positive");
   }
   if (opt.spp <= 0) throw Error("render: spp " + std::to_string(opt.spp) + " must be at least 1");
   require_aov_names(opt.aovs);
-  auto start = std::chrono::steady_clock::now();
-  std::optional<tbb::global_control> limit;
-  if (opt.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(opt.threads));
-
-  std::vector<std::unique_ptr<SurfaceTexture>> textures(scene.textures.size());
+  built_->textures.resize(scene.textures.size());
   for (const MaterialDesc& m : scene.materials) {
     if (m.texture < 0) continue;
     if (m.texture >= int(scene.textures.size())) {
       throw Error(scene.file + ": material '" + m.name + "': texture index " + std::to_string(m.texture) +
                   " out of range");
     }
-    if (!textures[m.texture]) textures[m.texture] = make_surface_texture(scene.textures[m.texture], opt.filter, opt.max_aniso);
+    auto& slot = built_->textures[m.texture];
+    if (!slot) slot = make_surface_texture(scene.textures[m.texture], opt.filter, opt.max_aniso);
   }
-  EmbreeScene geometry(scene);
-  Integrator integrator(scene, geometry, textures);
-  Camera camera(scene.camera, opt.width, opt.height);
+  built_->geometry = std::make_unique<EmbreeScene>(scene);
+  built_->integrator = std::make_unique<Integrator>(scene, *built_->geometry, built_->textures);
+  built_->camera = std::make_unique<Camera>(scene.camera, opt.width, opt.height);
+}
 
+Renderer::~Renderer() = default;
+
+OutputImage render(const SceneDescription& scene, const RenderOptions& opt, RenderStats* stats) {
+  auto start = std::chrono::steady_clock::now();
+  std::optional<tbb::global_control> limit;
+  if (opt.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(opt.threads));
+  Renderer renderer(scene, opt);
+  OutputImage img = renderer.run(stats);
+  if (stats) stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return img;
+}
+
+OutputImage Renderer::run(RenderStats* stats) const {
+  auto start = std::chrono::steady_clock::now();
+  const RenderOptions& opt = options_;
+  const Integrator& integrator = *built_->integrator;
+  const Camera& camera = *built_->camera;
   std::vector<std::string> channels = {"R", "G", "B"};
   std::vector<int> offsets;  // for each AOV channel, its index in the kAovValues list
   for (const auto& name : opt.aovs) {
@@ -148,11 +171,12 @@ OutputImage render(const SceneDescription& scene, const RenderOptions& opt, Rend
           double aov_sum[kAovValues] = {};
           for (int s = 0; s < opt.spp; ++s) {
             glm::dvec2 p = pixel_sample(opt.seed, x, y, s, opt.spp);
-            glm::dvec2 lens = lens_sample(opt.seed, x, y, s, opt.spp);
+            glm::dvec2 lens = camera.has_lens() ? lens_sample(opt.seed, x, y, s, opt.spp) : glm::dvec2(0.5);
             RayDifferential ray = camera.generate(x + p.x, y + p.y, lens.x, lens.y);
             ray.scale_differentials(scale);
             FirstHit first;
-            glm::dvec3 L = integrator.radiance(ray, &first, rays);
+            // Without AOVs the first hit is not recorded (saves the footprint statistics per sample).
+            glm::dvec3 L = integrator.radiance(ray, offsets.empty() ? nullptr : &first, rays);
             double v[kAovValues];
             aov_values(first, inv_scale, v);
             for (int i = 0; i < kAovValues; ++i) {

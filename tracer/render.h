@@ -21,6 +21,7 @@
 // film zeroes any non-finite sample, counted in RenderStats::nonfinite).
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,23 @@ struct RenderStats {
   long nonfinite = 0;
 };
 
+// Builds everything (textures and their structures, the Embree scene, the camera) under options.threads
+// and renders once.
 OutputImage render(const SceneDescription& scene, const RenderOptions& options, RenderStats* stats = nullptr);
+
+// The same in two steps, for callers that render a built scene more than once (benchmarks). run() uses
+// the caller's TBB limits; RenderStats::seconds then counts the render alone.
+class Renderer {
+ public:
+  Renderer(const SceneDescription& scene, const RenderOptions& options);
+  ~Renderer();
+  OutputImage run(RenderStats* stats = nullptr) const;
+
+ private:
+  struct Built;
+  const SceneDescription& scene_;
+  RenderOptions options_;
+  std::unique_ptr<Built> built_;
+};
 
 }  // namespace tt

@@ -1,0 +1,124 @@
+// The renderer's throughput next to raw Embree on the same camera rays, 1 and 2 threads.
+//
+//   BM_Render/threads:T      a 1-spp trilinear render of a textured plane filling the view (ambient light
+//                            only, so every ray is a camera ray), scene and texture built beforehand
+//   BM_RawIntersect/threads:T rtcIntersect1 on exactly those camera rays (the same pixel-sample positions),
+//                            tiled over TBB the same way, doing nothing with the hits
+// Both report rays/s. Targets: BM_Render >= 50% of BM_RawIntersect on one thread, and BM_Render on two
+// threads >= 1.8x one thread.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include <embree3/rtcore.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include "tracer/camera.h"
+#include "tracer/embree_scene.h"
+#include "tracer/render.h"
+#include "tracer/sampling.h"
+
+namespace tt {
+namespace {
+
+constexpr int kW = 384, kH = 384;
+
+SceneDescription plane_scene() {
+  SceneDescription s;
+  s.camera.eye = {0.0, 1.5, 2.5};
+  s.camera.look_at = {0.0, 0.0, 0.0};
+  s.camera.fov_deg = 50.0;
+  TextureDesc t;
+  t.kind = TextureDesc::Kind::GeneratedChecker;
+  t.name = "checks";
+  t.resolution = 512;
+  t.checks = 16;
+  s.textures.push_back(t);
+  MaterialDesc m;
+  m.texture = 0;
+  s.materials.push_back(m);
+  ShapeDesc q;
+  q.kind = ShapeDesc::Kind::Quad;
+  q.size = {40.0, 40.0};
+  q.uv_scale = {10.0, 10.0};
+  s.shapes.push_back(q);
+  LightDesc amb;
+  amb.kind = LightDesc::Kind::Ambient;
+  s.lights.push_back(amb);
+  return s;
+}
+
+RenderOptions bench_options(const SceneDescription& s) {
+  RenderOptions o = options_from_scene(s);
+  o.filter = "trilinear";
+  o.width = kW;
+  o.height = kH;
+  o.spp = 1;
+  o.aovs = {};
+  return o;
+}
+
+void BM_Render(benchmark::State& state) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(state.range(0)));
+  SceneDescription s = plane_scene();
+  Renderer renderer(s, bench_options(s));
+  uint64_t rays = 0;
+  for (auto _ : state) {
+    RenderStats stats;
+    benchmark::DoNotOptimize(renderer.run(&stats));
+    rays += stats.rays;
+  }
+  state.counters["rays/s"] = benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
+}
+
+void BM_RawIntersect(benchmark::State& state) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(state.range(0)));
+  SceneDescription s = plane_scene();
+  EmbreeScene scene(s);
+  Camera cam(s.camera, kW, kH);
+  RenderOptions o = bench_options(s);
+  std::vector<RTCRay> rays(size_t(kW) * kH);
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      glm::dvec2 p = pixel_sample(o.seed, x, y, 0, 1);
+      Ray r = cam.generate(x + p.x, y + p.y).ray;
+      RTCRay& e = rays[size_t(y) * kW + x];
+      e = RTCRay{float(r.o.x), float(r.o.y), float(r.o.z), 0.0f, float(r.d.x), float(r.d.y), float(r.d.z),
+                 0.0f, 1e30f, ~0u, 0u, 0u};
+    }
+  }
+  constexpr int kTile = 16;
+  const int tiles_x = kW / kTile, tiles = tiles_x * (kH / kTile);
+  uint64_t traced = 0;
+  for (auto _ : state) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& range) {
+      RTCIntersectContext ctx;
+      rtcInitIntersectContext(&ctx);
+      for (int tile = range.begin(); tile != range.end(); ++tile) {
+        const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
+        for (int y = y0; y < y0 + kTile; ++y) {
+          for (int x = x0; x < x0 + kTile; ++x) {
+            RTCRayHit rh;
+            rh.ray = rays[size_t(y) * kW + x];
+            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+            rtcIntersect1(scene.handle(), &ctx, &rh);
+            benchmark::DoNotOptimize(rh.hit.geomID);
+          }
+        }
+      }
+    });
+    traced += rays.size();
+  }
+  state.counters["rays/s"] = benchmark::Counter(double(traced), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BM_Render)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RawIntersect)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace tt
+
+BENCHMARK_MAIN();
