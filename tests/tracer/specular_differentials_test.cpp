@@ -145,6 +145,25 @@ TEST(SpecularDifferentials, GlassCylinderHitFromOutside) {
   check_path(s, {30.6, 33.3}, 2);
 }
 
+// A mesh mirror whose vertex normals lean outwards like a shallow bowl: the reflected differentials then
+// depend on dn/dx from the interpolated shading normals. With uvs and without (the barycentric frame).
+void check_mesh_mirror(bool with_uvs) {
+  SceneDescription s = base_scene();
+  int mirror = test::add_material(s, MaterialDesc::Kind::Mirror);
+  ShapeDesc& m = test::push_shape(s, ShapeDesc::Kind::Mesh, mirror, glm::translate(glm::dmat4(1.0), {0, -0.5, 0}));
+  m.mesh.positions = {{-3, 0, -3}, {-3, 0, 3}, {3, 0, 3}, {3, 0, -3}};
+  m.mesh.normals = {{-0.4, 1, -0.3}, {-0.3, 1, 0.5}, {0.5, 1, 0.4}, {0.2, 1, -0.4}};
+  if (with_uvs) m.mesh.uvs = {{0, 0}, {0, 2}, {3, 2}, {3, 0}};
+  m.mesh.indices = {0, 1, 2, 0, 2, 3};
+  test::add_sphere(s, mirror, {0.0, 0.0, 0.0}, 10.0,
+                   glm::scale(glm::translate(glm::dmat4(1.0), {0.5, 0.0, -1.0}), {1.5, 1.0, 1.3}));
+  check_path(s, {29.7, 55.2}, 1);
+  check_path(s, {29.7, 55.2}, 2);
+}
+
+TEST(SpecularDifferentials, MeshMirrorWithInterpolatedNormals) { check_mesh_mirror(true); }
+TEST(SpecularDifferentials, MeshMirrorWithInterpolatedNormalsAndNoUvs) { check_mesh_mirror(false); }
+
 // Guards the glass tests against a path that never refracts: entering the sphere the first ray must go
 // on into it (d . n_g < 0), not be mirrored away.
 TEST(SpecularDifferentials, GlassPathReallyRefracts) {
