@@ -17,6 +17,10 @@
 // equations 2x2 [a b; b c] with a = dp/du.dp/du, b = dp/du.dp/dv, c = dp/dv.dp/dv are solved directly.
 // The shading-normal change follows by the chain rule: dn/dx = dn/du du/dx + dn/dv dv/dx.
 //
+// Offset rays that miss cannot happen: the differentials are derivatives carried to the hit's tangent
+// plane, not neighbouring rays traced through the scene, so a silhouette cannot make one of them miss.
+// (The price: a footprint straddling an edge sees only the surface at its centre.)
+//
 // Fallback rule for invalid differentials. The transfer is declared invalid when the ray carries none,
 // when |n_g . d| < kGrazingCos (the offset rays would meet the plane arbitrarily far away), when the
 // parameterisation is singular (det of the normal equations below kSingular relative to a c, e.g. the
