@@ -1,5 +1,6 @@
 #include "tracer/scene_file.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -83,20 +84,39 @@ class DuplicateKeyCheck {
 
 }  // namespace
 
+namespace {
+
+// "<file>:<line>:<column>" of the character at `pos` (0-based), both counted from 1.
+std::string position(const std::string& file, const std::string& text, size_t pos) {
+  pos = std::min(pos, text.size());
+  size_t line = 1, line_start = 0;
+  for (size_t i = 0; i < pos; ++i)
+    if (text[i] == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+  return file + ":" + std::to_string(line) + ":" + std::to_string(pos - line_start + 1);
+}
+
+}  // namespace
+
 json parse_json_text(const std::string& text, const std::string& file) {
   try {
     return json::parse(text, DuplicateKeyCheck(file));
   } catch (const json::parse_error& e) {
     // e.byte counts the characters read, the offending one included.
-    const size_t pos = std::min(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    size_t line = 1, line_start = 0;
-    for (size_t i = 0; i < pos; ++i)
-      if (text[i] == '\n') {
-        ++line;
-        line_start = i + 1;
-      }
-    throw Error(file + ":" + std::to_string(line) + ":" + std::to_string(pos - line_start + 1) +
-                ": malformed JSON: " + parse_reason(e.what()));
+    throw Error(position(file, text, e.byte == 0 ? 0 : e.byte - 1) + ": malformed JSON: " + parse_reason(e.what()));
+  } catch (const json::out_of_range& e) {
+    // A number literal beyond the double range ("number overflow parsing '1e400'"). JSON has no NaN or
+    // infinity, and this keeps it so. nlohmann gives no position, so point at the literal's first use.
+    const std::string what = e.what();
+    const size_t q = what.find('\'');
+    const std::string literal = q == std::string::npos ? "" : what.substr(q + 1, what.size() - q - 2);
+    const size_t at = literal.empty() ? std::string::npos : text.find(literal);
+    throw Error((at == std::string::npos ? file : position(file, text, at)) + ": malformed JSON: the number " +
+                literal + " is beyond the double range; expected a finite number");
+  } catch (const json::exception& e) {
+    throw Error(file + ": malformed JSON: " + e.what());
   }
 }
 
@@ -292,6 +312,9 @@ class SceneReader {
     // Steps apply to the shape in the order written: [scale, rotate, translate] scales first.
     glm::dmat4 m(1.0);
     for (size_t i = 0; i < j.size(); ++i) m = transform_step(j[i], child(at, i)) * m;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r)
+        if (!std::isfinite(m[c][r])) fail(at, "the composed transform overflows; expected factors of a sensible size");
     return m;
   }
 

@@ -1,9 +1,11 @@
 #include "tracer/scene_schema.h"
 
-// GCC 12 warns falsely (-Wrestrict, GCC bug 105329) inside libstdc++ string concatenation that valijson's
-// headers inline; the warning is about library code, not this file.
+// GCC 12 warns falsely inside libstdc++ code that valijson's headers inline: -Wrestrict in string
+// concatenation (GCC bug 105329) and, under the sanitizers, -Wmaybe-uninitialized in std::regex (GCC bug
+// 105562). The warnings are about library code, not this file.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
 #pragma GCC diagnostic ignored "-Wrestrict"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 #define VALIJSON_USE_EXCEPTIONS 1
 #include <valijson/adapters/nlohmann_json_adapter.hpp>

@@ -234,6 +234,20 @@ TEST(SceneFile, RepeatedKeyIsAnError) {
   EXPECT_EQ(msg, "bad.json: shapes[0].radius: duplicate key 'radius' (each key may appear once)");
 }
 
+TEST(SceneFile, NumberBeyondDoubleRangeIsAnError) {
+  // JSON cannot say NaN or infinity; a literal too large for a double must not turn into one.
+  const std::string text = "{\"camera\":\n  {\"eye\": [0, 1e400, 0]}}";
+  const std::string msg = message_of([&] { parse_json_text(text, "bad.json"); });
+  EXPECT_EQ(msg, "bad.json:2:15: malformed JSON: the number 1e400 is beyond the double range; expected a finite number");
+}
+
+TEST(SceneFile, OverflowingTransformIsAnError) {
+  json doc = base_scene();
+  doc["shapes"][1]["transform"] = json::parse(R"([{"scale": 1e200}, {"scale": 1e200}])");
+  const std::string msg = message_of([&] { parse_scene(doc, "bad.json", "."); });
+  EXPECT_EQ(msg, "bad.json: shapes[1].transform: the composed transform overflows; expected factors of a sensible size");
+}
+
 TEST(SceneFile, MissingSceneFileNamesIt) {
   const std::string msg = message_of([] { load_scene_file("/nonexistent/scene.json"); });
   EXPECT_EQ(msg, "/nonexistent/scene.json: cannot open the scene file");
