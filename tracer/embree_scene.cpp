@@ -255,7 +255,9 @@ SurfaceHit EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, double t, d
   if (glm::dot(hit.ns, hit.ng) < 0.0) hit.ng = -hit.ng;  // the authored normals say which side is outside
   // Barycentric parameterisation first (always regular for a non-degenerate triangle) ...
   glm::dvec3 dpdb1 = p1 - p0, dpdb2 = p2 - p0;
-  glm::dvec3 dndb1 = normalized_derivative(N, dN1), dndb2 = normalized_derivative(N, dN2);
+  const bool curved = dN1 != glm::dvec3(0.0) || dN2 != glm::dvec3(0.0);
+  glm::dvec3 dndb1 = curved ? normalized_derivative(N, dN1) : dN1;
+  glm::dvec3 dndb2 = curved ? normalized_derivative(N, dN2) : dN2;
   hit.dpdu = dpdb1;
   hit.dpdv = dpdb2;
   hit.dndu = dndb1;

@@ -10,17 +10,21 @@
 namespace tt {
 namespace {
 
+bool is_identity(const UvTransform& t) {
+  return t.scale == glm::dvec2(1.0) && t.rotation_deg == 0.0 && t.offset == glm::dvec2(0.0);
+}
+
 class FilteredImage final : public SurfaceTexture {
  public:
   FilteredImage(const TextureDesc& desc, TexturePtr tex, const std::string& filter, int max_aniso)
-      : uv_(desc.uv), w_(tex->width()), h_(tex->height()) {
+      : uv_(desc.uv), identity_(is_identity(desc.uv)), w_(tex->width()), h_(tex->height()) {
     FilterOptions opt;
     opt.wrap = desc.wrap;
     opt.max_aniso = max_aniso;
     filter_ = make_filter(filter, std::move(tex), opt);
   }
   glm::dvec3 eval(const Footprint& surface_fp, TextureLookupInfo* info) const override {
-    Footprint fp = apply_uv_transform(uv_, surface_fp);
+    Footprint fp = identity_ ? surface_fp : apply_uv_transform(uv_, surface_fp);
     if (info) *info = footprint_info(fp, w_, h_);
     Texel t = filter_->lookup(fp);
     return {t.r, t.g, t.b};
@@ -28,6 +32,7 @@ class FilteredImage final : public SurfaceTexture {
 
  private:
   UvTransform uv_;
+  bool identity_;  // skips the transform's trigonometry per lookup in the common case
   double w_, h_;
   std::unique_ptr<TextureFilter> filter_;
 };

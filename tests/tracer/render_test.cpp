@@ -137,6 +137,32 @@ TEST(Render, AovsOfAPlaneFacingTheCamera) {
   EXPECT_GT(img.pixel(0, 0)[img.channel("depth")], 3.0f);
 }
 
+// lod is log2 of the width in texels of the footprint the filter received: on the facing plane that is
+// |du/dx| * resolution * (spp scale), constant over the film, so every sample agrees and the pixel mean
+// is exact to float rounding. At spp = 16 the scale is 1/4, two levels finer than at spp = 1. The uv
+// transform's scale 2 doubles the width (one more level). aniso is 1: square pixels on a square quad.
+TEST(Render, LodAovIsTheFootprintWidthInTexels) {
+  SceneDescription s;
+  s.camera = test::pinhole({0, 0, 3}, {0, 0, 0}, 40.0);
+  TextureDesc t;
+  t.kind = TextureDesc::Kind::GeneratedChecker;
+  t.name = "checks";
+  t.resolution = 256;
+  t.uv.scale = glm::dvec2(2.0);
+  s.textures.push_back(t);
+  int m = test::add_material(s, MaterialDesc::Kind::Diffuse);
+  s.materials[m].texture = 0;
+  test::add_quad(s, m, test::facing_plus_z({0, 0, 0}), {10, 10});
+  const double dudx = 2 * 3 * std::tan(glm::radians(20.0)) / (32 * 10.0);
+  for (int spp : {1, 16}) {
+    OutputImage img = render(s, small(s, 32, 32, spp));
+    const float* c = img.pixel(9, 20);
+    double expected = std::log2(dudx * 2.0 * 256 / std::sqrt(double(spp)));
+    EXPECT_NEAR(c[img.channel("lod")], expected, 1e-5) << spp << " spp";
+    EXPECT_NEAR(c[img.channel("aniso")], 1.0, 1e-5) << spp << " spp";
+  }
+}
+
 // Misses give background radiance and zero AOVs.
 TEST(Render, MissesShowTheBackgroundAndZeroAovs) {
   SceneDescription s;
