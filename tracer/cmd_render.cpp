@@ -4,7 +4,8 @@
 // Options override the scene's film settings. Without -o the image goes to out/<scene name>.exr; -o may
 // be given several times (e.g. -o a.exr -o a.png), the format following each extension. Every output path
 // is checked before rendering starts, so a typo costs no render time. One summary line goes to stderr at
-// the end: time, rays traced, Mrays/s and the filter.
+// the end: time, rays traced, Mrays/s and the filter; a progress bar is drawn while rendering when stderr
+// is a terminal.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "texture/filter_registry.h"
 #include "tracer/commands.h"
 #include "tracer/image_output.h"
+#include "tracer/progress.h"
 #include "tracer/render.h"
 #include "tracer/scene_file.h"
 
@@ -78,7 +80,10 @@ void run_render(const RenderArgs& a) {
   opt.aovs = aovs;
 
   RenderStats stats;
+  Progress progress("render", int64_t(opt.width) * opt.height);
+  opt.on_progress = [&progress](long pixels) { progress.advance(pixels); };
   OutputImage img = render(scene, opt, &stats);
+  progress.finish();
   for (const auto& o : outputs) write_image(o, img);
 
   std::string names;
