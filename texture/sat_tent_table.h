@@ -37,8 +37,10 @@ class TentTable {
 
   int width() const { return w_; }
   int height() const { return h_; }
-  size_t entries() const { return 4 * size_t(w_ + 1) * size_t(h_ + 1); }
-  size_t bytes() const { return entries() * 4 * sizeof(double); }
+  size_t entries() const { return entries_for(w_, h_); }
+  size_t bytes() const { return bytes_for(w_, h_); }
+  static size_t entries_for(int w, int h) { return 4 * size_t(w + 1) * size_t(h + 1); }
+  static size_t bytes_for(int w, int h) { return entries_for(w, h) * 4 * sizeof(double); }
   static std::string element() { return "float64 x 4 (mean subtracted), orders (1,1) (1,2) (2,1) (2,2)"; }
 
  private:

@@ -32,10 +32,17 @@ std::vector<StructureInfo> describe_structures(const Texture& tex, const FilterO
   t0 = std::chrono::steady_clock::now();
   const SummedAreaTable sat(base);  // one table of (W+1) x (H+1) nodes
   out.push_back({"sat", sat.bytes(), sat.entries(), sat.element(), {{base.width + 1, base.height + 1}}, ms_since(t0)});
-  t0 = std::chrono::steady_clock::now();
-  const TentTable tent(base);  // four tables of (W+1) x (H+1) nodes
-  out.push_back({"sat-tent", tent.bytes(), tent.entries(), TentTable::element(),
-                 std::vector<std::pair<int, int>>(4, {base.width + 1, base.height + 1}), ms_since(t0)});
+  // Four tables of (W+1) x (H+1) nodes, 8 x the base: built and timed only up to 256 MiB (2896^2 texels),
+  // beyond that described from its size alone (no build time) so texinfo never needs gigabytes.
+  StructureInfo tent{"sat-tent", TentTable::bytes_for(base.width, base.height),
+                     TentTable::entries_for(base.width, base.height), TentTable::element(),
+                     std::vector<std::pair<int, int>>(4, {base.width + 1, base.height + 1})};
+  if (tent.bytes <= (size_t(256) << 20)) {
+    t0 = std::chrono::steady_clock::now();
+    const TentTable table(base);
+    tent.build_ms = ms_since(t0);
+  }
+  out.push_back(std::move(tent));
   return out;
 }
 
