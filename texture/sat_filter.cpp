@@ -49,8 +49,8 @@ Texel SatFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   const TexelRect r = footprint_rect(fp, tex_->width(), tex_->height(), wrap_, 0.5);
   if (stats) stats->add_level(0, 1.0);
   if (!r.finite) return mean_;
-  if (stats) stats->texels += 16;  // the 4 x 4 nodes around the two fractional edges per axis
-  const glm::dvec4 m = table_->box_mean(r.cx - r.hx, r.cx + r.hx, r.cy - r.hy, r.cy + r.hy, wrap_);
+  const glm::dvec4 m =
+      table_->box_mean(r.cx - r.hx, r.cx + r.hx, r.cy - r.hy, r.cy + r.hy, wrap_, stats ? &stats->texels : nullptr);
   return Texel(m);
 }
 

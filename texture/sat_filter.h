@@ -10,6 +10,8 @@
 // the texture's mean. The bounding box of an oblique footprint is larger than the footprint (a 45 degree
 // needle's box is its length squared): that is this filter's documented over-blur.
 // Level: none (level 0 only, the table is built on it); cost: constant in the footprint's size.
+// LookupStats::texels counts the table nodes read (4 per integer box: at most 4 x 3 x 3 = 36 for a
+// rectangle inside one period, a few more across wrap boundaries), whatever the rectangle's size.
 #include <memory>
 
 #include "texture/filter.h"

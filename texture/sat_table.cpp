@@ -111,7 +111,8 @@ SummedAreaTable::SummedAreaTable(const Image& img, SatStorage storage)
   }
 }
 
-glm::dvec4 SummedAreaTable::box_mean(double x1, double x2, double y1, double y2, WrapMode wrap) const {
+glm::dvec4 SummedAreaTable::box_mean(double x1, double x2, double y1, double y2, WrapMode wrap,
+                                      long long* nodes) const {
   AxisFunctional fx, fy;
   add_prefix1(fx, x2, w_, wrap.u, 1.0);
   add_prefix1(fx, x1, w_, wrap.u, -1.0);
@@ -119,6 +120,7 @@ glm::dvec4 SummedAreaTable::box_mean(double x1, double x2, double y1, double y2,
   add_prefix1(fy, y1, h_, wrap.v, -1.0);
   Segment sx[24], sy[24];
   const int nx = to_segments(fx, sx), ny = to_segments(fy, sy);
+  if (nodes) *nodes += 4LL * nx * ny;
   const glm::dvec4 sum = std::visit([&](const auto& t) { return weighted_boxes(t, sx, nx, sy, ny); }, table_);
   // The subtracted mean comes back weighted by the functional of the constant 1 (P1(i) = i): the
   // rectangle's area inside the wrapped texture, which is all of it except where Black reads 0.

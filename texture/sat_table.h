@@ -56,8 +56,9 @@ class SummedAreaTable {
   // The storage the table would use for this image's values (see above).
   static SatStorage choose_storage(const Image& img);
 
-  // Mean over [x1, x2] x [y1, y2] in texel units (x1 <= x2, y1 <= y2, finite, non-empty).
-  glm::dvec4 box_mean(double x1, double x2, double y1, double y2, WrapMode wrap) const;
+  // Mean over [x1, x2] x [y1, y2] in texel units (x1 <= x2, y1 <= y2, finite, non-empty). Adds the
+  // table nodes read to *nodes when given.
+  glm::dvec4 box_mean(double x1, double x2, double y1, double y2, WrapMode wrap, long long* nodes = nullptr) const;
 
   SatStorage storage() const { return storage_; }
   int width() const { return w_; }

@@ -14,8 +14,7 @@ Texel SatTentFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   const TexelRect r = footprint_rect(fp, tex_->width(), tex_->height(), wrap_, 1.0);
   if (stats) stats->add_level(0, 1.0);
   if (!r.finite) return mean_;
-  if (stats) stats->texels += 81;  // 3 x 3 second-order points, each 9 nodes of the four tables
-  return Texel(table_->tent_mean(r.cx, r.hx, r.cy, r.hy, wrap_));
+  return Texel(table_->tent_mean(r.cx, r.hx, r.cy, r.hy, wrap_, stats ? &stats->texels : nullptr));
 }
 
 }  // namespace tt

@@ -49,7 +49,7 @@ TentTable::TentTable(const Image& img) : w_(img.width), h_(img.height), mean_(te
   }
 }
 
-glm::dvec4 TentTable::tent_mean(double cx, double hx, double cy, double hy, WrapMode wrap) const {
+glm::dvec4 TentTable::tent_mean(double cx, double hx, double cy, double hy, WrapMode wrap, long long* nodes) const {
   AxisFunctional fx, fy;
   add_prefix2(fx, cx + hx, w_, wrap.u, 1.0);
   add_prefix2(fx, cx, w_, wrap.u, -2.0);
@@ -57,6 +57,7 @@ glm::dvec4 TentTable::tent_mean(double cx, double hx, double cy, double hy, Wrap
   add_prefix2(fy, cy + hy, h_, wrap.v, 1.0);
   add_prefix2(fy, cy, h_, wrap.v, -2.0);
   add_prefix2(fy, cy - hy, h_, wrap.v, 1.0);
+  if (nodes) *nodes += (long long)fx.size() * fy.size();
   glm::dvec4 sum(0.0);
   for (const AxisTerm& ty : fy)
     for (const AxisTerm& tx : fx) {

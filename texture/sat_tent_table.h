@@ -32,8 +32,8 @@ class TentTable {
   explicit TentTable(const Image& img);
 
   // Mean of the texture under the separable tent centred at (cx, cy) with half-widths hx, hy (texel
-  // units; finite, > 0).
-  glm::dvec4 tent_mean(double cx, double hx, double cy, double hy, WrapMode wrap) const;
+  // units; finite, > 0). Adds the table nodes read to *nodes when given.
+  glm::dvec4 tent_mean(double cx, double hx, double cy, double hy, WrapMode wrap, long long* nodes = nullptr) const;
 
   int width() const { return w_; }
   int height() const { return h_; }

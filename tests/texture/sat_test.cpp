@@ -104,6 +104,22 @@ TEST(SatFilter, ZeroFootprintIsBilinear) {
   }
 }
 
+// Constant cost: the nodes read do not grow with the rectangle (3 segments per axis inside a period:
+// the two fractional edge texels and the whole ones between; at most 6 per axis across wrap boundaries).
+TEST(SatFilter, NodesReadDoNotGrowWithTheFootprint) {
+  TexturePtr tex = make_texture(test::random_image(256, 256, 13));
+  SatFilter f(tex, FilterOptions{});
+  for (double side : {0.3, 1.0, 7.5, 33.3, 200.0}) {
+    LookupStats st;
+    f.lookup({{0.5, 0.5}, {side / 256, 0.0}, {0.0, side / 256}}, &st);
+    EXPECT_LE(st.texels, 36) << side;
+    EXPECT_GE(st.texels, 4) << side;
+  }
+  LookupStats huge;  // thousands of periods under repeat
+  f.lookup({{0.1, 0.9}, {3000.3, 0.0}, {0.0, 4000.7}}, &huge);
+  EXPECT_LE(huge.texels, 4 * 6 * 6);
+}
+
 TEST(SatFilter, MemoryIsTheNodeCountTimesTheSumWidth) {
   TexturePtr tex = make_texture(quantised(16, 16, 255.0, 1));
   SatFilter f(tex, FilterOptions{});
