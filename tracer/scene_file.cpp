@@ -1,9 +1,11 @@
 #include "tracer/scene_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -128,6 +130,15 @@ glm::dvec3 vec3(const json& j) { return {j[0].get<double>(), j[1].get<double>(),
 glm::dvec2 vec2(const json& j) { return {j[0].get<double>(), j[1].get<double>()}; }
 glm::dvec3 rgb(const json& j) { return j.is_number() ? glm::dvec3(j.get<double>()) : vec3(j); }
 glm::dvec2 pair(const json& j) { return j.is_number() ? glm::dvec2(j.get<double>()) : vec2(j); }
+std::string describe(glm::dvec3 v) { return describe_value(json::array({v.x, v.y, v.z})); }
+
+// The unit vector along v, or nothing for a zero or non-finite v. Dividing by the largest component
+// first keeps the length from overflowing for huge but finite input (1e300).
+std::optional<glm::dvec3> direction_of(glm::dvec3 v) {
+  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (!(m > 0.0) || !std::isfinite(m)) return std::nullopt;
+  return glm::normalize(v / m);
+}
 
 // Names of one kind (textures or materials) and the index each resolves to.
 struct NameTable {
@@ -284,10 +295,9 @@ class SceneReader {
     const JsonPath vat = child(at, op);
     if (op == "translate") return glm::translate(glm::dmat4(1.0), vec3(v));
     if (op == "rotate") {
-      const glm::dvec3 axis = vec3(v["axis"]);
-      if (glm::length(axis) == 0.0)
-        fail(child(vat, "axis"), "got " + describe_value(v["axis"]) + "; expected a non-zero rotation axis");
-      return glm::rotate(glm::dmat4(1.0), glm::radians(v["degrees"].get<double>()), glm::normalize(axis));
+      const auto axis = direction_of(vec3(v["axis"]));
+      if (!axis) fail(child(vat, "axis"), "got " + describe_value(v["axis"]) + "; expected a non-zero rotation axis");
+      return glm::rotate(glm::dmat4(1.0), glm::radians(v["degrees"].get<double>()), *axis);
     }
     if (op == "scale") {
       const glm::dvec3 s = v.is_number() ? glm::dvec3(v.get<double>()) : vec3(v);
@@ -404,10 +414,9 @@ class SceneReader {
       l.position = vec3(j["position"]);
     } else if (type == "directional") {
       l.kind = LightDesc::Kind::Directional;
-      l.direction = vec3(j["direction"]);
-      if (glm::length(l.direction) == 0.0)
-        fail(child(at, "direction"), "got " + describe_value(j["direction"]) + "; expected a non-zero direction");
-      l.direction = glm::normalize(l.direction);
+      const auto d = direction_of(vec3(j["direction"]));
+      if (!d) fail(child(at, "direction"), "got " + describe_value(j["direction"]) + "; expected a non-zero direction");
+      l.direction = *d;
     } else {
       l.kind = LightDesc::Kind::Ambient;
     }
@@ -420,15 +429,20 @@ class SceneReader {
     c.eye = vec3(j["eye"]);
     c.look_at = vec3(j["look_at"]);
     if (j.contains("up")) c.up = vec3(j["up"]);
-    const glm::dvec3 view = c.look_at - c.eye;
-    if (glm::length(view) == 0.0)
+    const std::string up_text = j.contains("up") ? describe_value(j["up"]) : describe(c.up) + " (the default)";
+    const glm::dvec3 span = c.look_at - c.eye;
+    if (span == glm::dvec3(0.0))
       fail(child(at, "look_at"), "got " + describe_value(j["look_at"]) + "; expected a point different from eye " +
                                      describe_value(j["eye"]) + " (the view direction is look_at - eye)");
-    if (glm::length(c.up) == 0.0)
-      fail(child(at, "up"), "got " + describe_value(j["up"]) + "; expected a non-zero up vector");
+    const auto view = direction_of(span);
+    if (!view)
+      fail(child(at, "look_at"), "got " + describe_value(j["look_at"]) + "; expected a point whose distance from eye " +
+                                     describe_value(j["eye"]) + " fits in a double");
+    const auto up = direction_of(c.up);
+    if (!up) fail(child(at, "up"), "got " + up_text + "; expected a non-zero up vector");
     // sin of the angle between view and up; below 1e-9 the camera's roll is undefined.
-    if (glm::length(glm::cross(glm::normalize(view), glm::normalize(c.up))) < 1e-9)
-      fail(child(at, "up"), "got " + describe_value(j["up"]) + "; expected an up vector not parallel to the view direction look_at - eye");
+    if (glm::length(glm::cross(*view, *up)) < 1e-9)
+      fail(child(at, "up"), "got " + up_text + "; expected an up vector not parallel to the view direction look_at - eye");
     if (j.contains("fov")) c.fov_deg = j["fov"].get<double>();
     if (j.contains("aperture")) c.aperture = j["aperture"].get<double>();
     if (j.contains("focus_distance")) c.focus_distance = j["focus_distance"].get<double>();

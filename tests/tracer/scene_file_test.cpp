@@ -119,6 +119,8 @@ struct BadCase {
   std::vector<const char*> phrases;   // what the message must also say
 };
 
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
 class BadScene : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadScene, NamesThePathAndWhatWasExpected) {
@@ -169,6 +171,10 @@ const BadCase kBadCases[] = {
     {"ZeroUp", [](json& d) { d["camera"]["up"] = json::array({0, 0, 0}); }, "camera.up", {"non-zero up vector"}},
     {"UpAlongView", [](json& d) { d["camera"]["up"] = json::array({0, -1, -5}); },
      "camera.up", {"not parallel to the view direction"}},
+    {"DefaultUpAlongView", [](json& d) { d["camera"]["eye"] = json::array({0, 5, 0}); },
+     "camera.up", {"got [0.0,1.0,0.0] (the default)", "not parallel to the view direction"}},
+    {"EyeBeyondRange", [](json& d) { d["camera"]["eye"] = json::array({1e308, 0, 0}); d["camera"]["look_at"] = json::array({-1e308, 0, 0}); },
+     "camera.look_at", {"fits in a double"}},
     {"EyeAtLookAt", [](json& d) { d["camera"]["look_at"] = d["camera"]["eye"]; },
      "camera.look_at", {"got [0,1,5]", "different from eye"}},
     {"NegativeColour", [](json& d) { d["materials"][1]["reflectance"] = json::array({1, -0.5, 1}); },
@@ -211,6 +217,43 @@ const BadCase kBadCases[] = {
 
 INSTANTIATE_TEST_SUITE_P(Table, BadScene, ::testing::ValuesIn(kBadCases),
                          [](const auto& info) { return std::string(info.param.name); });
+
+void collect_pointers(const json& j, const json::json_pointer& at, std::vector<json::json_pointer>& out) {
+  out.push_back(at);
+  if (j.is_object())
+    for (const auto& [k, v] : j.items()) collect_pointers(v, at / k, out);
+  if (j.is_array())
+    for (size_t i = 0; i < j.size(); ++i) collect_pointers(j[i], at / i, out);
+}
+
+// Every value of the base scene (leaves and containers alike) replaced by every kind of wrong value:
+// each result either loads or throws tt::Error naming the file. Anything else (a JSON type error from a
+// value the schema let through, a crash) would be a hole between the schema and the reader.
+TEST(SceneFile, AnyWrongValueAnywhereGivesAnErrorNotACrash) {
+  const json base = base_scene();
+  std::vector<json::json_pointer> pointers;
+  collect_pointers(base, json::json_pointer(), pointers);
+  const json replacements[] = {"text", -1, 0, 1e300, -1e300, 2.5, json::array(), json::object(), json::array({1, 2, 3}),
+                               nullptr, true};
+  int loaded = 0, rejected = 0;
+  for (const auto& ptr : pointers) {
+    if (ptr.empty()) continue;
+    for (const json& r : replacements) {
+      json doc = base;
+      doc[ptr] = r;
+      try {
+        parse_scene(doc, "bad.json", ".");
+        ++loaded;
+      } catch (const Error& e) {
+        ++rejected;
+        ASSERT_EQ(std::string(e.what()).rfind("bad.json: ", 0), 0u) << ptr.to_string() << " = " << r.dump() << ": " << e.what();
+      } catch (const std::exception& e) {
+        FAIL() << ptr.to_string() << " = " << r.dump() << " escaped as: " << e.what();
+      }
+    }
+  }
+  EXPECT_GT(rejected, loaded);  // most wrong values are wrong; some (a number for a number) are fine
+}
 
 // Malformed JSON is reported by line and column (1-based, counted in characters of the line).
 TEST(SceneFile, MalformedJsonNamesLineAndColumn) {
