@@ -9,5 +9,6 @@ void add_texinfo_command(CLI::App& app);
 void add_lookup_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
+void add_filters_command(CLI::App& app);
 
 }  // namespace tt

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   tt::add_lookup_command(app);
   tt::add_render_command(app);
   tt::add_compare_command(app);
+  tt::add_filters_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

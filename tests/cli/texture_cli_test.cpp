@@ -143,3 +143,21 @@ TEST(LookupCli, MissingTextureIsOneClearError) {
 
 }  // namespace
 }  // namespace tt
+
+namespace tt {
+namespace {
+
+TEST(FiltersCli, ListsTheWholeCatalogue) {
+  std::string out, err;
+  ASSERT_EQ(test::run(test::tracer_exe() + " filters --json", &out, &err), 0) << err;
+  auto j = nlohmann::json::parse(out);
+  std::vector<std::string> names;
+  for (const auto& f : j) names.push_back(f["name"]);
+  for (const char* expect : {"point", "bilinear", "mip-nearest", "trilinear", "ewa", "oiio-trilinear"})
+    EXPECT_NE(std::find(names.begin(), names.end(), expect), names.end()) << expect;
+  ASSERT_EQ(test::run(test::tracer_exe() + " filters", &out, &err), 0) << err;
+  EXPECT_NE(out.find("lanczos3"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace tt
