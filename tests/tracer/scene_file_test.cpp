@@ -255,6 +255,26 @@ TEST(SceneFile, AnyWrongValueAnywhereGivesAnErrorNotACrash) {
   EXPECT_GT(rejected, loaded);  // most wrong values are wrong; some (a number for a number) are fine
 }
 
+// The same for every key removed in turn: a missing optional key takes its default, a missing required
+// one is an Error.
+TEST(SceneFile, AnyKeyRemovedGivesAnErrorOrTheDefault) {
+  const json base = base_scene();
+  std::vector<json::json_pointer> pointers;
+  collect_pointers(base, json::json_pointer(), pointers);
+  for (const auto& ptr : pointers) {
+    if (ptr.empty() || !base[ptr.parent_pointer()].is_object()) continue;
+    json doc = base;
+    doc[ptr.parent_pointer()].erase(ptr.back());
+    try {
+      parse_scene(doc, "bad.json", ".");
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("bad.json: ", 0), 0u) << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "without " << ptr.to_string() << " escaped as: " << e.what();
+    }
+  }
+}
+
 // Malformed JSON is reported by line and column (1-based, counted in characters of the line).
 TEST(SceneFile, MalformedJsonNamesLineAndColumn) {
   const std::string text = "{\n  \"camera\": {\n    \"type\": \"perspective\",,\n  }\n}\n";
