@@ -1,8 +1,8 @@
 // `oblique_view OUT_DIR`: every filter of the catalogue on the same oblique view of a checkered plane
 // (bench/oblique_plane.h: each pixel's uv and J computed analytically, no renderer), written as
 // OUT_DIR/oblique_<filter>.png (sRGB, 256 x 160), and the error table of every filter against `reference`
-// printed as Markdown on standard output. docs/filters.md is made with
-//     build/bench/oblique_view docs/img > docs/filters_errors.md.txt
+// printed as Markdown on standard output. The pictures and the table of docs/filters.md come from
+//     build/bench/oblique_view docs/img
 // Two footprint sets:
 //   plane   the view's pixels whose footprint is at most 64 texels wide (the reference integrates with
 //           128 x 128 samples, so >= 2 samples per texel across), on the 256^2 checker;
