@@ -119,19 +119,6 @@ struct BadCase {
   std::vector<const char*> phrases;   // what the message must also say
 };
 
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
-
-class BadScene : public ::testing::TestWithParam<BadCase> {};
-
-TEST_P(BadScene, NamesThePathAndWhatWasExpected) {
-  const BadCase& c = GetParam();
-  json doc = base_scene();
-  c.change(doc);
-  const std::string msg = message_of([&] { parse_scene(doc, "bad.json", "."); });
-  EXPECT_EQ(msg.rfind(std::string("bad.json: ") + c.path + ": ", 0), 0u) << msg;
-  for (const char* p : c.phrases) EXPECT_NE(msg.find(p), std::string::npos) << "missing '" << p << "' in: " << msg;
-}
-
 const BadCase kBadCases[] = {
     {"UnknownKeySuggestsNearest",
      [](json& d) { d["shapes"][1].erase("radius"); d["shapes"][1]["raduis"] = 1; },
@@ -215,8 +202,17 @@ const BadCase kBadCases[] = {
     {"NotAnObject", [](json& d) { d = json::array(); }, "(top level)", {"got []", "a scene object"}},
 };
 
-INSTANTIATE_TEST_SUITE_P(Table, BadScene, ::testing::ValuesIn(kBadCases),
-                         [](const auto& info) { return std::string(info.param.name); });
+// One test for the whole table (a process per case would cost more in start-up than the cases do).
+TEST(SceneFile, BadScenesNameThePathAndWhatWasExpected) {
+  for (const BadCase& c : kBadCases) {
+    SCOPED_TRACE(c.name);
+    json doc = base_scene();
+    c.change(doc);
+    const std::string msg = message_of([&] { parse_scene(doc, "bad.json", "."); });
+    EXPECT_EQ(msg.rfind(std::string("bad.json: ") + c.path + ": ", 0), 0u) << msg;
+    for (const char* p : c.phrases) EXPECT_NE(msg.find(p), std::string::npos) << "missing '" << p << "' in: " << msg;
+  }
+}
 
 void collect_pointers(const json& j, const json::json_pointer& at, std::vector<json::json_pointer>& out) {
   out.push_back(at);
