@@ -258,7 +258,8 @@ class SceneReader {
     if (j.contains("color_b")) t.color_b = rgb(j["color_b"]);
     if ((t.kind == TextureDesc::Kind::GeneratedChecker || t.kind == TextureDesc::Kind::GeneratedUvGrid) &&
         t.checks > t.resolution)
-      fail(child(at, "checks"), "got " + std::to_string(t.checks) + "; expected at most the resolution (" +
+      fail(child(at, "checks"), "got " + std::to_string(t.checks) + (j.contains("checks") ? "" : " (the default)") +
+                                    "; expected at most the resolution (" +
                                     std::to_string(t.resolution) + "): a check or grid cell needs at least one texel");
     if (j.contains("wrap")) t.wrap = wrap(j["wrap"]);
     if (j.contains("uv_transform")) t.uv = uv_transform(j["uv_transform"], child(at, "uv_transform"));

@@ -112,6 +112,23 @@ TEST(SceneFile, TheBaseSceneOfTheBadCasesIsValid) {
   EXPECT_EQ(s.shapes[2].mesh.indices.size(), 3u);
 }
 
+glm::dvec3 apply(const glm::dmat4& m, glm::dvec3 p) { return glm::dvec3(m * glm::dvec4(p, 1.0)); }
+
+TEST(SceneFile, TransformsComposeInTheOrderWritten) {
+  json doc = base_scene();
+  // Row-major matrix: translation in elements 3, 7, 11.
+  doc["shapes"][0]["transform"] = json::parse(R"([{"matrix": [1,0,0,5, 0,1,0,6, 0,0,1,7, 0,0,0,1]}])");
+  // Rotate +90 degrees about +y (right-handed: x -> -z), then translate: the translation is not rotated.
+  doc["shapes"][1]["transform"] = json::parse(R"([{"rotate": {"axis": [0, 2, 0], "degrees": 90}}, {"translate": [1, 0, 0]}])");
+  const SceneDescription s = parse_scene(doc, "bad.json", ".");
+  EXPECT_EQ(apply(s.shapes[0].transform, {0, 0, 0}), glm::dvec3(5, 6, 7));  // exact: integer sums
+  const glm::dvec3 p = apply(s.shapes[1].transform, {1, 0, 0});
+  // cos(pi / 2) rounds to 6e-17 in double, so the zero components are zero to 1e-15.
+  EXPECT_NEAR(p.x, 1.0, 1e-15);
+  EXPECT_NEAR(p.y, 0.0, 1e-15);
+  EXPECT_NEAR(p.z, -1.0, 1e-15);
+}
+
 struct BadCase {
   const char* name;
   std::function<void(json&)> change;
