@@ -90,6 +90,40 @@ TEST(SceneFile, ObjMeshIsReadRelativeToTheSceneWithFlippedV) {
   EXPECT_EQ(glm::dvec3(p), glm::dvec3(2, 3, 0));
 }
 
+// Writes `obj` and a scene using it (with a textured material) into a scratch folder; returns the scene.
+std::string scene_with_obj(const std::string& name, const std::string& obj) {
+  const std::string dir = test::scratch_dir() + "/obj-" + name;
+  fs::create_directories(dir);
+  std::ofstream(dir + "/mesh.obj") << obj;
+  std::ofstream(dir + "/scene.json") << R"({
+    "camera": {"type": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0], "height": 3},
+    "textures": [{"name": "grid", "type": "generated", "pattern": "uv_grid", "resolution": 16, "checks": 4}],
+    "materials": [{"name": "m", "type": "diffuse", "texture": "grid"}],
+    "shapes": [{"type": "mesh", "material": "m", "file": "mesh.obj"}]})";
+  return dir + "/scene.json";
+}
+
+TEST(SceneFile, ObjWithNormalsOnSomeCornersIsFlatWithAWarning) {
+  const std::string path = scene_with_obj("partial", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\n"
+                                                      "f 1//1 2//1 3//1\nf 2 4 3\n");
+  const SceneDescription s = load_scene_file(path);
+  EXPECT_TRUE(s.shapes[0].mesh.normals.empty());
+  EXPECT_TRUE(s.shapes[0].mesh.uvs.empty());
+  EXPECT_EQ(s.shapes[0].mesh.positions.size(), 4u);  // no normal index left to tell corners apart
+  EXPECT_EQ(s.shapes[0].mesh.indices.size(), 6u);
+  ASSERT_EQ(s.warnings.size(), 2u);
+  EXPECT_NE(s.warnings[0].find("only some corners have normals"), std::string::npos) << s.warnings[0];
+  EXPECT_NE(s.warnings[1].find("shapes[0]: the mesh has no uvs, so texture 'grid' reads uv = 0"), std::string::npos)
+      << s.warnings[1];
+}
+
+TEST(SceneFile, ObjWithoutFacesNamesTheKeyAndTheFile) {
+  const std::string path = scene_with_obj("empty", "v 0 0 0\nv 1 0 0\n");
+  const std::string msg = message_of([&] { load_scene_file(path); });
+  EXPECT_EQ(msg.rfind(path + ": shapes[0].file: ", 0), 0u) << msg;
+  EXPECT_NE(msg.find("mesh.obj: the OBJ file has no faces"), std::string::npos) << msg;
+}
+
 // A small valid scene that the bad cases below break one thing at a time.
 json base_scene() {
   return json::parse(R"({
