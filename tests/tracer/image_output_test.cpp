@@ -171,6 +171,29 @@ TEST(ImageOutput, PngReadsBackLinearWithinQuantisation) {
   for (size_t i = 0; i < img.data.size(); ++i) EXPECT_NEAR(back.data[i], img.data[i], 0.00446f);
 }
 
+TEST(ImageOutput, JpegAndGreyFilesReadBackAsLinearRgb) {
+  const std::string dir = fresh_dir("jpeg_grey");
+  auto write8 = [](const std::string& path, int nc, uint8_t value) {
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out);
+    std::vector<uint8_t> px(16 * 16 * size_t(nc), value);
+    ASSERT_TRUE(out->open(path, OIIO::ImageSpec(16, 16, nc, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));
+    out->close();
+  };
+  write8(dir + "/c.jpg", 3, 188);
+  write8(dir + "/g.png", 1, 188);
+  // sRGB 188 is ((188/255 + 0.055) / 1.055)^2.4 = 0.502886 linear.
+  const OutputImage grey = read_image(dir + "/g.png");
+  EXPECT_EQ(grey.channels, (std::vector<std::string>{"R", "G", "B"}));  // grey expands to colour
+  for (float v : grey.data) EXPECT_NEAR(v, 0.502886f, 1e-6f);
+  // A flat JPEG block is coded by its DC term alone; allow one code value of rounding, which the
+  // decode slope (1.52 per unit at 188) turns into 1.52 / 255 = 0.006.
+  const OutputImage jpeg = read_image(dir + "/c.jpg");
+  ASSERT_EQ(jpeg.channels.size(), 3u);
+  for (float v : jpeg.data) EXPECT_NEAR(v, 0.502886f, 0.006f);
+}
+
 TEST(ImageOutput, NonFiniteValuesAreWrittenAsZeroWithAWarning) {
   const std::string dir = fresh_dir("nonfinite");
   OutputImage img = make_output_image(2, 2, {"R", "G", "B"}, 0.5f);
