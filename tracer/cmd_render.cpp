@@ -17,6 +17,7 @@
 #include "texture/filter_registry.h"
 #include "tracer/commands.h"
 #include "tracer/image_output.h"
+#include "tracer/model_scene.h"
 #include "tracer/progress.h"
 #include "tracer/render.h"
 #include "tracer/scene_file.h"
@@ -64,7 +65,7 @@ void run_render(const RenderArgs& a) {
   if (outputs.empty()) outputs.push_back("out/" + std::filesystem::path(a.scene).stem().string() + ".exr");
   for (const auto& o : outputs) check_output_path(o);
 
-  SceneDescription scene = load_scene_file(a.scene);
+  SceneDescription scene = load_scene_or_model(a.scene);
   for (const auto& w : scene.warnings) std::fprintf(stderr, "tracer: warning: %s\n", w.c_str());
   RenderOptions opt = options_from_scene(scene);
   if (!a.filter.empty()) opt.filter = a.filter;

@@ -5,6 +5,7 @@
 //
 // World space is right-handed with +y up. Angles are in degrees in files and here.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@
 #include "texture/wrap.h"
 
 namespace tt {
+
+struct Image;  // texture/image.h
 
 struct CameraDesc {
   enum class Type { Perspective, Orthographic } type = Type::Perspective;
@@ -61,6 +64,9 @@ struct TextureDesc {
   int resolution = 512;              // generated images: width = height
   glm::dvec3 color_a{0.9};           // checker colours, linear
   glm::dvec3 color_b{0.1};
+  // Image: texels already decoded to linear light (images embedded in imported models); when set,
+  // `file` only names the source in messages and `color` is not applied again.
+  std::shared_ptr<const Image> texels;
 };
 
 struct MaterialDesc {
@@ -76,7 +82,8 @@ struct MaterialDesc {
 struct MeshData {
   std::vector<glm::dvec3> positions;
   std::vector<glm::dvec3> normals;   // per vertex, or empty (flat shading)
-  std::vector<glm::dvec2> uvs;       // per vertex, or empty (uv = 0, with a warning)
+  std::vector<glm::dvec2> uvs;       // per vertex, or empty (uv = 0, with a warning); the set textures read
+  std::vector<glm::dvec2> uvs1;      // a second set kept from imported models (glTF TEXCOORD_1), or empty
   std::vector<uint32_t> indices;     // three per triangle
 };
 

@@ -16,6 +16,7 @@
 #include "texture/error.h"
 #include "texture/filter_registry.h"
 #include "tracer/json_path.h"
+#include "tracer/model_scene.h"
 #include "tracer/obj_geometry.h"
 #include "tracer/scene_schema.h"
 
@@ -163,8 +164,13 @@ class SceneReader {
         s.textures.push_back(texture(doc_["textures"][i], child(child(root, "textures"), i)));
     for (size_t i = 0; i < doc_["materials"].size(); ++i)
       s.materials.push_back(material(doc_["materials"][i], child(child(root, "materials"), i)));
-    for (size_t i = 0; i < doc_["shapes"].size(); ++i)
-      s.shapes.push_back(shape(doc_["shapes"][i], child(child(root, "shapes"), i), s));
+    for (size_t i = 0; i < doc_["shapes"].size(); ++i) {
+      const json& j = doc_["shapes"][i];
+      if (j["type"] == "gltf")
+        model(j, child(child(root, "shapes"), i), s);
+      else
+        s.shapes.push_back(shape(j, child(child(root, "shapes"), i), s));
+    }
     if (doc_.contains("lights"))
       for (size_t i = 0; i < doc_["lights"].size(); ++i)
         s.lights.push_back(light(doc_["lights"][i], child(child(root, "lights"), i)));
@@ -404,6 +410,17 @@ class SceneReader {
                             s.textures[size_t(m.texture)].name + "' reads uv = 0 everywhere");
     }
     return sh;
+  }
+
+  // An imported glTF model: its textures, materials and meshes join the scene, placed by `transform`.
+  void model(const json& j, const JsonPath& at, SceneDescription& s) {
+    const glm::dmat4 place = j.contains("transform") ? transform(j["transform"], child(at, "transform")) : glm::dmat4(1.0);
+    const std::string path = resolve_file(j["file"], child(at, "file"), "glTF").string();
+    try {
+      append_model(s, import_gltf(path, &warnings_), place);
+    } catch (const Error& e) {
+      fail(child(at, "file"), e.what());
+    }
   }
 
   LightDesc light(const json& j, const JsonPath& at) const {

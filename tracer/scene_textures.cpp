@@ -5,6 +5,7 @@
 
 #include "texture/error.h"
 #include "texture/generated_images.h"
+#include "texture/image.h"
 
 namespace tt {
 
@@ -12,6 +13,7 @@ TexturePtr realize_texture(const TextureDesc& desc) {
   const std::string size = std::to_string(desc.resolution) + "x" + std::to_string(desc.resolution);
   switch (desc.kind) {
     case TextureDesc::Kind::Image:
+      if (desc.texels) return make_texture(*desc.texels, desc.file);
       return load_texture(desc.file, desc.color);
     case TextureDesc::Kind::GeneratedChecker:
       return make_texture(make_checker_image(desc.resolution, desc.checks, desc.color_a, desc.color_b),
