@@ -11,7 +11,7 @@ namespace tt {
 
 EwaFilter::EwaFilter(TexturePtr tex, const FilterOptions& opt)
     : tex_(std::move(tex)),
-      pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap)),
+      pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout)),
       wrap_(opt.wrap),
       max_aniso_(std::max(1, opt.max_aniso)),
       alpha_(opt.ewa_alpha > 0.0 ? opt.ewa_alpha : 2.0),

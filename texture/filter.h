@@ -25,6 +25,7 @@ struct FilterOptions {
   double ewa_alpha = 2.0;     // EWA: Gaussian falloff exp(-alpha * r^2) on the unit ellipse
   int ewa_max_texels = 4096;  // EWA: most texels one level of one lookup may read (else a coarser level)
   int reference_samples = 1024;  // reference: samples over the footprint's parallelogram
+  TexelLayout texel_layout = TexelLayout::RowMajor;  // pyramid and rip-map levels (texture/texel_layout.h)
 };
 
 // One level read by a lookup. For a rip-map, `level` is the u index and `level_v` the v index.
@@ -38,6 +39,10 @@ struct LookupStats {
   double lod = std::numeric_limits<double>::quiet_NaN();  // NaN: the filter has no level
   std::vector<LevelWeight> levels;
   long long texels = 0;
+  // Counting mode only (counted_lookup, texture/counted_lookup.h): texel and table-node reads seen by
+  // Image::fetch / PrefixTable::node, and the distinct 64-byte cache lines they fall in. -1: not counted.
+  long long reads = -1;
+  long long cache_lines = -1;
 
   void add_level(int level, double weight) { levels.push_back({level, -1, weight}); }
 };
@@ -50,6 +55,9 @@ class TextureFilter {
   virtual std::string_view name() const = 0;
   // Bytes of the structure the filter reads (the base texture alone, the pyramid, the tables ...).
   virtual size_t bytes() const = 0;
+  // Whether every read goes through Image::fetch or PrefixTable::node, so counted_lookup sees it (the
+  // OIIO filters read through OIIO's own cache).
+  virtual bool counts_reads() const { return true; }
 };
 
 }  // namespace tt

@@ -36,6 +36,7 @@ class OiioFilter final : public TextureFilter {
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
   std::string_view name() const override { return mode_ == Mode::Aniso ? "oiio-aniso" : "oiio-trilinear"; }
   size_t bytes() const override { return bytes_; }
+  bool counts_reads() const override { return false; }
 
  private:
   struct State;

@@ -48,7 +48,8 @@ int mip_level_count(int w, int h) {
   return int(std::bit_width(m));  // floor(log2(m)) + 1
 }
 
-MipPyramid::MipPyramid(const Image& base, MipFilter filter, WrapMode wrap) : base_(&base), filter_(filter) {
+MipPyramid::MipPyramid(const Image& base, MipFilter filter, WrapMode wrap, TexelLayout layout)
+    : base_(&base), filter_(filter) {
   const auto start = std::chrono::steady_clock::now();
   const int n = mip_level_count(base.width, base.height);
   coarser_.reserve(size_t(n - 1));
@@ -56,6 +57,11 @@ MipPyramid::MipPyramid(const Image& base, MipFilter filter, WrapMode wrap) : bas
   for (int i = 1; i < n; ++i) {
     coarser_.push_back(downsample(*prev, std::max(1, prev->width / 2), std::max(1, prev->height / 2), filter, wrap));
     prev = &coarser_.back();
+  }
+  if (layout != base.layout) {  // built in row-major, then reordered: the values are the same bits
+    base_copy_ = with_layout(base, layout);
+    base_ = &base_copy_;
+    for (Image& l : coarser_) l = with_layout(l, layout);
   }
   build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -66,6 +72,10 @@ size_t MipPyramid::texel_count() const {
   return n;
 }
 
-size_t MipPyramid::bytes() const { return texel_count() * kBytesPerTexel; }
+size_t MipPyramid::bytes() const {  // storage, tile padding included
+  size_t n = base_->bytes();
+  for (const Image& l : coarser_) n += l.bytes();
+  return n;
+}
 
 }  // namespace tt

@@ -36,8 +36,10 @@ int mip_level_count(int w, int h);
 
 class MipPyramid {
  public:
-  // Builds levels 1..n-1; level 0 is `base` itself, which must outlive the pyramid.
-  explicit MipPyramid(const Image& base, MipFilter filter = MipFilter::Box, WrapMode wrap = {});
+  // Builds levels 1..n-1; level 0 is `base` itself, which must outlive the pyramid. With a layout other
+  // than `base`'s, every level (level 0 included, as a copy) is stored in `layout`.
+  explicit MipPyramid(const Image& base, MipFilter filter = MipFilter::Box, WrapMode wrap = {},
+                      TexelLayout layout = TexelLayout::RowMajor);
 
   int levels() const { return int(coarser_.size()) + 1; }
   const Image& level(int i) const { return i == 0 ? *base_ : coarser_[size_t(i - 1)]; }
@@ -49,6 +51,7 @@ class MipPyramid {
 
  private:
   const Image* base_;
+  Image base_copy_;  // level 0 in another layout than the texture's
   MipFilter filter_;
   double build_ms_ = 0.0;
   std::vector<Image> coarser_;

@@ -6,7 +6,7 @@
 
 namespace tt {
 
-RipMap::RipMap(const Image& base, MipFilter filter, WrapMode wrap)
+RipMap::RipMap(const Image& base, MipFilter filter, WrapMode wrap, TexelLayout layout)
     : base_(&base), nu_(mip_level_count(base.width, 1)), nv_(mip_level_count(1, base.height)) {
   images_.resize(size_t(nu_) * size_t(nv_));
   for (int j = 0; j < nv_; ++j)
@@ -20,12 +20,24 @@ RipMap::RipMap(const Image& base, MipFilter filter, WrapMode wrap)
         images_[size_t(j) * size_t(nu_) + size_t(i)] = downsample(up, up.width, std::max(1, up.height / 2), filter, wrap);
       }
     }
+  if (layout != base.layout) {  // built in row-major, then reordered: the values are the same bits
+    base_copy_ = with_layout(base, layout);
+    base_ = &base_copy_;
+    for (size_t k = 1; k < images_.size(); ++k) images_[k] = with_layout(images_[k], layout);
+  }
 }
 
 size_t RipMap::texel_count() const {
   size_t n = 0;
   for (int j = 0; j < nv_; ++j)
     for (int i = 0; i < nu_; ++i) n += image(i, j).texel_count();
+  return n;
+}
+
+size_t RipMap::bytes() const {
+  size_t n = 0;
+  for (int j = 0; j < nv_; ++j)
+    for (int i = 0; i < nu_; ++i) n += image(i, j).bytes();
   return n;
 }
 

@@ -19,7 +19,9 @@ namespace tt {
 class RipMap {
  public:
   // R(0, 0) is `base` itself, which must outlive the rip-map.
-  explicit RipMap(const Image& base, MipFilter filter = MipFilter::Box, WrapMode wrap = {});
+  // With a layout other than `base`'s, every image (R(0, 0) included, as a copy) is stored in `layout`.
+  explicit RipMap(const Image& base, MipFilter filter = MipFilter::Box, WrapMode wrap = {},
+                  TexelLayout layout = TexelLayout::RowMajor);
 
   int levels_u() const { return nu_; }
   int levels_v() const { return nv_; }
@@ -28,10 +30,11 @@ class RipMap {
   }
 
   size_t texel_count() const;  // every image, R(0, 0) included
-  size_t bytes() const { return texel_count() * kBytesPerTexel; }
+  size_t bytes() const;  // storage, tile padding included
 
  private:
   const Image* base_;
+  Image base_copy_;  // R(0, 0) in another layout than the texture's
   int nu_, nv_;
   std::vector<Image> images_;  // j * nu + i; entry 0 unused (it is the base)
 };

@@ -43,7 +43,11 @@ template <class T>
 struct PrefixTable {
   int w = 0, h = 0;
   std::vector<T> data;
-  const T* node(int i, int j) const { return &data[(size_t(j) * size_t(w + 1) + size_t(i)) * 4]; }
+  const T* node(int i, int j) const {  // the lookups' read (counted); node() below is the build's
+    const T* p = &data[(size_t(j) * size_t(w + 1) + size_t(i)) * 4];
+    note_read(p, 4 * sizeof(T));
+    return p;
+  }
   T* node(int i, int j) { return &data[(size_t(j) * size_t(w + 1) + size_t(i)) * 4]; }
 };
 

@@ -8,11 +8,11 @@
 
 namespace tt {
 
-const MipPyramid& Texture::pyramid(MipFilter filter, WrapMode wrap) const {
+const MipPyramid& Texture::pyramid(MipFilter filter, WrapMode wrap, TexelLayout layout) const {
   if (filter == MipFilter::Box) wrap = {};
   std::lock_guard lock(pyramids_mutex_);
-  auto& slot = pyramids_[{filter, wrap.u, wrap.v}];
-  if (!slot) slot = std::make_unique<MipPyramid>(base_, filter, wrap);
+  auto& slot = pyramids_[{filter, wrap.u, wrap.v, layout}];
+  if (!slot) slot = std::make_unique<MipPyramid>(base_, filter, wrap, layout);
   return *slot;
 }
 
