@@ -22,7 +22,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 
 # The scenes of the sweep, and the smoke subset CI runs.
-SCENES = ["checker-plane", "tunnel", "zone-plate", "mirror-sphere", "default"]
+SCENES = ["checker-plane", "tunnel", "zone-plate", "mirror-sphere", "default", "gltf-box-textured"]
 SMOKE_SCENES = ["checker-plane"]
 SUPERSAMPLED = ["point", "bilinear"]
 SUPERSAMPLE_SPP = [1, 4, 16, 64]

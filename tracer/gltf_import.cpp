@@ -152,7 +152,9 @@ class GltfReader {
     }
   }
 
-  // uv' = T R S uv with R the spec's rotation matrix (columns (cos, sin) and (-sin, cos)).
+  // uv' = T R S uv. The rotation turns uv by -rotation in the u-right, v-down image plane: the spec's
+  // "counter-clockwise" is as the image is seen, with v pointing down. The sample model
+  // (TextureTransformTest) shows the green marker only with this sign; import_gltf_test checks it.
   static void texture_transform(const tinygltf::Value& v, UvChoice& c) {
     auto num = [](const tinygltf::Value& x) { return x.IsNumber() ? x.GetNumberAsDouble() : 0.0; };
     glm::dvec2 offset(0.0), scale(1.0);
@@ -162,7 +164,7 @@ class GltfReader {
     if (v.Has("rotation")) rot = num(v.Get("rotation"));
     if (v.Has("texCoord") && v.Get("texCoord").IsInt()) c.set = v.Get("texCoord").GetNumberAsInt();
     const double co = std::cos(rot), si = std::sin(rot);
-    const glm::dmat2 r(co, si, -si, co);  // glm is column-major, like the spec's GLSL
+    const glm::dmat2 r(co, -si, si, co);  // columns: u' = cos u + sin v, v' = -sin u + cos v
     c.a = r * glm::dmat2(scale.x, 0.0, 0.0, scale.y);
     c.b = offset;
     c.identity = false;
