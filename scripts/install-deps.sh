@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libvalijson-dev
   libtinyobjloader-dev libtinygltf-dev assimp-testmodels
   python3 python3-venv
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -8,6 +8,10 @@
 // is a terminal.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <optional>
+
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -17,20 +21,57 @@
 #include "texture/filter_registry.h"
 #include "tracer/commands.h"
 #include "tracer/image_output.h"
+#include "tracer/interrupt.h"
 #include "tracer/model_scene.h"
 #include "tracer/progress.h"
 #include "tracer/render.h"
+#include "tracer/reference_cache.h"
 #include "tracer/scene_file.h"
+#include "tracer/texture_options.h"
 
 namespace tt {
 namespace {
 
+constexpr int kDefaultReferenceSpp = 1024;
+
+void check_json_output_path(const std::string& path) {
+  const auto dir = std::filesystem::path(path).parent_path();
+  if (!dir.empty()) std::filesystem::create_directories(dir);
+  std::ofstream probe(path, std::ios::app);
+  if (!probe) throw Error("--stats: cannot write " + path);
+}
+
+void write_stats(const std::string& path, const std::string& scene, const RenderOptions& opt, const RenderStats& s,
+                 bool cached) {
+  nlohmann::json j = {{"scene", scene},
+                      {"filter", opt.reference ? "reference" : opt.filter},
+                      {"footprint", footprint_method_name(opt.footprint)},
+                      {"mip_filter", std::string(to_string(opt.mip_filter))},
+                      {"reference", opt.reference},
+                      {"cached", cached},
+                      {"width", opt.width},
+                      {"height", opt.height},
+                      {"spp", opt.spp},
+                      {"threads", opt.threads},
+                      {"render_ms", s.seconds * 1e3},
+                      {"build_ms", s.build_seconds * 1e3},
+                      {"rays", s.rays},
+                      {"mrays_per_s", s.seconds > 0.0 ? double(s.rays) / s.seconds * 1e-6 : 0.0},
+                      {"texture_bytes", s.texture_bytes},
+                      {"texture_base_bytes", s.texture_base_bytes}};
+  const std::string tmp = path + ".tmp";
+  { std::ofstream(tmp) << j.dump(2) << "\n"; }
+  std::filesystem::rename(tmp, path);
+}
+
 struct RenderArgs {
   std::string scene;
   std::vector<std::string> outputs;
-  std::string filter, res, aov;
+  std::string filter, res, aov, footprint = "differentials", mip_filter = "box", stats, ref_cache = "out/refs";
+  bool reference = false, no_cache = false;
   int spp = 0, threads = 0, max_aniso = 0;
   long long seed = -1;
+  TextureCommandOptions tex;  // only its --texture-budget
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -54,6 +95,13 @@ void parse_resolution(const std::string& res, int& w, int& h) {
 void run_render(const RenderArgs& a) {
   // Everything that can be checked without the scene first, so a typo fails at once.
   if (!a.filter.empty()) require_filter_name(a.filter);
+  FootprintMethod footprint;
+  if (!parse_footprint_method(a.footprint, &footprint))
+    throw Error("--footprint: unknown method '" + a.footprint + "' (valid: differentials, cones, cones-aniso)");
+  auto mip_filter = parse_mip_filter(a.mip_filter);
+  if (!mip_filter)
+    throw Error("--mip-filter: unknown filter '" + a.mip_filter + "' (valid: " + std::string(kMipFilterNames) + ")");
+  if (!a.stats.empty()) check_json_output_path(a.stats);
   int width = 0, height = 0;
   if (!a.res.empty()) parse_resolution(a.res, width, height);
   std::vector<std::string> aovs = aov_names();
@@ -67,10 +115,15 @@ void run_render(const RenderArgs& a) {
 
   SceneDescription scene = load_scene_or_model(a.scene);
   for (const auto& w : scene.warnings) std::fprintf(stderr, "tracer: warning: %s\n", w.c_str());
+  for (TextureDesc& t : scene.textures) t.budget_bytes = a.tex.budget_bytes();
   RenderOptions opt = options_from_scene(scene);
   if (!a.filter.empty()) opt.filter = a.filter;
   require_filter_name(opt.filter);
   if (a.spp > 0) opt.spp = a.spp;
+  else if (a.reference) opt.spp = kDefaultReferenceSpp;
+  opt.footprint = footprint;
+  opt.mip_filter = *mip_filter;
+  opt.reference = a.reference;
   if (width > 0) {
     opt.width = width;
     opt.height = height;
@@ -80,19 +133,44 @@ void run_render(const RenderArgs& a) {
   opt.threads = a.threads;
   opt.aovs = aovs;
 
+  install_interrupt_handler();  // Ctrl-C: the next tile throws, the render unwinds, nothing is written
   RenderStats stats;
-  Progress progress("render", int64_t(opt.width) * opt.height);
-  opt.on_progress = [&progress](long pixels) { progress.advance(pixels); };
-  OutputImage img = render(scene, opt, &stats);
-  progress.finish();
+  std::string cache_path;
+  std::optional<OutputImage> cached;
+  if (opt.reference && !a.no_cache) {
+    cache_path = reference_cache_path(a.ref_cache, scene, opt);
+    cached = read_cached_reference(cache_path, opt, render_channels(opt));
+  }
+  OutputImage img;
+  if (cached) {
+    img = std::move(*cached);
+    std::fprintf(stderr, "render: reference from the cache %s\n", cache_path.c_str());
+  } else {
+    Progress progress(opt.reference ? "reference" : "render", int64_t(opt.width) * opt.height);
+    opt.on_progress = [&progress](long pixels) { progress.advance(pixels); throw_if_interrupted("image"); };
+    img = render(scene, opt, &stats);
+    progress.finish();
+    if (!cache_path.empty()) {
+      check_output_path(cache_path);
+      write_image(cache_path, img);
+    }
+  }
+  throw_if_interrupted("image");
   for (const auto& o : outputs) write_image(o, img);
+  if (!a.stats.empty()) write_stats(a.stats, a.scene, opt, stats, cached.has_value());
 
   std::string names;
   for (const auto& o : outputs) names += (names.empty() ? "" : ", ") + o;
+  if (cached) {
+    std::fprintf(stderr, "render: %dx%d, reference %d spp (cached) -> %s\n", opt.width, opt.height, opt.spp,
+                 names.c_str());
+    return;
+  }
   double mrays = stats.seconds > 0.0 ? double(stats.rays) / stats.seconds * 1e-6 : 0.0;
-  std::fprintf(stderr, "render: %dx%d, %d spp, %.3f s, %llu rays, %.2f Mrays/s, filter %s -> %s\n", opt.width,
-               opt.height, opt.spp, stats.seconds, (unsigned long long)stats.rays, mrays, opt.filter.c_str(),
-               names.c_str());
+  std::fprintf(stderr, "render: %dx%d, %d spp, %.3f s (+%.3f s build), %llu rays, %.2f Mrays/s, %s%s -> %s\n",
+               opt.width, opt.height, opt.spp, stats.seconds, stats.build_seconds, (unsigned long long)stats.rays,
+               mrays, opt.reference ? "reference" : ("filter " + opt.filter).c_str(),
+               opt.footprint == FootprintMethod::Differentials ? "" : (", " + a.footprint).c_str(), names.c_str());
 }
 
 }  // namespace
@@ -110,6 +188,18 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "sample seed (default: the scene's)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-aniso", args->max_aniso, "largest anisotropy honoured by anisotropic filters")
       ->check(CLI::Range(1, 1024));
+  cmd->add_option("--footprint", args->footprint, "footprint method: differentials, cones, cones-aniso")
+      ->capture_default_str();
+  cmd->add_option("--mip-filter", args->mip_filter,
+                  "low-pass filter of the pyramids and rip-maps: " + std::string(kMipFilterNames))
+      ->capture_default_str();
+  cmd->add_flag("--reference", args->reference,
+                "the high-sample reference: level-0 bilinear textures, no footprint, " +
+                    std::to_string(kDefaultReferenceSpp) + " spp unless --spp; cached");
+  cmd->add_option("--ref-cache", args->ref_cache, "folder of cached references")->capture_default_str();
+  cmd->add_flag("--no-cache", args->no_cache, "render the reference even if it is cached, and do not store it");
+  cmd->add_option("--stats", args->stats, "write the render's figures (times, rays, texture bytes) as JSON");
+  args->tex.add_budget_option(*cmd);
   cmd->callback([args] { run_render(*args); });
 }
 

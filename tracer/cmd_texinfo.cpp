@@ -76,10 +76,11 @@ void add_texinfo_command(CLI::App& app) {
   cmd->add_option("TEXTURE", args->path, "image file")->required();
   cmd->add_flag("--json", args->json, "print JSON");
   args->tex.add_color_option(*cmd);
+  args->tex.add_budget_option(*cmd);
   args->tex.add_pyramid_options(*cmd);
   cmd->callback([args] {
     const FilterOptions opt = args->tex.filter_options();
-    TexturePtr t = load_texture(args->path, args->tex.color_choice());
+    TexturePtr t = load_texture(args->path, args->tex.color_choice(), args->tex.budget_bytes());
     auto structures = describe_structures(*t, opt);
     if (args->json) std::cout << to_json(*t, structures).dump(2) << "\n";
     else print_text(*t, structures);

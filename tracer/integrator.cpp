@@ -16,11 +16,20 @@ double max_component(const glm::dvec3& v) { return std::max({v.x, v.y, v.z}); }
 }  // namespace
 
 Integrator::Integrator(const SceneDescription& scene, const EmbreeScene& geometry,
-                       const std::vector<std::unique_ptr<SurfaceTexture>>& textures)
-    : scene_(scene), geometry_(geometry), textures_(textures) {}
+                       const std::vector<std::unique_ptr<SurfaceTexture>>& textures, FootprintMethod method,
+                       bool reference)
+    : scene_(scene), geometry_(geometry), textures_(textures), method_(method), reference_(reference) {}
 
-glm::dvec3 Integrator::radiance(const RayDifferential& ray, FirstHit* first, uint64_t& rays) const {
-  glm::dvec3 L = trace(ray, 0, 1.0, first, rays);
+Footprint Integrator::footprint_at(const RayDifferential& ray, const RayCone& cone, const SurfaceHit& hit,
+                                   const HitDifferentials& diff) const {
+  if (reference_) return Footprint{hit.uv, {0.0, 0.0}, {0.0, 0.0}};
+  if (method_ == FootprintMethod::Differentials) return hit_footprint(hit, diff);
+  return cone_footprint(hit, ray.ray.d, cone_width_at(cone, hit.t), method_ == FootprintMethod::ConesAniso);
+}
+
+glm::dvec3 Integrator::radiance(const RayDifferential& ray, const RayCone& cone, FirstHit* first,
+                                uint64_t& rays) const {
+  glm::dvec3 L = trace(ray, cone, 0, 1.0, first, rays);
   // A last guard; every step above is written to stay finite.
   if (!(std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z))) return glm::dvec3(0.0);
   return L;
@@ -62,8 +71,8 @@ glm::dvec3 Integrator::direct(const SurfaceHit& hit, const glm::dvec3& n, const 
   return L;
 }
 
-glm::dvec3 Integrator::trace(const RayDifferential& ray, int depth, double weight, FirstHit* first,
-                             uint64_t& rays) const {
+glm::dvec3 Integrator::trace(const RayDifferential& ray, const RayCone& cone, int depth, double weight,
+                             FirstHit* first, uint64_t& rays) const {
   ++rays;
   auto hit = geometry_.intersect(ray.ray);
   if (!hit) return scene_.film.background;
@@ -77,7 +86,7 @@ glm::dvec3 Integrator::trace(const RayDifferential& ray, int depth, double weigh
     first->depth = hit->t;
     first->n = n;
     first->uv = hit->uv;
-    Footprint fp = hit_footprint(*hit, diff);
+    Footprint fp = footprint_at(ray, cone, *hit, diff);
     first->dx = fp.dx;
     first->dy = fp.dy;
     first->aniso = footprint_info(fp, 1.0, 1.0).aniso;
@@ -99,7 +108,8 @@ glm::dvec3 Integrator::trace(const RayDifferential& ray, int depth, double weigh
       if (depth >= scene_.film.max_depth) return glm::dvec3(0.0);
       double w = weight * max_component(m.reflectance);
       if (w < kMinWeight) return glm::dvec3(0.0);
-      return m.reflectance * trace(reflect_ray(ray, *hit, diff, geometry_.epsilon()), depth + 1, w, nullptr, rays);
+      const RayCone rc = uses_cones() ? reflect_ray_cone(cone, hit->t, mean_curvature(*hit, ray.ray.d)) : cone;
+      return m.reflectance * trace(reflect_ray(ray, *hit, diff, geometry_.epsilon()), rc, depth + 1, w, nullptr, rays);
     }
     case MaterialDesc::Kind::Glass: {
       if (depth >= scene_.film.max_depth) return glm::dvec3(0.0);
@@ -109,11 +119,17 @@ glm::dvec3 Integrator::trace(const RayDifferential& ray, int depth, double weigh
       glm::dvec3 L(0.0);
       double wr = weight * F * max_component(m.reflectance);
       if (wr >= kMinWeight) {
-        L += (F * m.reflectance) * trace(reflect_ray(ray, *hit, diff, geometry_.epsilon()), depth + 1, wr, nullptr, rays);
+        const RayCone rc = uses_cones() ? reflect_ray_cone(cone, hit->t, mean_curvature(*hit, ray.ray.d)) : cone;
+        L += (F * m.reflectance) * trace(reflect_ray(ray, *hit, diff, geometry_.epsilon()), rc, depth + 1, wr, nullptr, rays);
       }
       double wt = weight * (1.0 - F) * max_component(m.transmittance);
       if (refracted && wt >= kMinWeight) {
-        L += ((1.0 - F) * m.transmittance) * trace(*refracted, depth + 1, wt, nullptr, rays);
+        RayCone tc = cone;
+        if (uses_cones()) {
+          const double cos_i = std::abs(glm::dot(ray.ray.d, n)), cos_t = std::abs(glm::dot(refracted->ray.d, n));
+          tc = refract_ray_cone(cone, hit->t, mean_curvature(*hit, ray.ray.d), eta, cos_i, cos_t);
+        }
+        L += ((1.0 - F) * m.transmittance) * trace(*refracted, tc, depth + 1, wt, nullptr, rays);
       }
       return L;
     }

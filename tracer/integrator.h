@@ -17,6 +17,12 @@
 //
 // The camera ray's differentials arrive already scaled for spp (camera.h); every footprint along the
 // path is then per sample. Secondary rays inherit the differentials (specular.h).
+//
+// Footprint methods (ray_cone.h): with `differentials` the footprint at a hit comes from the ray's
+// differentials; with `cones` or `cones-aniso` from a ray cone the camera starts (scaled for spp like the
+// differentials) and every reflection and refraction updates. In reference mode there is no footprint at
+// all: every texture is read at level 0 (bilinear, the procedural checker at its point value), and the
+// pixel's many samples do the filtering.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -25,6 +31,7 @@
 
 #include "tracer/embree_scene.h"
 #include "tracer/ray.h"
+#include "tracer/ray_cone.h"
 #include "tracer/scene_description.h"
 #include "tracer/surface_texture.h"
 
@@ -45,19 +52,32 @@ class Integrator {
  public:
   // `textures` is indexed like scene.textures (null where unused); both outlive the integrator.
   Integrator(const SceneDescription& scene, const EmbreeScene& geometry,
-             const std::vector<std::unique_ptr<SurfaceTexture>>& textures);
+             const std::vector<std::unique_ptr<SurfaceTexture>>& textures,
+             FootprintMethod method = FootprintMethod::Differentials, bool reference = false);
 
-  // Radiance along `ray`. `first` (optional) receives the first hit; `rays` counts every ray traced.
-  glm::dvec3 radiance(const RayDifferential& ray, FirstHit* first, uint64_t& rays) const;
+  // Radiance along `ray`, whose cone (used unless the method is differentials) is `cone`. `first`
+  // (optional) receives the first hit; `rays` counts every ray traced.
+  glm::dvec3 radiance(const RayDifferential& ray, const RayCone& cone, FirstHit* first, uint64_t& rays) const;
+  glm::dvec3 radiance(const RayDifferential& ray, FirstHit* first, uint64_t& rays) const {
+    return radiance(ray, RayCone{}, first, rays);
+  }
+
+  // The footprint the chosen method gives at `hit` for a ray arriving with `ray` and `cone`.
+  Footprint footprint_at(const RayDifferential& ray, const RayCone& cone, const SurfaceHit& hit,
+                         const HitDifferentials& diff) const;
 
  private:
-  glm::dvec3 trace(const RayDifferential& ray, int depth, double weight, FirstHit* first, uint64_t& rays) const;
+  glm::dvec3 trace(const RayDifferential& ray, const RayCone& cone, int depth, double weight, FirstHit* first,
+                   uint64_t& rays) const;
+  bool uses_cones() const { return !reference_ && method_ != FootprintMethod::Differentials; }
   glm::dvec3 direct(const SurfaceHit& hit, const glm::dvec3& n, const glm::dvec3& ng, const glm::dvec3& albedo,
                     uint64_t& rays) const;
 
   const SceneDescription& scene_;
   const EmbreeScene& geometry_;
   const std::vector<std::unique_ptr<SurfaceTexture>>& textures_;
+  FootprintMethod method_;
+  bool reference_;
 };
 
 }  // namespace tt

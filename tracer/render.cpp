@@ -82,6 +82,14 @@ void require_aov_names(const std::vector<std::string>& names) {
   }
 }
 
+std::vector<std::string> render_channels(const RenderOptions& opt) {
+  std::vector<std::string> channels = {"R", "G", "B"};
+  for (const auto& name : opt.aovs)
+    for (const auto& g : aov_groups())
+      if (g.name == name) channels.insert(channels.end(), g.channels.begin(), g.channels.end());
+  return channels;
+}
+
 RenderOptions options_from_scene(const SceneDescription& scene) {
   RenderOptions o;
   o.filter = scene.film.filter;
@@ -117,10 +125,18 @@ Renderer::Renderer(const SceneDescription& scene, const RenderOptions& opt)
                   " out of range");
     }
     auto& slot = built_->textures[m.texture];
-    if (!slot) slot = make_surface_texture(scene.textures[m.texture], opt.filter, opt.max_aniso);
+    if (slot) continue;
+    // The reference reads level 0 bilinearly (it ignores the footprint) and the checker at points.
+    SurfaceTextureOptions t;
+    t.filter = opt.reference ? "bilinear" : opt.filter;
+    t.max_aniso = opt.max_aniso;
+    t.mip_filter = opt.mip_filter;
+    t.point_sample = opt.reference;
+    slot = make_surface_texture(scene.textures[m.texture], t);
   }
   built_->geometry = std::make_unique<EmbreeScene>(scene);
-  built_->integrator = std::make_unique<Integrator>(scene, *built_->geometry, built_->textures);
+  built_->integrator =
+      std::make_unique<Integrator>(scene, *built_->geometry, built_->textures, opt.footprint, opt.reference);
   built_->camera = std::make_unique<Camera>(scene.camera, opt.width, opt.height);
 }
 
@@ -131,8 +147,9 @@ OutputImage render(const SceneDescription& scene, const RenderOptions& opt, Rend
   std::optional<tbb::global_control> limit;
   if (opt.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(opt.threads));
   Renderer renderer(scene, opt);
+  const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   OutputImage img = renderer.run(stats);
-  if (stats) stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (stats) stats->build_seconds = build;
   return img;
 }
 
@@ -141,21 +158,18 @@ OutputImage Renderer::run(RenderStats* stats) const {
   const RenderOptions& opt = options_;
   const Integrator& integrator = *built_->integrator;
   const Camera& camera = *built_->camera;
-  std::vector<std::string> channels = {"R", "G", "B"};
+  const std::vector<std::string> channels = render_channels(opt);
   std::vector<int> offsets;  // for each AOV channel, its index in the kAovValues list
-  for (const auto& name : opt.aovs) {
-    int off = value_offset(name);
-    for (const auto& g : aov_groups()) {
-      if (g.name != name) continue;
-      for (size_t c = 0; c < g.channels.size(); ++c) {
-        channels.push_back(g.channels[c]);
-        offsets.push_back(off + int(c));
-      }
-    }
-  }
+  for (const auto& name : opt.aovs)
+    for (const auto& g : aov_groups())
+      if (g.name == name)
+        for (size_t c = 0; c < g.channels.size(); ++c) offsets.push_back(value_offset(name) + int(c));
   OutputImage img = make_output_image(opt.width, opt.height, channels);
   const int tiles_x = (opt.width + kTile - 1) / kTile, tiles_y = (opt.height + kTile - 1) / kTile;
   const double scale = spp_footprint_scale(opt.spp), inv_scale = 1.0 / scale, inv_spp = 1.0 / opt.spp;
+  RayCone cone = camera_ray_cone(scene_.camera, opt.height);  // per sample, like the differentials
+  cone.width *= scale;
+  cone.spread *= scale;
   std::atomic<uint64_t> total_rays{0};
   std::atomic<long> nonfinite{0};
 
@@ -176,7 +190,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
             ray.scale_differentials(scale);
             FirstHit first;
             // Without AOVs the first hit is not recorded (saves the footprint statistics per sample).
-            glm::dvec3 L = integrator.radiance(ray, offsets.empty() ? nullptr : &first, rays);
+            glm::dvec3 L = integrator.radiance(ray, cone, offsets.empty() ? nullptr : &first, rays);
             double v[kAovValues];
             aov_values(first, inv_scale, v);
             for (int i = 0; i < kAovValues; ++i) {
@@ -208,6 +222,12 @@ OutputImage Renderer::run(RenderStats* stats) const {
   });
 
   if (stats) {
+    stats->texture_bytes = stats->texture_base_bytes = 0;
+    for (const auto& t : built_->textures) {
+      if (!t) continue;
+      stats->texture_bytes += t->bytes();
+      stats->texture_base_bytes += t->base_bytes();
+    }
     stats->rays = total_rays.load();
     stats->nonfinite = nonfinite.load();
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

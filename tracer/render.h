@@ -25,13 +25,18 @@
 #include <string>
 #include <vector>
 
+#include "texture/mip_filter.h"
 #include "tracer/image_output.h"
+#include "tracer/ray_cone.h"
 #include "tracer/scene_description.h"
 
 namespace tt {
 
 struct RenderOptions {
   std::string filter;                     // texture filter name
+  MipFilter mip_filter = MipFilter::Box;  // low-pass filter of the textures' pyramids and rip-maps
+  FootprintMethod footprint = FootprintMethod::Differentials;  // ray differentials or ray cones
+  bool reference = false;                 // no footprint: level 0, bilinear (the supersampled truth)
   int width = 0, height = 0, spp = 1;
   uint64_t seed = 0;
   int max_aniso = 16;
@@ -43,18 +48,24 @@ struct RenderOptions {
 // The options a scene file asks for (film and filter), with every AOV.
 RenderOptions options_from_scene(const SceneDescription& scene);
 
+// The channels of the image render() makes for these options: R, G, B, then each AOV group's channels.
+std::vector<std::string> render_channels(const RenderOptions& opt);
+
 // The AOV group names, in their default order, and a check of a user's list against them.
 const std::vector<std::string>& aov_names();
 void require_aov_names(const std::vector<std::string>& names);
 
 struct RenderStats {
   uint64_t rays = 0;
-  double seconds = 0.0;
+  double seconds = 0.0;           // rendering alone (what Mrays/s divides by)
+  double build_seconds = 0.0;     // textures, their structures, the Embree scene (render() only)
   long nonfinite = 0;
+  size_t texture_bytes = 0;       // what the filters' structures hold, over every texture rendered
+  size_t texture_base_bytes = 0;  // the same textures' level 0 alone
 };
 
 // Builds everything (textures and their structures, the Embree scene, the camera) under options.threads
-// and renders once.
+// and renders once. RenderStats::seconds counts the render, build_seconds the building before it.
 OutputImage render(const SceneDescription& scene, const RenderOptions& options, RenderStats* stats = nullptr);
 
 // The same in two steps, for callers that render a built scene more than once (benchmarks). run() uses

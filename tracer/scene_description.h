@@ -64,6 +64,7 @@ struct TextureDesc {
   int resolution = 512;              // generated images: width = height
   glm::dvec3 color_a{0.9};           // checker colours, linear
   glm::dvec3 color_b{0.1};
+  size_t budget_bytes = size_t(4) << 30;  // Image: largest storage the file may declare (--texture-budget)
   // Image: texels already decoded to linear light (images embedded in imported models); when set,
   // `file` only names the source in messages and `color` is not applied again.
   std::shared_ptr<const Image> texels;

@@ -14,7 +14,7 @@ TexturePtr realize_texture(const TextureDesc& desc) {
   switch (desc.kind) {
     case TextureDesc::Kind::Image:
       if (desc.texels) return make_texture(*desc.texels, desc.file);
-      return load_texture(desc.file, desc.color);
+      return load_texture(desc.file, desc.color, desc.budget_bytes);
     case TextureDesc::Kind::GeneratedChecker:
       return make_texture(make_checker_image(desc.resolution, desc.checks, desc.color_a, desc.color_b),
                           "generated checker " + size + ", " + std::to_string(desc.checks) + " checks per uv unit");

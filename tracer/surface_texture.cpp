@@ -16,13 +16,17 @@ bool is_identity(const UvTransform& t) {
 
 class FilteredImage final : public SurfaceTexture {
  public:
-  FilteredImage(const TextureDesc& desc, TexturePtr tex, const std::string& filter, int max_aniso)
-      : uv_(desc.uv), identity_(is_identity(desc.uv)), w_(tex->width()), h_(tex->height()) {
+  FilteredImage(const TextureDesc& desc, TexturePtr tex, const SurfaceTextureOptions& o)
+      : uv_(desc.uv), identity_(is_identity(desc.uv)), w_(tex->width()), h_(tex->height()),
+        base_bytes_(tex->base().bytes()) {
     FilterOptions opt;
     opt.wrap = desc.wrap;
-    opt.max_aniso = max_aniso;
-    filter_ = make_filter(filter, std::move(tex), opt);
+    opt.max_aniso = o.max_aniso;
+    opt.mip_filter = o.mip_filter;
+    filter_ = make_filter(o.filter, std::move(tex), opt);
   }
+  size_t bytes() const override { return filter_->bytes(); }
+  size_t base_bytes() const override { return base_bytes_; }
   glm::dvec3 eval(const Footprint& surface_fp, TextureLookupInfo* info) const override {
     Footprint fp = identity_ ? surface_fp : apply_uv_transform(uv_, surface_fp);
     if (info) *info = footprint_info(fp, w_, h_);
@@ -34,6 +38,7 @@ class FilteredImage final : public SurfaceTexture {
   UvTransform uv_;
   bool identity_;  // skips the transform's trigonometry per lookup in the common case
   double w_, h_;
+  size_t base_bytes_;
   std::unique_ptr<TextureFilter> filter_;
 };
 
@@ -45,6 +50,8 @@ class ProceduralChecker final : public SurfaceTexture {
     if (info) *info = footprint_info(fp, board_.checks(), board_.checks());
     return point_ ? board_.value(fp.uv) : board_.box_filtered(fp);
   }
+  size_t bytes() const override { return 0; }
+  size_t base_bytes() const override { return 0; }
 
  private:
   UvTransform uv_;
@@ -73,10 +80,11 @@ TextureLookupInfo footprint_info(const Footprint& fp, double w, double h) {
   return info;
 }
 
-std::unique_ptr<SurfaceTexture> make_surface_texture(const TextureDesc& desc, const std::string& filter, int max_aniso) {
-  require_filter_name(filter);
-  if (desc.kind == TextureDesc::Kind::Checker) return std::make_unique<ProceduralChecker>(desc, filter == "point");
-  return std::make_unique<FilteredImage>(desc, realize_texture(desc), filter, max_aniso);
+std::unique_ptr<SurfaceTexture> make_surface_texture(const TextureDesc& desc, const SurfaceTextureOptions& opt) {
+  require_filter_name(opt.filter);
+  if (desc.kind == TextureDesc::Kind::Checker)
+    return std::make_unique<ProceduralChecker>(desc, opt.point_sample || opt.filter == "point");
+  return std::make_unique<FilteredImage>(desc, realize_texture(desc), opt);
 }
 
 }  // namespace tt

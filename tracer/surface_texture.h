@@ -5,7 +5,7 @@
 //  - image and generated textures: through the chosen filter (make_filter by name, so every filter in the
 //    catalogue works, with the texture's wrap modes and the film's max anisotropy);
 //  - the procedural checker (no texels): its closed form, the exact box-filtered mean over the footprint
-//    for every filter except "point", which reads the point value (the unfiltered reference).
+//    for every filter except "point" and the reference render, which read the point value.
 //
 // The lookup also reports what the AOVs show: the footprint's width in texels (lod.h: the longer axis;
 // for the checker one check counts as a texel) and its anisotropy (the ratio of the singular values of
@@ -32,10 +32,19 @@ class SurfaceTexture {
  public:
   virtual ~SurfaceTexture() = default;
   virtual glm::dvec3 eval(const Footprint& fp, TextureLookupInfo* info) const = 0;
+  virtual size_t bytes() const = 0;       // the filter's structure (0 for the procedural checker)
+  virtual size_t base_bytes() const = 0;  // level 0 alone (0 for the procedural checker)
 };
 
-// `filter` must be a filter_catalog() name (throws Error listing them otherwise).
-std::unique_ptr<SurfaceTexture> make_surface_texture(const TextureDesc& desc, const std::string& filter, int max_aniso);
+struct SurfaceTextureOptions {
+  std::string filter = "trilinear";       // a filter_catalog() name
+  int max_aniso = 16;
+  MipFilter mip_filter = MipFilter::Box;
+  bool point_sample = false;              // the procedural checker's point value instead of its box filter
+};
+
+// Throws Error listing the valid filters for an unknown name.
+std::unique_ptr<SurfaceTexture> make_surface_texture(const TextureDesc& desc, const SurfaceTextureOptions& opt);
 
 // lod and anisotropy of a footprint on a w x h texel grid, finite for any input.
 TextureLookupInfo footprint_info(const Footprint& fp, double w, double h);
