@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "texture/error.h"
+#include "tracer/obj_geometry.h"
 #include "tracer/scene_file.h"
 
 namespace tt {
@@ -13,7 +14,12 @@ namespace tt {
 bool is_model_file(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext == ".gltf" || ext == ".glb";
+  return ext == ".gltf" || ext == ".glb" || ext == ".obj";
+}
+
+ImportedModel import_model(const std::string& path, std::vector<std::string>* warnings) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".obj" || ext == ".OBJ" ? load_obj_model(path, warnings) : import_gltf(path, warnings);
 }
 
 void append_model(SceneDescription& scene, const ImportedModel& model, const glm::dmat4& transform) {
@@ -34,7 +40,7 @@ SceneDescription model_scene(const std::string& path) {
   SceneDescription s;
   s.file = path;
   if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no such model file");
-  const ImportedModel m = import_gltf(path, &s.warnings);
+  const ImportedModel m = import_model(path, &s.warnings);
   append_model(s, m, glm::dmat4(1.0));
   if (!m.default_filter.empty()) s.film.filter = m.default_filter;
   const glm::dvec3 centre = 0.5 * (m.bounds_min + m.bounds_max);

@@ -8,8 +8,11 @@
 
 namespace tt {
 
-// True for the extensions `tracer render` reads as a model rather than a scene file: .gltf, .glb.
+// True for the extensions `tracer render` reads as a model rather than a scene file: .gltf, .glb, .obj.
 bool is_model_file(const std::string& path);
+
+// A .obj (with its MTL) or a .gltf / .glb, by extension.
+ImportedModel import_model(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 // Appends the model's textures, materials and shapes to `scene` (re-indexing them), each shape placed
 // by `transform` (model to world) after its own node transform.

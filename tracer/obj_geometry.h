@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tracer/gltf_import.h"  // ImportedModel
 #include "tracer/scene_description.h"
 
 namespace tt {
@@ -17,5 +18,10 @@ namespace tt {
 // file, or one without triangles. When only some corners carry normals (or uvs) the mesh gets none of
 // them, and a sentence saying so is appended to `warnings`.
 MeshData load_obj_geometry(const std::string& path, std::vector<std::string>* warnings = nullptr);
+
+// The OBJ with its MTL materials (`mtllib`, searched in the OBJ's folder): one mesh shape per material
+// used, Kd as the albedo, map_Kd (sRGB) as the texture with -s, -o and -clamp mapped. A map_Kd whose
+// file does not exist throws Error naming the material and the path tried.
+ImportedModel load_obj_model(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 }  // namespace tt

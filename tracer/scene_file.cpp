@@ -166,7 +166,7 @@ class SceneReader {
       s.materials.push_back(material(doc_["materials"][i], child(child(root, "materials"), i)));
     for (size_t i = 0; i < doc_["shapes"].size(); ++i) {
       const json& j = doc_["shapes"][i];
-      if (j["type"] == "gltf")
+      if (j["type"] == "gltf" || j["type"] == "obj")
         model(j, child(child(root, "shapes"), i), s);
       else
         s.shapes.push_back(shape(j, child(child(root, "shapes"), i), s));
@@ -412,12 +412,14 @@ class SceneReader {
     return sh;
   }
 
-  // An imported glTF model: its textures, materials and meshes join the scene, placed by `transform`.
+  // An imported model (glTF, or OBJ with its MTL materials): its textures, materials and meshes join
+  // the scene, placed by `transform`.
   void model(const json& j, const JsonPath& at, SceneDescription& s) {
     const glm::dmat4 place = j.contains("transform") ? transform(j["transform"], child(at, "transform")) : glm::dmat4(1.0);
-    const std::string path = resolve_file(j["file"], child(at, "file"), "glTF").string();
+    const bool obj = j["type"] == "obj";
+    const std::string path = resolve_file(j["file"], child(at, "file"), obj ? "OBJ" : "glTF").string();
     try {
-      append_model(s, import_gltf(path, &warnings_), place);
+      append_model(s, obj ? load_obj_model(path, &warnings_) : import_gltf(path, &warnings_), place);
     } catch (const Error& e) {
       fail(child(at, "file"), e.what());
     }

@@ -187,7 +187,7 @@ const BadCase kBadCases[] = {
     {"MissingRequiredKey", [](json& d) { d["camera"].erase("eye"); },
      "camera", {"missing required key 'eye'", "a list of 3 numbers"}},
     {"MissingShapeType", [](json& d) { d["shapes"][0].erase("type"); },
-     "shapes[0]", {"missing required key 'type'", "quad, sphere, cylinder, mesh or gltf"}},
+     "shapes[0]", {"missing required key 'type'", "quad, sphere, cylinder, mesh, gltf or obj"}},
     {"UnknownShapeType", [](json& d) { d["shapes"][1]["type"] = "sphre"; },
      "shapes[1].type", {"got \"sphre\"", "did you mean 'sphere'?"}},
     {"UndefinedMaterial", [](json& d) { d["shapes"][0]["material"] = "flor"; },
