@@ -107,6 +107,17 @@ TEST(ImportGltf, BrokenFilesGiveErrorsAndUnsupportedFeaturesWarnings) {
   EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) { return w.find("skin") != std::string::npos; }));
 }
 
+// The first camera node: at its translation, looking down its -z, yfov in radians turned to degrees.
+// The values are exact in double up to the one degree conversion (1e-12).
+TEST(ImportGltf, FirstCameraNodeBecomesTheCamera) {
+  const ImportedModel m = import_gltf(kModels + "cameras/Cameras.gltf");
+  ASSERT_TRUE(m.camera);
+  EXPECT_EQ(m.camera->type, CameraDesc::Type::Perspective);
+  EXPECT_EQ(m.camera->eye, glm::dvec3(0.5, 0.5, 3.0));
+  EXPECT_EQ(m.camera->look_at, glm::dvec3(0.5, 0.5, 2.0));
+  EXPECT_NEAR(m.camera->fov_deg, 0.7 * 180.0 / 3.14159265358979323846, 1e-12);
+}
+
 // ---- KHR_texture_transform ----------------------------------------------------------------------
 
 // Bilinear lookup with clamped edges at uv (texel centres at (i + 1/2) / size), linear RGB.
