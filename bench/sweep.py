@@ -134,7 +134,7 @@ def main():
     args = ap.parse_args()
     scenes = args.scenes.split(",")
     if args.smoke:
-        scenes, args.res, args.runs, args.ref_spp = SMOKE_SCENES, "48x48", 1, 16
+        scenes, args.res, args.runs, args.ref_spp = SMOKE_SCENES, "48x48", 1, 256
     sweep = Sweep(args)
     filters = sweep.filters()
     out = Path(args.out)
