@@ -1,0 +1,81 @@
+// Ctrl-C during `tracer render`: the first SIGINT stops the render at its next tile with a message and
+// nothing under the output's final name; a second SIGINT exits at once with status 130.
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/test_paths.h"
+
+namespace tt {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Starts a render long enough (640x360 at 256 spp on one thread: minutes) that it is surely still
+// running when the signals arrive, sends `signals` SIGINTs 1 ms apart, and returns the exit status, or
+// minus the signal number when the signal killed it (so the handler's _exit(130) differs from the
+// default action's death by SIGINT). stderr goes to `err_path`.
+int render_and_interrupt(const std::string& out, const std::string& err_path, int signals, double* seconds_after) {
+  const std::string scene = test::source_dir() + "/scenes/default.json";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 2);
+    execl(test::tracer_exe().c_str(), "tracer", "render", scene.c_str(), "--res", "640x360", "--spp", "256", "--threads",
+          "1", "-o", out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Long enough for the process to start, load the scene and build its textures (~0.5 s here; 3 s margin
+  // for a loaded machine and sanitizer builds), far shorter than the render.
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  const auto sent = std::chrono::steady_clock::now();
+  for (int i = 0; i < signals; ++i) {
+    kill(pid, SIGINT);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  *seconds_after = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+TEST(InterruptCli, FirstSigintStopsTheRenderAndWritesNothing) {
+  const std::string out = test::scratch_dir() + "/interrupted.exr", err = test::scratch_dir() + "/interrupted.err";
+  fs::remove(out);
+  double after = 0.0;
+  EXPECT_EQ(render_and_interrupt(out, err, 1, &after), 1);
+  const std::string text = slurp(err);
+  EXPECT_NE(text.find("interrupted (SIGINT): image not written"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(out));
+  // One 16x16 tile at 256 spp is well under a second; 20 s only guards against "ran to completion".
+  EXPECT_LT(after, 20.0);
+  for (const auto& e : fs::directory_iterator(test::scratch_dir()))
+    EXPECT_EQ(e.path().filename().string().find("interrupted.exr"), std::string::npos) << "left " << e.path();
+}
+
+TEST(InterruptCli, SecondSigintExitsAtOnce) {
+  const std::string out = test::scratch_dir() + "/interrupted2.exr", err = test::scratch_dir() + "/interrupted2.err";
+  fs::remove(out);
+  double after = 0.0;
+  EXPECT_EQ(render_and_interrupt(out, err, 2, &after), 130) << slurp(err);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace tt
