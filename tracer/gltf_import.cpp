@@ -250,8 +250,8 @@ class GltfReader {
     if (attr("NORMAL") >= 0) mesh.normals = read_vec<glm::dvec3, 3>(attr("NORMAL"), what + ".NORMAL");
     if (attr("TEXCOORD_0") >= 0) mesh.uvs = read_vec<glm::dvec2, 2>(attr("TEXCOORD_0"), what + ".TEXCOORD_0");
     if (attr("TEXCOORD_1") >= 0) mesh.uvs1 = read_vec<glm::dvec2, 2>(attr("TEXCOORD_1"), what + ".TEXCOORD_1");
-    for (auto* set : {&mesh.normals})
-      if (!set->empty() && set->size() != n) throw Error(path_ + ": " + what + ": NORMAL count differs from POSITION count");
+    if (!mesh.normals.empty() && mesh.normals.size() != n)
+      throw Error(path_ + ": " + what + ": NORMAL count differs from POSITION count");
     for (auto* set : {&mesh.uvs, &mesh.uvs1})
       if (!set->empty() && set->size() != n) throw Error(path_ + ": " + what + ": TEXCOORD count differs from POSITION count");
     if (p.indices >= 0) {
