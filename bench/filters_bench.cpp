@@ -9,18 +9,30 @@
 //   isotropic  random uv, square footprints 0.5 .. 32 texels wide (log-uniform).
 // Each iteration filters 1024 consecutive footprints of the set (a thread starts at its own offset), so
 // items/s is lookups/s for each thread; the 2-thread rows report the total.
+//
+// Cache behaviour (docs/cache.md): every lookups/ row also reports reads/lookup and lines/lookup, the texel
+// (or table node) reads and distinct 64-byte cache lines per lookup, counted once over the whole set in
+// counting mode (texture/counted_lookup.h), outside the timed loop. lookups-tiled/ rows are the same
+// filters on pyramid / rip-map levels in the tiled layout (texture/texel_layout.h).
+//   filters_bench --workload=FILTER,SET,LAYOUT,FIRST,COUNT
+// filters footprints FIRST..FIRST+COUNT-1 of SET once inside run_workload and exits: the fixed workload
+// bench/cache_measure.sh runs under a cache simulator.
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <cstdio>
 
 #include "bench/oblique_plane.h"
+#include "texture/counted_lookup.h"
+#include "texture/error.h"
 #include "texture/filter_registry.h"
 
 namespace tt {
@@ -41,13 +53,30 @@ TexturePtr texture() {
 }
 
 // Filters are built once (rip-maps and tables are not part of a lookup's cost).
-const TextureFilter& filter(const std::string& name) {
-  static std::map<std::string, std::unique_ptr<TextureFilter>> made;
+const TextureFilter& filter(const std::string& name, TexelLayout layout = TexelLayout::RowMajor) {
+  static std::map<std::pair<std::string, TexelLayout>, std::unique_ptr<TextureFilter>> made;
   static std::mutex m;
   std::lock_guard<std::mutex> lock(m);
-  auto& f = made[name];
-  if (!f) f = make_filter(name, texture(), FilterOptions{});
+  auto& f = made[{name, layout}];
+  FilterOptions opt;
+  opt.texel_layout = layout;
+  if (!f) f = make_filter(name, texture(), opt);
   return *f;
+}
+
+// "ratioK" (cache measurement only): random uv, random orientation, minor axis 2 texels, major 2K texels.
+const std::vector<Footprint>& ratio_set(int ratio) {
+  static std::map<int, std::vector<Footprint>> made;
+  std::vector<Footprint>& s = made[ratio];
+  if (!s.empty()) return s;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  s.resize(8192);
+  for (Footprint& fp : s) {
+    const double a = 6.283185307179586 * u(rng), minor = 2.0 / kTex, major = minor * ratio;
+    fp = {{u(rng), u(rng)}, {major * std::cos(a), major * std::sin(a)}, {-minor * std::sin(a), minor * std::cos(a)}};
+  }
+  return s;
 }
 
 const std::vector<Footprint>& footprint_set(const std::string& set) {
@@ -67,12 +96,29 @@ const std::vector<Footprint>& footprint_set(const std::string& set) {
     }
     return s;
   }();
+  if (set.rfind("ratio", 0) == 0) return ratio_set(std::stoi(set.substr(5)));
   return set == "plane" ? plane : set == "shuffled" ? shuffled : isotropic;
 }
 
-void lookups(benchmark::State& state, const std::string& name, const std::string& set) {
-  const TextureFilter& f = filter(name);
+// Reads and distinct cache lines per lookup over the whole set (counting mode; not timed).
+void count_lines(benchmark::State& state, const TextureFilter& f, const std::vector<Footprint>& fps) {
+  if (!f.counts_reads() || state.thread_index() != 0) return;
+  double reads = 0.0, lines = 0.0;
+  for (const Footprint& fp : fps) {
+    LookupStats st;
+    counted_lookup(f, fp, st);
+    reads += double(st.reads);
+    lines += double(st.cache_lines);
+  }
+  state.counters["reads/lookup"] = reads / double(fps.size());
+  state.counters["lines/lookup"] = lines / double(fps.size());
+}
+
+void lookups(benchmark::State& state, const std::string& name, const std::string& set,
+             TexelLayout layout = TexelLayout::RowMajor) {
+  const TextureFilter& f = filter(name, layout);
   const std::vector<Footprint>& fps = footprint_set(set);
+  count_lines(state, f, fps);
   size_t at = (size_t(state.thread_index()) * fps.size() / 2) % fps.size();
   for (auto _ : state) {
     for (size_t k = 0; k < kChunk; ++k) {
@@ -107,6 +153,15 @@ void by_size(benchmark::State& state, const std::string& name) {
           ->Threads(2)
           ->UseRealTime();
     }
+  // The filters that read pyramid or rip-map levels, in the tiled layout (one thread: a layout changes
+  // what one lookup touches, not how threads share).
+  for (const char* name : {"mip-nearest", "trilinear", "aniso", "ewa", "ripmap"})
+    for (const char* set : {"plane", "shuffled", "isotropic"}) {
+      const std::string n = name, s = set;
+      benchmark::RegisterBenchmark(("lookups-tiled/" + n + "/" + s).c_str(),
+                                   [n, s](benchmark::State& st) { lookups(st, n, s, TexelLayout::Tiled); })
+          ->UseRealTime();
+    }
   for (const char* name : {"sat", "sat-tent", "ewa", "trilinear"}) {
     const std::string n = name;
     benchmark::RegisterBenchmark(("size/" + n).c_str(), [n](benchmark::State& st) { by_size(st, n); })
@@ -118,6 +173,42 @@ void by_size(benchmark::State& state, const std::string& name) {
 }();
 
 }  // namespace
+
+// Not inlined, so a simulator can collect inside it alone (callgrind --toggle-collect).
+[[gnu::noinline]] double run_workload(const TextureFilter& f, const std::vector<Footprint>& fps, size_t first,
+                                      size_t count) {
+  double sum = 0.0;
+  for (size_t k = first; k < first + count && k < fps.size(); ++k) sum += double(f.lookup(fps[k], nullptr).r);
+  return sum;
+}
+
+// --workload=FILTER,SET,LAYOUT,FIRST,COUNT: see the top of the file. Returns false if absent.
+bool workload(int argc, char** argv) {
+  const std::string flag = "--workload=";
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a.rfind(flag, 0) != 0) continue;
+    std::vector<std::string> parts;
+    std::stringstream ss(a.substr(flag.size()));
+    for (std::string p; std::getline(ss, p, ',');) parts.push_back(p);
+    if (parts.size() != 5) throw Error("--workload: expected FILTER,SET,LAYOUT,FIRST,COUNT, got '" + a + "'");
+    const auto layout = parse_texel_layout(parts[2]);
+    if (!layout) throw Error("--workload: unknown layout '" + parts[2] + "' (valid: row, tiled)");
+    const TextureFilter& f = filter(parts[0], *layout);
+    const double sum = run_workload(f, footprint_set(parts[1]), std::stoul(parts[3]), std::stoul(parts[4]));
+    std::printf("%s %s %s: checksum %.6f\n", parts[0].c_str(), parts[1].c_str(), parts[2].c_str(), sum);
+    return true;
+  }
+  return false;
+}
+
 }  // namespace tt
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (tt::workload(argc, argv)) return 0;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -12,6 +12,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from cache_report import cache_section  # noqa: E402
+
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "bench" / "results"
 DOCS = ROOT / "docs"
@@ -147,6 +149,7 @@ def main():
     micro = micro_table()
     if micro:
         md += ["## Micro-benchmarks", "", "From `bench/results/filters_bench.json` (Google Benchmark, medians).", ""] + micro
+    md += [""] + cache_section(DOCS)
     (DOCS / "benchmarks.md").write_text("\n".join(md) + "\n")
     print(f"report: wrote {DOCS / 'benchmarks.md'}")
 

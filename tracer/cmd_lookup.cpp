@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "texture/counted_lookup.h"
 #include "texture/filter_registry.h"
 #include "tracer/commands.h"
 #include "tracer/footprint_parse.h"
@@ -36,13 +37,16 @@ std::string json_line(const Texel& c, const LookupStats& s) {
   }
   nlohmann::json j = {{"rgba", {c.r, c.g, c.b, c.a}}, {"lod", lod_json(s.lod)}, {"levels", levels},
                       {"texels", s.texels}};
+  // Counting mode: reads seen by fetch and distinct 64-byte lines; null for filters that read elsewhere.
+  j["reads"] = s.reads < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.reads);
+  j["cache_lines"] = s.cache_lines < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.cache_lines);
   return j.dump();
 }
 
 void run(const LookupArgs& a) {
   FilterOptions opt = a.tex.filter_options();
   require_filter_name(a.tex.filter);  // before the (possibly slow) load
-  TexturePtr tex = load_texture(a.path, a.tex.color_choice(), a.tex.budget_bytes());
+  TexturePtr tex = load_texture(a.path, a.tex.color_choice());
   auto filter = make_filter(a.tex.filter, tex, opt);
   std::string line;
   long line_no = 0;
@@ -51,7 +55,7 @@ void run(const LookupArgs& a) {
     auto fp = parse_footprint_line(line, "stdin", line_no);
     if (!fp) continue;
     LookupStats stats;
-    Texel c = filter->lookup(*fp, &stats);
+    Texel c = a.json ? counted_lookup(*filter, *fp, stats) : filter->lookup(*fp, &stats);
     if (a.json) std::printf("%s\n", json_line(c, stats).c_str());
     else std::printf("%.9g %.9g %.9g %.9g\n", c.r, c.g, c.b, c.a);
   }
@@ -63,10 +67,9 @@ void add_lookup_command(CLI::App& app) {
   auto args = std::make_shared<LookupArgs>();
   CLI::App* cmd = app.add_subcommand("lookup", "filter footprints from stdin: u v dudx dvdx dudy dvdy per line");
   cmd->add_option("TEXTURE", args->path, "image file")->required();
-  cmd->add_flag("--json", args->json, "one JSON object per line: rgba, lod, levels, texels");
+  cmd->add_flag("--json", args->json, "one JSON object per line: rgba, lod, levels, texels, reads, cache_lines");
   args->tex.add_filter_options(*cmd);
   args->tex.add_color_option(*cmd);
-  args->tex.add_budget_option(*cmd);
   cmd->callback([args] { run(*args); });
 }
 

@@ -19,23 +19,15 @@ void TextureCommandOptions::add_pyramid_options(CLI::App& cmd) {
   cmd.add_option("--mip-filter", mip_filter,
                  "low-pass filter the pyramid and rip-map are built with: " + std::string(kMipFilterNames))
       ->capture_default_str();
+  cmd.add_option("--texel-layout", texel_layout,
+                 "texel order of pyramid and rip-map levels: row (row-major), tiled (8x8 tiles, Morton inside)")
+      ->capture_default_str();
 }
 
 void TextureCommandOptions::add_color_option(CLI::App& cmd) {
   cmd.add_option("--color-space", color_space, "texture encoding: auto (integer files sRGB), linear, srgb")
       ->capture_default_str();
 }
-
-void TextureCommandOptions::add_budget_option(CLI::App& cmd) {
-  // A file declares its size in a few header bytes; the budget stops a corrupt or hostile header from
-  // making us allocate gigabytes before the decode fails.
-  cmd.add_option("--texture-budget", texture_budget_mb,
-                 "largest storage one texture may need, in MiB; larger files are refused before reading")
-      ->check(CLI::Range(1.0, 1048576.0))
-      ->capture_default_str();
-}
-
-size_t TextureCommandOptions::budget_bytes() const { return size_t(texture_budget_mb * 1024.0 * 1024.0); }
 
 WrapMode parse_wrap_mode(const std::string& text) {
   auto one = [&](const std::string& s) {
@@ -55,6 +47,9 @@ FilterOptions TextureCommandOptions::filter_options() const {
   FilterOptions o;
   o.wrap = parse_wrap_mode(wrap);
   o.max_aniso = max_aniso;
+  auto layout = parse_texel_layout(texel_layout);
+  if (!layout) throw Error("--texel-layout: unknown layout '" + texel_layout + "' (valid: row, tiled)");
+  o.texel_layout = *layout;
   auto mf = parse_mip_filter(mip_filter);
   if (!mf) throw Error("--mip-filter: unknown filter '" + mip_filter + "' (valid: " + std::string(kMipFilterNames) + ")");
   o.mip_filter = *mf;
