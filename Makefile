@@ -4,7 +4,7 @@ ASAN_BUILD ?= build-asan
 JOBS       ?= $(shell nproc)
 CMAKE_GEN  := -G Ninja
 
-.PHONY: deps configure build render test sanitize bench bench-smoke clean
+.PHONY: deps configure build render test sanitize bench bench-smoke clean fuzz tsan
 
 deps:
 	@bash scripts/install-deps.sh
@@ -37,3 +37,20 @@ bench-smoke: build
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) out
+
+# Each libFuzzer target (scene loader, image loader, lookup parser) for FUZZ_SECONDS, built with clang
+# in its own folder; kept regression inputs are replayed first. Any crash fails.
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	@FUZZ_BUILD=$(FUZZ_BUILD) FUZZ_SECONDS=$(FUZZ_SECONDS) JOBS=$(JOBS) bash scripts/fuzz.sh
+
+# The renderer under ThreadSanitizer: only `tracer` is built, then a small scene is rendered on 2 threads.
+# Any race report fails (halt_on_error).
+TSAN_BUILD ?= build-tsan
+tsan: deps
+	@cmake -S . -B $(TSAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS="-fsanitize=thread -fno-omit-frame-pointer" -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread >/dev/null
+	@cmake --build $(TSAN_BUILD) -j $(JOBS) --target tracer
+	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(TSAN_BUILD)/tracer/tracer render scenes/default.json \
+	  --res 96x54 --spp 2 --threads 2 -o $(TSAN_BUILD)/tsan-default.exr

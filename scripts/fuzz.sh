@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang (ASan + UBSan) in their own folder, replays every kept
+# regression input, then fuzzes each target for FUZZ_SECONDS (default 60) from its committed corpus.
+# Any crash, sanitizer report, timeout or memory blow-up fails the script; the input is left in the
+# build folder (crash-*, timeout-*, oom-*) to be copied into tests/fuzz/regressions/<target>/.
+#   FUZZ_BUILD=build-fuzz FUZZ_SECONDS=60 JOBS=2 scripts/fuzz.sh [target...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${FUZZ_BUILD:-build-fuzz}
+seconds=${FUZZ_SECONDS:-60}
+jobs=${JOBS:-$(nproc)}
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scene fuzz_image fuzz_lookup)
+
+CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTT_FUZZ=ON >/dev/null
+cmake --build "$build" -j "$jobs" --target "${targets[@]}"
+
+# OIIO's TextureSystem teardown and leaks inside system libraries are not ours to fix here.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+for t in "${targets[@]}"; do
+  exe="$build/tests/fuzz/$t"
+  regressions=(tests/fuzz/regressions/$t/*)
+  if [ -e "${regressions[0]}" ]; then
+    echo "fuzz: $t: replaying ${#regressions[@]} regression inputs"
+    "$exe" -runs=1 "${regressions[@]}" >/dev/null 2>"$build/$t-regressions.log" || { cat "$build/$t-regressions.log"; exit 1; }
+  fi
+  work="$build/corpus/$t"  # new inputs go here, so the committed seed corpus stays small and reviewed
+  mkdir -p "$work"
+  echo "fuzz: $t: ${seconds} s"
+  "$exe" "$work" "tests/fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -max_len=65536 -artifact_prefix="$build/$t-" -print_final_stats=1 2>"$build/$t.log" ||
+    { tail -n 60 "$build/$t.log"; echo "fuzz: $t failed; input kept as $build/$t-*" >&2; exit 1; }
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/$t.log" | sed "s/^/fuzz: $t: /"
+done
