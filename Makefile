@@ -46,11 +46,11 @@ fuzz: deps
 	@FUZZ_BUILD=$(FUZZ_BUILD) FUZZ_SECONDS=$(FUZZ_SECONDS) JOBS=$(JOBS) bash scripts/fuzz.sh
 
 # The renderer under ThreadSanitizer: only `tracer` is built, then a small scene is rendered on 2 threads.
-# Any race report fails (halt_on_error).
+# Any race report fails (halt_on_error); scripts/tsan.supp says what is suppressed and why.
 TSAN_BUILD ?= build-tsan
 tsan: deps
 	@cmake -S . -B $(TSAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_FLAGS="-fsanitize=thread -fno-omit-frame-pointer" -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread >/dev/null
 	@cmake --build $(TSAN_BUILD) -j $(JOBS) --target tracer
-	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(TSAN_BUILD)/tracer/tracer render scenes/default.json \
+	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/scripts/tsan.supp $(TSAN_BUILD)/tracer/tracer render scenes/default.json \
 	  --res 96x54 --spp 2 --threads 2 -o $(TSAN_BUILD)/tsan-default.exr
