@@ -46,7 +46,7 @@ std::string json_line(const Texel& c, const LookupStats& s) {
 void run(const LookupArgs& a) {
   FilterOptions opt = a.tex.filter_options();
   require_filter_name(a.tex.filter);  // before the (possibly slow) load
-  TexturePtr tex = load_texture(a.path, a.tex.color_choice());
+  TexturePtr tex = load_texture(a.path, a.tex.color_choice(), a.tex.budget_bytes());
   auto filter = make_filter(a.tex.filter, tex, opt);
   std::string line;
   long line_no = 0;
@@ -70,6 +70,7 @@ void add_lookup_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "one JSON object per line: rgba, lod, levels, texels, reads, cache_lines");
   args->tex.add_filter_options(*cmd);
   args->tex.add_color_option(*cmd);
+  args->tex.add_budget_option(*cmd);
   cmd->callback([args] { run(*args); });
 }
 

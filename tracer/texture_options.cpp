@@ -29,6 +29,17 @@ void TextureCommandOptions::add_color_option(CLI::App& cmd) {
       ->capture_default_str();
 }
 
+void TextureCommandOptions::add_budget_option(CLI::App& cmd) {
+  // A file declares its size in a few header bytes; the budget stops a corrupt or hostile header from
+  // making us allocate gigabytes before the decode fails.
+  cmd.add_option("--texture-budget", texture_budget_mb,
+                 "largest storage one texture may need, in MiB; larger files are refused before reading")
+      ->check(CLI::Range(1.0, 1048576.0))
+      ->capture_default_str();
+}
+
+size_t TextureCommandOptions::budget_bytes() const { return size_t(texture_budget_mb * 1024.0 * 1024.0); }
+
 WrapMode parse_wrap_mode(const std::string& text) {
   auto one = [&](const std::string& s) {
     auto w = parse_wrap(s);

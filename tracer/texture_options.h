@@ -7,6 +7,7 @@
 
 #include "texture/color_space.h"
 #include "texture/filter.h"
+#include "texture/texture.h"
 
 namespace tt {
 
@@ -17,13 +18,16 @@ struct TextureCommandOptions {
   std::string mip_filter = "box";
   int max_aniso = 16;
   std::string texel_layout = "row";   // pyramid and rip-map levels: row, tiled
+  double texture_budget_mb = double(kDefaultTextureBudgetBytes >> 20);
 
   void add_filter_options(CLI::App& cmd);  // --filter, --wrap, --max-aniso, --mip-filter
   void add_pyramid_options(CLI::App& cmd); // --wrap, --mip-filter, --texel-layout (how structures are built)
   void add_color_option(CLI::App& cmd);    // --color-space
+  void add_budget_option(CLI::App& cmd);   // --texture-budget MB
 
   FilterOptions filter_options() const;    // throws Error for a bad --wrap
   ColorSpaceChoice color_choice() const;   // throws Error for a bad --color-space
+  size_t budget_bytes() const;             // --texture-budget in bytes
 };
 
 // Parses "repeat" or "repeat,clamp"; throws Error naming the value and the valid modes.
