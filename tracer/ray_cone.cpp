@@ -31,24 +31,12 @@ RayCone camera_ray_cone(const CameraDesc& cam, int film_height) {
 
 namespace {
 
-// The normal equations of [dp/du dp/dv] x = v (as in surface_hit.cpp); false when singular.
-struct TangentSolver {
-  double a, b, c, det;
-  explicit TangentSolver(const SurfaceHit& h)
-      : a(glm::dot(h.dpdu, h.dpdu)), b(glm::dot(h.dpdu, h.dpdv)), c(glm::dot(h.dpdv, h.dpdv)), det(a * c - b * b) {}
-  bool ok() const { return a > 0.0 && c > 0.0 && det > kSingular * a * c; }
-  glm::dvec2 solve(const SurfaceHit& h, const glm::dvec3& v) const {
-    const double ru = glm::dot(h.dpdu, v), rv = glm::dot(h.dpdv, v);
-    return {(c * ru - b * rv) / det, (a * rv - b * ru) / det};
-  }
-};
-
 bool finite2(const glm::dvec2& v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
 }  // namespace
 
 double mean_curvature(const SurfaceHit& hit, const glm::dvec3& d) {
-  const TangentSolver s(hit);
+  const TangentToUv s(hit);
   if (!s.ok()) return 0.0;
   // B = P^T N; H = tr(G^-1 B) / 2 with G^-1 = [c -b; -b a] / det.
   const double b11 = glm::dot(hit.dpdu, hit.dndu), b12 = glm::dot(hit.dpdu, hit.dndv);
@@ -75,7 +63,7 @@ Footprint cone_footprint(const SurfaceHit& hit, const glm::dvec3& d, double widt
   fp.uv = hit.uv;
   fp.dx = {1.0, 0.0};  // the fallback of surface_hit.h: the texture's average
   fp.dy = {0.0, 1.0};
-  const TangentSolver s(hit);
+  const TangentToUv s(hit);
   const double cos_theta = std::abs(glm::dot(hit.ng, d));
   if (!hit.uv_valid) {
     fp.dx = fp.dy = {0.0, 0.0};
@@ -88,7 +76,7 @@ Footprint cone_footprint(const SurfaceHit& hit, const glm::dvec3& d, double widt
   if (glm::dot(t1, t1) < 1e-20) t1 = hit.dpdu;
   t1 = glm::normalize(t1);
   const glm::dvec3 t2 = glm::cross(hit.ng, t1);
-  const glm::dvec2 a = s.solve(hit, along * t1), b = s.solve(hit, (anisotropic ? w : along) * t2);
+  const glm::dvec2 a = s(along * t1), b = s((anisotropic ? w : along) * t2);
   if (!finite2(a) || !finite2(b) || std::abs(a.x) + std::abs(a.y) + std::abs(b.x) + std::abs(b.y) > kMaxJacobian)
     return fp;
   fp.dx = a;

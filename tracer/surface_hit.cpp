@@ -30,13 +30,8 @@ HitDifferentials compute_differentials(const RayDifferential& rd, const SurfaceH
   glm::dvec3 dpdy = transfer(d, hit.t, hit.ng, rd.dody, rd.dddy);
   if (!finite(dpdx) || !finite(dpdy)) return out;
 
-  double a = glm::dot(hit.dpdu, hit.dpdu), b = glm::dot(hit.dpdu, hit.dpdv), c = glm::dot(hit.dpdv, hit.dpdv);
-  double det = a * c - b * b;
-  if (!(det > kSingular * a * c) || !(a > 0.0) || !(c > 0.0)) return out;
-  auto solve = [&](const glm::dvec3& dp) {
-    double ru = glm::dot(hit.dpdu, dp), rv = glm::dot(hit.dpdv, dp);
-    return glm::dvec2((c * ru - b * rv) / det, (a * rv - b * ru) / det);
-  };
+  const TangentToUv solve(hit);
+  if (!solve.ok()) return out;
   glm::dvec2 sx = solve(dpdx), sy = solve(dpdy);  // d(u, v)/dx and /dy of the parameterisation
   if (!finite_bounded(sx) || !finite_bounded(sy)) return out;
 

@@ -62,6 +62,24 @@ inline constexpr double kGrazingCos = 1e-6;
 inline constexpr double kSingular = 1e-12;
 inline constexpr double kMaxJacobian = 1e8;
 
+// The least-squares map from a tangent vector v to its (du, dv): the solution of [dp/du dp/dv] x = v by
+// the 2x2 normal equations [a b; b c] x = (dp/du . v, dp/dv . v). Exact when v lies in the tangent plane.
+struct TangentToUv {
+  double a, b, c, det;
+  explicit TangentToUv(const SurfaceHit& h)
+      : a(dot3(h.dpdu, h.dpdu)), b(dot3(h.dpdu, h.dpdv)), c(dot3(h.dpdv, h.dpdv)), det(a * c - b * b), hit(&h) {}
+  // False for a singular parameterisation (det below kSingular relative to a c, e.g. a sphere's pole).
+  bool ok() const { return a > 0.0 && c > 0.0 && det > kSingular * a * c; }
+  glm::dvec2 operator()(const glm::dvec3& v) const {
+    const double ru = dot3(hit->dpdu, v), rv = dot3(hit->dpdv, v);
+    return {(c * ru - b * rv) / det, (a * rv - b * ru) / det};
+  }
+
+ private:
+  static double dot3(const glm::dvec3& x, const glm::dvec3& y) { return x.x * y.x + x.y * y.y + x.z * y.z; }
+  const SurfaceHit* hit;
+};
+
 HitDifferentials compute_differentials(const RayDifferential& ray, const SurfaceHit& hit);
 
 // The footprint of the hit in the shape's uv: uv with J from `diff`, or the fallback J = identity.
