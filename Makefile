@@ -24,12 +24,15 @@ test: build
 # The same tests built with AddressSanitizer and UndefinedBehaviorSanitizer.
 # new_delete_type_mismatch is off because OpenImageIO 2.4's own TextureSystem::destroy frees the object
 # it made with a sized delete of the base class (inside libOpenImageIO, not in this project's code);
-# every other ASan check, leak detection included, stays on.
-ASAN_OPTIONS_CI := detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0
+# every other ASan check, leak detection included, stays on. Leaks inside OpenImageIO itself are listed in
+# tests/sanitizer/lsan.supp; matching them needs full malloc stacks (fast_unwind_on_malloc=0), because
+# the library has no frame pointers.
+ASAN_OPTIONS_CI := detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0:fast_unwind_on_malloc=0
+LSAN_OPTIONS_CI := suppressions=$(CURDIR)/tests/sanitizer/lsan.supp:print_suppressions=0
 sanitize: deps
 	@cmake -S . -B $(ASAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTT_SANITIZE=ON >/dev/null
 	@cmake --build $(ASAN_BUILD) -j $(JOBS)
-	@ASAN_OPTIONS=$(ASAN_OPTIONS_CI) UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	@ASAN_OPTIONS=$(ASAN_OPTIONS_CI) LSAN_OPTIONS=$(LSAN_OPTIONS_CI) UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
 
 bench: build
