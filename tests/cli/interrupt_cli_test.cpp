@@ -20,6 +20,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Whether process `pid` has a handler for SIGINT: bit SIGINT - 1 of the hexadecimal SigCgt mask.
+bool catches_sigint(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (SIGINT - 1)) & 1u;
+  return false;
+}
+
 // Starts a render long enough (640x360 at 256 spp on one thread: minutes) that it is surely still
 // running when the signals arrive, sends `signals` SIGINTs 1 ms apart, and returns the exit status, or
 // minus the signal number when the signal killed it (so the handler's _exit(130) differs from the
@@ -34,9 +43,11 @@ int render_and_interrupt(const std::string& out, const std::string& err_path, in
           "1", "-o", out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  // Long enough for the process to start, load the scene and build its textures (~0.5 s here; 3 s margin
-  // for a loaded machine and sanitizer builds), far shorter than the render.
-  std::this_thread::sleep_for(std::chrono::seconds(3));
+  // Wait until the process catches SIGINT (its handler is installed before rendering starts), as the
+  // kernel reports in /proc/PID/status, instead of guessing a start-up time: under a sanitizer on a
+  // loaded machine start-up alone can take seconds. Then 0.5 s more so the render is under way.
+  for (int i = 0; i < 600 && !catches_sigint(pid); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const auto sent = std::chrono::steady_clock::now();
   for (int i = 0; i < signals; ++i) {
     kill(pid, SIGINT);
