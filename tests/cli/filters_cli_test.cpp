@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "tests/support/test_paths.h"
+#include "tests/support/png_fixture.h"
 
 namespace tt {
 namespace {
@@ -12,19 +12,14 @@ namespace {
 // A 16 x 16 8-bit grey ramp written as *linear* (via --color-space linear), made once.
 const std::string& ramp16() {
   static const std::string path = [] {
-    std::string p = test::scratch_dir() + "/ramp16.png";
     std::vector<unsigned char> px(16 * 16);
     for (int i = 0; i < 256; ++i) px[size_t(i)] = (unsigned char)i;
-    auto out = OIIO::ImageOutput::create(p);
-    out->open(p, OIIO::ImageSpec(16, 16, 1, OIIO::TypeDesc::UINT8));
-    out->write_image(OIIO::TypeDesc::UINT8, px.data());
-    out->close();
-    return p;
+    return test::write_png8("ramp16.png", 16, 16, 1, px);
   }();
   return path;
 }
 
-std::string tracer(const std::string& args) { return test::tracer_exe() + " " + args; }
+std::string tracer(const std::string& args) { return test::tracer_command(args); }
 
 TEST(FiltersCli, TexinfoListsAllFourStructuresWithBytes) {
   std::string out, err;

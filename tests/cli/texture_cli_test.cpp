@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "tests/support/test_paths.h"
+#include "tests/support/png_fixture.h"
 
 namespace tt {
 namespace {
@@ -13,21 +13,16 @@ namespace {
 // A 256 x 256 8-bit RGB checker (16 texel squares) in the scratch folder, made once.
 const std::string& checker_png() {
   static const std::string path = [] {
-    std::string p = test::scratch_dir() + "/checker.png";
     std::vector<unsigned char> px(256 * 256 * 3);
     for (int y = 0; y < 256; ++y)
       for (int x = 0; x < 256; ++x)
         for (int c = 0; c < 3; ++c) px[size_t((y * 256 + x) * 3 + c)] = ((x / 16 + y / 16) % 2) ? 255 : 0;
-    auto out = OIIO::ImageOutput::create(p);
-    out->open(p, OIIO::ImageSpec(256, 256, 3, OIIO::TypeDesc::UINT8));
-    out->write_image(OIIO::TypeDesc::UINT8, px.data());
-    out->close();
-    return p;
+    return test::write_png8("checker.png", 256, 256, 3, px);
   }();
   return path;
 }
 
-std::string tracer(const std::string& args) { return test::tracer_exe() + " " + args; }
+std::string tracer(const std::string& args) { return test::tracer_command(args); }
 
 TEST(TexinfoCli, JsonListsLevelsAndBytes) {
   std::string out, err;
