@@ -15,7 +15,18 @@ EwaFilter::EwaFilter(TexturePtr tex, const FilterOptions& opt)
       wrap_(opt.wrap),
       max_aniso_(std::max(1, opt.max_aniso)),
       alpha_(opt.ewa_alpha > 0.0 ? opt.ewa_alpha : 2.0),
-      max_texels_(std::max(16, opt.ewa_max_texels)) {}
+      max_texels_(std::max(16, opt.ewa_max_texels)) {
+  const double edge = std::exp(-alpha_);  // weights fall to 0 at r = 1: no pop as a texel enters
+  for (int i = 0; i <= kWeightTableSize; ++i)
+    weights_[i] = float(std::exp(-alpha_ * double(i) / kWeightTableSize) - edge);
+  weights_[kWeightTableSize + 1] = 0.0f;
+}
+
+float EwaFilter::weight(float r2) const {
+  const float t = r2 * float(kWeightTableSize);
+  const int i = int(t);  // r2 in [0, 1]: i in [0, kWeightTableSize]
+  return weights_[i] + (t - float(i)) * (weights_[i + 1] - weights_[i]);
+}
 
 namespace {
 
@@ -47,9 +58,8 @@ Texel EwaFilter::at_level(int level, glm::dvec2 uv, const double e0[3], long lon
   const double cy = reduce_coordinate(uv.y, wrap_.v) * img.height - 0.5;
   const double half_y = std::sqrt(e.yy);
   const auto y0 = int64_t(std::ceil(cy - half_y)), y1 = int64_t(std::floor(cy + half_y));
-  const double edge = std::exp(-alpha_);  // weights fall to 0 at r = 1: no pop as a texel enters
-  glm::dvec4 sum(0.0);
-  double wsum = 0.0;
+  glm::vec4 sum(0.0f);
+  float wsum = 0.0f;
   long long read = 0;
   for (int64_t y = y0; y <= y1; ++y) {
     const double dy = double(y) - cy;
@@ -59,14 +69,23 @@ Texel EwaFilter::at_level(int level, glm::dvec2 uv, const double e0[3], long lon
     const double root = std::sqrt(disc);
     const auto x0 = int64_t(std::ceil(cx + (-B * dy - root) / A));
     const auto x1 = int64_t(std::floor(cx + (-B * dy + root) / A));
-    for (int64_t x = x0; x <= x1; ++x) {
-      const double dx = double(x) - cx;
-      const double r2 = A * dx * dx + 2.0 * B * dx * dy + C * dy * dy;
-      if (r2 > 1.0) continue;
-      const double w = std::exp(-alpha_ * r2) - edge;
-      sum += w * glm::dvec4(img.fetch(x, y, wrap_));
+    const int64_t yi = wrap_index(y, img.height, wrap_.v);  // -1: a black row (its weights still count)
+    const bool inside = x0 >= 0 && x1 < img.width;          // no wrapping along this row
+    // r^2 at x0 and its forward difference: r^2(dx + 1) - r^2(dx) = A (2 dx + 1) + 2 B dy.
+    const double dx0 = double(x0) - cx;
+    double r2 = A * dx0 * dx0 + 2.0 * B * dx0 * dy + C * dy * dy;
+    double step = A * (2.0 * dx0 + 1.0) + 2.0 * B * dy;
+    for (int64_t x = x0; x <= x1; ++x, r2 += step, step += 2.0 * A) {
+      if (!(r2 <= 1.0)) continue;  // the span's ends may round just outside the ellipse
+      const float w = weight(float(std::max(r2, 0.0)));
       wsum += w;
       ++read;
+      if (yi < 0) continue;
+      const int64_t xi = inside ? x : wrap_index(x, img.width, wrap_.u);
+      if (xi < 0) continue;
+      const Texel& t = img.texels[img.index(xi, yi)];
+      note_read(&t, sizeof(Texel));
+      sum += w * t;
     }
   }
   if (texels) *texels += read;
@@ -74,7 +93,7 @@ Texel EwaFilter::at_level(int level, glm::dvec2 uv, const double e0[3], long lon
     if (texels) *texels += 4;
     return sample_bilinear(img, uv, wrap_);
   }
-  return Texel(sum / wsum);
+  return sum / wsum;
 }
 
 Texel EwaFilter::lookup(const Footprint& fp, LookupStats* stats) const {

@@ -29,6 +29,15 @@
 // zero (possible only for alpha < 1, where the cut disc at J = 0 has radius sqrt(alpha / 2) < sqrt(2) / 2
 // and can miss every centre) falls back to bilinear at
 // that level, so no lookup divides by zero.
+//
+// Speed. The weight is read from a table of w(r^2) at kWeightTableSize + 1 even steps of r^2 in [0, 1],
+// interpolated linearly: the error of linear interpolation is at most max|w''| h^2 / 8 = alpha^2 h^2 / 8
+// (h = 1 / kWeightTableSize), 6e-6 at alpha = 2, far below a float texel's 8-bit origin. r^2 is updated
+// along each row by forward differences (r^2(x + 1) - r^2(x) is linear in x), the row's wrapped index is
+// found once per row, and sums are kept in float like the texels (at most 2 * ewa_max_texels terms, so
+// the rounding is < 1e-4 relative in the worst case and ~1e-6 typically).
+#include <array>
+
 #include "texture/filter.h"
 #include "texture/texture.h"
 
@@ -48,12 +57,16 @@ class EwaFilter final : public TextureFilter {
   // Texels in the bounding box of the level's ellipse (with the reconstruction term).
   double box_texels(int level, const double e0[3]) const;
 
+  static constexpr int kWeightTableSize = 256;
+  float weight(float r2) const;  // exp(-alpha r2) - exp(-alpha) for r2 in [0, 1], from the table
+
   TexturePtr tex_;
   const MipPyramid* pyramid_;
   WrapMode wrap_;
   int max_aniso_;
   double alpha_;
   double max_texels_;
+  std::array<float, kWeightTableSize + 2> weights_;  // one past the end, so r2 = 1 needs no branch
 };
 
 }  // namespace tt
