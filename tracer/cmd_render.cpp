@@ -41,12 +41,13 @@ void check_json_output_path(const std::string& path) {
   if (!probe) throw Error("--stats: cannot write " + path);
 }
 
+// `mip_filter` is the --mip-filter given, or "scene" when each texture used its own (box unless it names one).
 void write_stats(const std::string& path, const std::string& scene, const RenderOptions& opt, const RenderStats& s,
-                 bool cached) {
+                 bool cached, const std::string& mip_filter) {
   nlohmann::json j = {{"scene", scene},
                       {"filter", opt.reference ? "reference" : opt.filter},
                       {"footprint", footprint_method_name(opt.footprint)},
-                      {"mip_filter", std::string(to_string(opt.mip_filter))},
+                      {"mip_filter", mip_filter},
                       {"reference", opt.reference},
                       {"cached", cached},
                       {"width", opt.width},
@@ -67,7 +68,7 @@ void write_stats(const std::string& path, const std::string& scene, const Render
 struct RenderArgs {
   std::string scene;
   std::vector<std::string> outputs;
-  std::string filter, res, aov, footprint = "differentials", mip_filter = "box", stats, ref_cache = "out/refs";
+  std::string filter, res, aov, footprint = "differentials", mip_filter, stats, ref_cache = "out/refs";
   bool reference = false, no_cache = false;
   int spp = 0, threads = 0, max_aniso = 0;
   long long seed = -1;
@@ -98,8 +99,8 @@ void run_render(const RenderArgs& a) {
   FootprintMethod footprint;
   if (!parse_footprint_method(a.footprint, &footprint))
     throw Error("--footprint: unknown method '" + a.footprint + "' (valid: differentials, cones, cones-aniso)");
-  auto mip_filter = parse_mip_filter(a.mip_filter);
-  if (!mip_filter)
+  const auto mip_filter = a.mip_filter.empty() ? std::optional<MipFilter>{} : parse_mip_filter(a.mip_filter);
+  if (!a.mip_filter.empty() && !mip_filter)
     throw Error("--mip-filter: unknown filter '" + a.mip_filter + "' (valid: " + std::string(kMipFilterNames) + ")");
   if (!a.stats.empty()) check_json_output_path(a.stats);
   int width = 0, height = 0;
@@ -115,14 +116,16 @@ void run_render(const RenderArgs& a) {
 
   SceneDescription scene = load_scene_or_model(a.scene);
   for (const auto& w : scene.warnings) std::fprintf(stderr, "tracer: warning: %s\n", w.c_str());
-  for (TextureDesc& t : scene.textures) t.budget_bytes = a.tex.budget_bytes();
+  for (TextureDesc& t : scene.textures) {
+    t.budget_bytes = a.tex.budget_bytes();
+    if (mip_filter) t.mip_filter = *mip_filter;  // the command line overrides the scene file's choice
+  }
   RenderOptions opt = options_from_scene(scene);
   if (!a.filter.empty()) opt.filter = a.filter;
   require_filter_name(opt.filter);
   if (a.spp > 0) opt.spp = a.spp;
   else if (a.reference) opt.spp = kDefaultReferenceSpp;
   opt.footprint = footprint;
-  opt.mip_filter = *mip_filter;
   opt.reference = a.reference;
   if (width > 0) {
     opt.width = width;
@@ -157,7 +160,7 @@ void run_render(const RenderArgs& a) {
   }
   throw_if_interrupted("image");
   for (const auto& o : outputs) write_image(o, img);
-  if (!a.stats.empty()) write_stats(a.stats, a.scene, opt, stats, cached.has_value());
+  if (!a.stats.empty()) write_stats(a.stats, a.scene, opt, stats, cached.has_value(), a.mip_filter.empty() ? "scene" : a.mip_filter);
 
   std::string names;
   for (const auto& o : outputs) names += (names.empty() ? "" : ", ") + o;
@@ -191,8 +194,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--footprint", args->footprint, "footprint method: differentials, cones, cones-aniso")
       ->capture_default_str();
   cmd->add_option("--mip-filter", args->mip_filter,
-                  "low-pass filter of the pyramids and rip-maps: " + std::string(kMipFilterNames))
-      ->capture_default_str();
+                  "low-pass filter of every texture's pyramid and rip-map, overriding the scene file's: " +
+                      std::string(kMipFilterNames) + " (default: each texture's own, box unless it names one)");
   cmd->add_flag("--reference", args->reference,
                 "the high-sample reference: level-0 bilinear textures, no footprint, " +
                     std::to_string(kDefaultReferenceSpp) + " spp unless --spp; cached");

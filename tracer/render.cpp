@@ -130,7 +130,7 @@ Renderer::Renderer(const SceneDescription& scene, const RenderOptions& opt)
     SurfaceTextureOptions t;
     t.filter = opt.reference ? "bilinear" : opt.filter;
     t.max_aniso = opt.max_aniso;
-    t.mip_filter = opt.mip_filter;
+    t.mip_filter = scene.textures[m.texture].mip_filter.value_or(opt.mip_filter);
     t.point_sample = opt.reference;
     slot = make_surface_texture(scene.textures[m.texture], t);
   }

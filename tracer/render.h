@@ -34,7 +34,7 @@ namespace tt {
 
 struct RenderOptions {
   std::string filter;                     // texture filter name
-  MipFilter mip_filter = MipFilter::Box;  // low-pass filter of the textures' pyramids and rip-maps
+  MipFilter mip_filter = MipFilter::Box;  // pyramid/rip-map low-pass filter of textures that name none
   FootprintMethod footprint = FootprintMethod::Differentials;  // ray differentials or ray cones
   bool reference = false;                 // no footprint: level 0, bilinear (the supersampled truth)
   int width = 0, height = 0, spp = 1;

@@ -6,6 +6,7 @@
 // World space is right-handed with +y up. Angles are in degrees in files and here.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include <glm/vec3.hpp>
 
 #include "texture/color_space.h"
+#include "texture/mip_filter.h"
 #include "texture/wrap.h"
 
 namespace tt {
@@ -59,6 +61,9 @@ struct TextureDesc {
   std::string file;                  // Image: absolute path (resolved against the scene file's folder)
   ColorSpaceChoice color = ColorSpaceChoice::Auto;
   WrapMode wrap;
+  // Image and generated textures: the low-pass filter of their pyramid and rip-map (the scene file's
+  // `mip_filter`); unset means box. A render's --mip-filter, when given, overrides it for every texture.
+  std::optional<MipFilter> mip_filter;
   UvTransform uv;
   int checks = 8;                    // checks per uv unit along each axis (Checker, GeneratedChecker, UvGrid)
   int resolution = 512;              // generated images: width = height

@@ -15,6 +15,7 @@
 
 #include "texture/error.h"
 #include "texture/filter_registry.h"
+#include "texture/mip_filter.h"
 #include "tracer/json_path.h"
 #include "tracer/model_scene.h"
 #include "tracer/obj_geometry.h"
@@ -268,6 +269,7 @@ class SceneReader {
                                     "; expected at most the resolution (" +
                                     std::to_string(t.resolution) + "): a check or grid cell needs at least one texel");
     if (j.contains("wrap")) t.wrap = wrap(j["wrap"]);
+    if (j.contains("mip_filter")) t.mip_filter = parse_mip_filter(j["mip_filter"].get<std::string>());  // schema-checked
     if (j.contains("uv_transform")) t.uv = uv_transform(j["uv_transform"], child(at, "uv_transform"));
     return t;
   }

@@ -1,9 +1,11 @@
 // `tracer render` end to end: the files it writes, the options it takes and the errors it gives.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 #include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/support/test_paths.h"
 
@@ -87,6 +89,35 @@ TEST(RenderCli, MissingSceneNamesTheFile) {
   std::string err;
   EXPECT_NE(render(test::scratch_dir() + "/no-such-scene.json", &err), 0);
   EXPECT_NE(err.find("no-such-scene.json"), std::string::npos) << err;
+}
+
+std::vector<float> exr_pixels(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) return {};
+  const OIIO::ImageSpec& spec = in->spec();
+  std::vector<float> px(size_t(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data())) return {};
+  return px;
+}
+
+// The scene file's per-texture mip_filter builds the pyramid; --mip-filter overrides it for every texture.
+TEST(RenderCli, MipFilterOfTheSceneFileAndItsOverride) {
+  const std::string dir = test::scratch_dir();
+  nlohmann::json doc = nlohmann::json::parse(std::ifstream(scene("zone-plate.json")));
+  for (auto& t : doc["textures"]) t["mip_filter"] = "kaiser";
+  const std::string kaiser_scene = dir + "/zone-plate-kaiser.json";
+  std::ofstream(kaiser_scene) << doc.dump(2);
+  const std::string common = " --res 24x24 --spp 1 --aov none --filter trilinear -o ";
+  std::string err;
+  ASSERT_EQ(render(scene("zone-plate.json") + common + dir + "/zp-box.exr", &err), 0) << err;
+  ASSERT_EQ(render(kaiser_scene + common + dir + "/zp-kaiser.exr --stats " + dir + "/zp-kaiser.json", &err), 0) << err;
+  ASSERT_EQ(render(kaiser_scene + common + dir + "/zp-override.exr --mip-filter box", &err), 0) << err;
+  const auto box = exr_pixels(dir + "/zp-box.exr"), kaiser = exr_pixels(dir + "/zp-kaiser.exr");
+  ASSERT_FALSE(box.empty());
+  EXPECT_NE(box, kaiser);                                // the scene file's kaiser pyramid shows
+  EXPECT_EQ(box, exr_pixels(dir + "/zp-override.exr"));  // and --mip-filter box undoes it
+  const auto stats = nlohmann::json::parse(std::ifstream(dir + "/zp-kaiser.json"));
+  EXPECT_EQ(stats["mip_filter"], "scene");
 }
 
 }  // namespace

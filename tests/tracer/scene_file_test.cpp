@@ -146,6 +146,13 @@ TEST(SceneFile, TheBaseSceneOfTheBadCasesIsValid) {
   EXPECT_EQ(s.shapes[2].mesh.indices.size(), 3u);
 }
 
+TEST(SceneFile, MipFilterIsPerTextureAndUnsetByDefault) {
+  json doc = base_scene();
+  EXPECT_FALSE(parse_scene(doc, "a.json", ".").textures[0].mip_filter.has_value());
+  doc["textures"][0]["mip_filter"] = "kaiser";
+  EXPECT_EQ(parse_scene(doc, "a.json", ".").textures[0].mip_filter, MipFilter::Kaiser);
+}
+
 glm::dvec3 apply(const glm::dmat4& m, glm::dvec3 p) { return glm::dvec3(m * glm::dvec4(p, 1.0)); }
 
 TEST(SceneFile, TransformsComposeInTheOrderWritten) {
@@ -219,6 +226,11 @@ const BadCase kBadCases[] = {
      "materials[1].reflectance[1]", {"got -0.5", "a number >= 0"}},
     {"BadWrapMode", [](json& d) { d["textures"][0]["wrap"] = "repat"; },
      "textures[0].wrap", {"got \"repat\"", "a wrap mode (repeat, clamp, mirror, black)"}},
+    {"BadMipFilter", [](json& d) { d["textures"][0]["mip_filter"] = "lanczos"; },
+     "textures[0].mip_filter", {"got \"lanczos\"", "a pyramid low-pass filter: box, tent, lanczos3 or kaiser"}},
+    {"MipFilterOnTheProceduralChecker",
+     [](json& d) { d["textures"][0] = json::parse(R"({"name": "grid", "type": "checker", "mip_filter": "tent"})"); },
+     "textures[0].mip_filter", {"unknown key 'mip_filter'", "valid keys here: checks"}},
     {"KeyNotForThisPattern",
      [](json& d) { d["textures"][0]["pattern"] = "zone_plate"; },
      "textures[0].checks", {"does not apply to pattern 'zone_plate'"}},

@@ -58,5 +58,25 @@ TEST(SceneRender, EveryFilterOnTheGrazingCheckerPlaneAndTheDefaultScene) {
   }
 }
 
+// A texture's own mip_filter builds its pyramid; the render's mip_filter is only the default of textures
+// that name none. The zone plate minified on a tilted plane reads coarse levels everywhere, so the
+// filter that built them must show in the pixels.
+TEST(SceneRender, PerTextureMipFilterBuildsThatTexturesPyramid) {
+  SceneDescription s = load_scene_file((fs::path(test::source_dir()) / "scenes" / "zone-plate.json").string());
+  ASSERT_FALSE(s.textures.empty());
+  RenderOptions o = tiny(s);
+  o.spp = 1;
+  o.filter = "trilinear";
+  o.aovs = {};
+  const OutputImage box = render(s, o);
+  o.mip_filter = MipFilter::Lanczos3;  // the default of textures that name none
+  const OutputImage by_default = render(s, o);
+  o.mip_filter = MipFilter::Box;
+  for (TextureDesc& t : s.textures) t.mip_filter = MipFilter::Lanczos3;
+  const OutputImage by_texture = render(s, o);
+  EXPECT_EQ(by_texture.data, by_default.data);  // the same pyramids, so the same bits
+  EXPECT_NE(by_texture.data, box.data);
+}
+
 }  // namespace
 }  // namespace tt
