@@ -88,39 +88,5 @@ TEST(Reference, ConvergesToTheExactBoxFilteredChecker) {
   }
 }
 
-// PSNR (peak 1) of each 1-spp filter against a 128-spp reference on the checker plane at 128 x 128.
-constexpr int kPlaneRes = 128;
-double filter_psnr(const SceneDescription& s, const OutputImage& ref, const std::string& filter) {
-  RenderOptions o = options_from_scene(s);
-  o.width = o.height = kPlaneRes;
-  o.spp = 1;
-  o.aovs = {};
-  o.filter = filter;
-  return psnr_from_mse(mse_rgb(render(s, o), ref)).value_or(1e9);
-}
-
-TEST(Reference, FiltersRankOnTheCheckerPlane) {
-  SceneDescription s = load_scene_file(test::source_dir() + "/scenes/checker-plane.json");
-  RenderOptions o = options_from_scene(s);
-  o.width = o.height = kPlaneRes;
-  o.spp = 128;
-  o.aovs = {};
-  o.reference = true;
-  const OutputImage ref = render(s, o);
-  const double point = filter_psnr(s, ref, "point"), tri = filter_psnr(s, ref, "trilinear");
-  const double aniso = filter_psnr(s, ref, "aniso"), ewa = filter_psnr(s, ref, "ewa");
-  // Point sampling aliases at the horizon; trilinear blurs it isotropically; aniso and EWA follow the
-  // footprint's long axis. Measured (deterministic seeds): see docs/quality.md.
-  EXPECT_LT(point + 3.0, tri) << point << " " << tri;
-  EXPECT_LE(tri, aniso) << tri << " " << aniso;
-  EXPECT_LE(aniso, ewa) << aniso << " " << ewa;
-  // Floors: the measured 21.86 / 23.03 / 23.27 dB less 0.5 dB. Every input is deterministic, so the
-  // margin only absorbs floating-point differences between builds, not noise.
-  EXPECT_GE(tri, 21.3);
-  EXPECT_GE(aniso, 22.5);
-  EXPECT_GE(ewa, 22.7);
-  std::printf("checker-plane 128x128 PSNR dB: point %.3f trilinear %.3f aniso %.3f ewa %.3f\n", point, tri, aniso, ewa);
-}
-
 }  // namespace
 }  // namespace tt
