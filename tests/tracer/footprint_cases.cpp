@@ -105,6 +105,17 @@ ShapeDesc& ground(SceneDescription& s, int material, const glm::dmat4& transform
   return add_quad(s, material, transform, {size, size}, glm::dvec2(size / world_per_uv));
 }
 
+// A case whose scene has a specular material (index 0) and a diffuse one (index 1), seen through `cam`.
+FootprintCase specular_case(const std::string& name, const CameraDesc& cam, MaterialDesc::Kind kind, double ior = 1.5) {
+  FootprintCase c;
+  c.name = name;
+  c.scene = base_scene(cam);
+  add_material(c.scene, kind, ior);
+  add_material(c.scene, MaterialDesc::Kind::Diffuse);
+  return c;
+}
+constexpr int kSpecular = 0, kDiffuse = 1;
+
 }  // namespace
 
 double chosen_level(const glm::dvec2& dx, const glm::dvec2& dy) {
@@ -202,18 +213,14 @@ FootprintCase cylinder_inside_case() {
 // and every direction mirrored, D' = D - 2 (D . n) n (dD' likewise, the map being linear). So J is the
 // plane's closed form for that camera.
 FootprintCase flat_mirror_case() {
-  FootprintCase c;
-  c.name = "flat-mirror";
-  c.scene = base_scene(pinhole({0, 0, 4}, {0, 0, 0}, 30.0));
-  const int mirror = add_material(c.scene, MaterialDesc::Kind::Mirror);
-  const int diffuse = add_material(c.scene, MaterialDesc::Kind::Diffuse);
+  FootprintCase c = specular_case("flat-mirror", pinhole({0, 0, 4}, {0, 0, 0}, 30.0), MaterialDesc::Kind::Mirror);
   // Mirror through the origin with normal (1, 0, 1) / sqrt 2: the view (-z) leaves along +x.
-  add_quad(c.scene, mirror, glm::rotate(glm::dmat4(1.0), glm::radians(45.0), glm::dvec3(0, 1, 0)) * facing_plus_z({0, 0, 0}),
+  add_quad(c.scene, kSpecular, glm::rotate(glm::dmat4(1.0), glm::radians(45.0), glm::dvec3(0, 1, 0)) * facing_plus_z({0, 0, 0}),
            {40, 40});
   // The target: a plane at x = 5 facing -x (Rz(90) takes the quad's +y there), turned 20 degrees about y.
   const glm::dmat4 wall = glm::rotate(glm::rotate(glm::translate(glm::dmat4(1.0), {5, 0, 0}), glm::radians(20.0), glm::dvec3(0, 1, 0)),
                                       glm::radians(90.0), glm::dvec3(0, 0, 1));
-  ground(c.scene, diffuse, wall, 400.0, 2.0);
+  ground(c.scene, kDiffuse, wall, 400.0, 2.0);
   c.step = 1;
   c.shape = 1;
   c.closed_form = [s = c.scene](double x, double y) -> std::optional<Jacobian> {
@@ -239,15 +246,12 @@ FootprintCase flat_mirror_case() {
 //     dg = dd_h L(s) + d_h (d_h . dd_h) [A (1 - s^2)^(-3/2) + T / n^3 (1 - s^2 / n^2)^(-3/2)],
 // regular at s = 0; dd comes from the camera's dD through the normalisation (ray.h).
 FootprintCase glass_slab_case() {
-  FootprintCase c;
-  c.name = "glass-slab";
-  c.scene = base_scene(pinhole({0, 3, 3}, {0, 0, -1}, 40.0));
   const double ior = 1.5, T = 0.6, top = 1.0;
-  const int glass = add_material(c.scene, MaterialDesc::Kind::Glass, ior);
-  const int diffuse = add_material(c.scene, MaterialDesc::Kind::Diffuse);
-  add_quad(c.scene, glass, glm::translate(glm::dmat4(1.0), {0, top, 0}), {400, 400});
-  add_quad(c.scene, glass, glm::rotate(glm::translate(glm::dmat4(1.0), {0, top - T, 0}), kPi, glm::dvec3(1, 0, 0)), {400, 400});
-  ground(c.scene, diffuse, glm::dmat4(1.0), 40.0, 2.0);
+  FootprintCase c = specular_case("glass-slab", pinhole({0, 3, 3}, {0, 0, -1}, 40.0), MaterialDesc::Kind::Glass, ior);
+  add_quad(c.scene, kSpecular, glm::translate(glm::dmat4(1.0), {0, top, 0}), {400, 400});
+  add_quad(c.scene, kSpecular, glm::rotate(glm::translate(glm::dmat4(1.0), {0, top - T, 0}), kPi, glm::dvec3(1, 0, 0)),
+           {400, 400});
+  ground(c.scene, kDiffuse, glm::dmat4(1.0), 40.0, 2.0);
   c.step = 2;
   c.shape = 2;
   c.closed_form = [s = c.scene, ior, T](double x, double y) -> std::optional<Jacobian> {
@@ -273,13 +277,9 @@ FootprintCase glass_slab_case() {
 
 // A mirror sphere over a textured ground: the ground as the sphere's lower half reflects it.
 FootprintCase mirror_sphere_case() {
-  FootprintCase c;
-  c.name = "mirror-sphere";
-  c.scene = base_scene(pinhole({0, 1.5, 4}, {0, 0, 0}, 35.0));
-  const int mirror = add_material(c.scene, MaterialDesc::Kind::Mirror);
-  const int diffuse = add_material(c.scene, MaterialDesc::Kind::Diffuse);
-  add_sphere(c.scene, mirror, {0, 0, 0}, 1.0);
-  ground(c.scene, diffuse, glm::translate(glm::dmat4(1.0), {0, -1.2, 0}), 200.0, 1.0);
+  FootprintCase c = specular_case("mirror-sphere", pinhole({0, 1.5, 4}, {0, 0, 0}, 35.0), MaterialDesc::Kind::Mirror);
+  add_sphere(c.scene, kSpecular, {0, 0, 0}, 1.0);
+  ground(c.scene, kDiffuse, glm::translate(glm::dmat4(1.0), {0, -1.2, 0}), 200.0, 1.0);
   c.step = 1;
   c.shape = 1;
   return c;
@@ -302,13 +302,9 @@ FootprintCase mirror_tube_case(int bounces) {
 
 // A glass sphere (index 1.5) over a textured ground: the ground as seen through it, refracted in and out.
 FootprintCase glass_sphere_case() {
-  FootprintCase c;
-  c.name = "glass-sphere";
-  c.scene = base_scene(pinhole({0, 2.5, 3.5}, {0, 0, 0}, 35.0));
-  const int glass = add_material(c.scene, MaterialDesc::Kind::Glass, 1.5);
-  const int diffuse = add_material(c.scene, MaterialDesc::Kind::Diffuse);
-  add_sphere(c.scene, glass, {0, 0, 0}, 1.0);
-  ground(c.scene, diffuse, glm::translate(glm::dmat4(1.0), {0, -1.1, 0}), 200.0, 1.0);
+  FootprintCase c = specular_case("glass-sphere", pinhole({0, 2.5, 3.5}, {0, 0, 0}, 35.0), MaterialDesc::Kind::Glass);
+  add_sphere(c.scene, kSpecular, {0, 0, 0}, 1.0);
+  ground(c.scene, kDiffuse, glm::translate(glm::dmat4(1.0), {0, -1.1, 0}), 200.0, 1.0);
   c.step = 2;
   c.shape = 1;
   return c;
