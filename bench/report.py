@@ -23,11 +23,12 @@ IMG = DOCS / "img" / "bench"
 def load_rows():
     scenes = {}
     for path in sorted(RESULTS.glob("*.csv")):
-        if path.stem.endswith("-smoke"):
+        if path.stem.endswith("-smoke") or path.stem == "mip-build":
             continue
         with open(path) as f:
             rows = list(csv.DictReader(f))
         for r in rows:
+            r.setdefault("mip_filter", "box")
             for k in ("spp",):
                 r[k] = int(r[k])
             for k in ("render_ms_median", "mrays_per_s", "memory_ratio", "rmse", "psnr_db", "ssim", "flip"):
@@ -102,6 +103,102 @@ def headline(rows):
     return ewa, point64
 
 
+def headline_section(scenes):
+    """Per scene: ewa at 1 spp against point sampling at 64 spp, in error and time."""
+    lines = ["## Headline: one filtered sample against 64 point samples", "",
+             "Per scene, `ewa` at 1 spp against point sampling at 64 spp (the supersampling a renderer without "
+             "texture filtering would need), both against the same reference. Target: lower error, at least "
+             "10x faster.", "",
+             "| scene | ewa FLIP | point 64 FLIP | ewa PSNR dB | point 64 PSNR dB | ewa ms | point 64 ms | speed-up |"
+             " lower error (FLIP / PSNR) |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+    for scene, rows in scenes.items():
+        h = headline(rows)
+        if not h:
+            continue
+        e, p = h
+        lines.append(f"| {scene} | {e['flip']:.4f} | {p['flip']:.4f} | {e['psnr_db']:.2f} | {p['psnr_db']:.2f} | "
+                     f"{e['render_ms_median']:.1f} | {p['render_ms_median']:.1f} | "
+                     f"{p['render_ms_median'] / e['render_ms_median']:.1f}x | "
+                     f"{'yes' if e['flip'] < p['flip'] else 'no'} / {'yes' if e['psnr_db'] > p['psnr_db'] else 'no'} |")
+    return lines + [""]
+
+
+def mip_section(scenes):
+    """The pyramid low-pass filters: error with trilinear and ewa, and build time per megapixel."""
+    lines = ["## Pyramid low-pass filters (`--mip-filter`)", "",
+             "Each pyramid and rip-map filter (`texture/mip_filter.h`) under `trilinear` and `ewa` at 1 spp. "
+             "Build time: `tracer texinfo --json --mip-filter NAME` on a 2048² noise texture, median of the runs, "
+             "per megapixel of level 0.", ""]
+    any_rows = False
+    for scene, rows in scenes.items():
+        mips = sorted({r["mip_filter"] for r in rows})
+        if len(mips) < 2:
+            continue
+        any_rows = True
+        lines += [f"### {scene}", "", "| filter | mip filter | PSNR dB | SSIM | FLIP | time ms |", "|---|---|---:|---:|---:|---:|"]
+        for r in sorted((r for r in rows if r["spp"] == 1 and r["filter"] in ("trilinear", "ewa")),
+                        key=lambda r: (r["filter"], r["mip_filter"] != "box", r["mip_filter"])):
+            lines.append(f"| {r['filter']} | {r['mip_filter']} | {r['psnr_db']:.2f} | {r['ssim']:.4f} | {r['flip']:.4f} | "
+                         f"{r['render_ms_median']:.1f} |")
+        lines.append("")
+    build = RESULTS / "mip-build.csv"
+    if build.exists():
+        with open(build) as f:
+            rows = list(csv.DictReader(f))
+        lines += ["| structure | mip filter | build ms | ms per megapixel |", "|---|---|---:|---:|"]
+        for r in rows:
+            lines.append(f"| {r['structure']} | {r['mip_filter']} | {float(r['build_ms_median']):.1f} | "
+                         f"{float(r['ms_per_mpix']):.1f} |")
+        lines.append("")
+    return lines if any_rows or build.exists() else []
+
+
+def medians(name):
+    """run_name -> the median's counters, from bench/results/NAME.json (Google Benchmark, aggregates)."""
+    path = RESULTS / f"{name}.json"
+    if not path.exists():
+        return {}
+    out = {}
+    for b in json.loads(path.read_text()).get("benchmarks", []):
+        if b.get("aggregate_name") == "median":
+            out[b["run_name"]] = b
+    return out
+
+
+def ratio_section():
+    """The targets stated as ratios measured in one run: ours against OIIO, 2-thread scaling, the renderer
+    against raw Embree."""
+    lines = []
+    f = medians("filters_bench")
+    rate = lambda run: f.get(run, {}).get("items_per_second")  # noqa: E731
+    if f:
+        lines += ["## Ratios measured side by side", "",
+                  "Medians of `filters_bench --benchmark_repetitions=5` (lookups/s on a 1024² noise texture; sets in "
+                  "`bench/filters_bench.cpp`). Targets: trilinear ours/OIIO >= 4, ewa / oiio-aniso (max_aniso 16) >= 2, "
+                  "2-thread scaling >= 1.8.", "",
+                  "| set | trilinear / oiio-trilinear | ewa / oiio-aniso | trilinear 2T/1T | ewa 2T/1T | oiio-trilinear 2T/1T |",
+                  "|---|---:|---:|---:|---:|---:|"]
+        for s in ("plane", "shuffled", "isotropic"):
+            one = lambda n: rate(f"lookups/{n}/{s}/real_time/threads:1")  # noqa: E731
+            two = lambda n: rate(f"lookups/{n}/{s}/real_time/threads:2")  # noqa: E731
+            cell = lambda a, b: f"{a / b:.2f}x" if a and b else "n/a"  # noqa: E731
+            lines.append(f"| {s} | {cell(one('trilinear'), one('oiio-trilinear'))} | {cell(one('ewa'), one('oiio-aniso'))} | "
+                         f"{cell(two('trilinear'), one('trilinear'))} | {cell(two('ewa'), one('ewa'))} | "
+                         f"{cell(two('oiio-trilinear'), one('oiio-trilinear'))} |")
+        lines.append("")
+    r = medians("render_bench")
+    if r:
+        get = lambda n: r.get(n, {}).get("rays/s")  # noqa: E731
+        render1, render2 = get("BM_Render/threads:1/real_time"), get("BM_Render/threads:2/real_time")
+        raw1 = get("BM_RawIntersect/threads:1/real_time")
+        if render1 and raw1:
+            lines += ["Renderer against raw `rtcIntersect1` on the same camera rays (`render_bench`, medians): "
+                      f"1 thread {render1 / 1e6:.2f} M rays/s against {raw1 / 1e6:.2f} M ({render1 / raw1:.0%}; target 50 %)"
+                      + (f", 2-thread scaling {render2 / render1:.2f}x (target 1.8x)." if render2 else "."), ""]
+    return lines
+
+
 def micro_table():
     path = RESULTS / "filters_bench.json"
     if not path.exists():
@@ -126,6 +223,9 @@ def main():
           "high-sample reference (`tracer render --reference`). FLIP is the mean of flip-evaluator's LDR map on "
           "the sRGB PNGs; PSNR uses peak 1 on linear RGB; memory is the texture structure's bytes over the "
           "base texture's.", ""]
+    all_rows = scenes
+    scenes = {s: [r for r in rows if r["mip_filter"] == "box"] for s, rows in scenes.items()}
+    md += headline_section(scenes)
     for scene, rows in scenes.items():
         md += [f"## {scene}", "", f"Resolution {rows[0]['res']}.", "",
                "| configuration | time ms | Mrays/s | memory | PSNR dB | SSIM | FLIP |",
@@ -146,6 +246,8 @@ def main():
         sheet = contact_sheet(scene, rows)
         md += ["", f"![{scene}: error against time]({pareto_png.relative_to(DOCS)})", "",
                f"![{scene}: crops, reference and each 1-spp filter, heatmaps below]({sheet.relative_to(DOCS)})", ""]
+    md += mip_section(all_rows)
+    md += ratio_section()
     micro = micro_table()
     if micro:
         md += ["## Micro-benchmarks", "", "From `bench/results/filters_bench.json` (Google Benchmark, medians).", ""] + micro

@@ -26,6 +26,11 @@ SCENES = ["checker-plane", "tunnel", "zone-plate", "mirror-sphere", "default", "
 SMOKE_SCENES = ["checker-plane"]
 SUPERSAMPLED = ["point", "bilinear"]
 SUPERSAMPLE_SPP = [1, 4, 16, 64]
+# The pyramid low-pass filters (--mip-filter), each with trilinear and ewa, on the scenes that show them best.
+MIP_SCENES = ["zone-plate", "checker-plane"]
+MIP_FILTERS = ["box", "tent", "lanczos3", "kaiser"]
+MIP_TEXTURE_FILTERS = ["trilinear", "ewa"]
+MIP_BUILD_SIZE = 2048  # the noise texture whose structures' build time is measured, per megapixel
 
 
 def run(cmd, **kw):
@@ -54,6 +59,31 @@ class Sweep:
         self.cache = self.work / "cache"
         self.cache.mkdir(parents=True, exist_ok=True)
         self.tracer_key = file_hash(self.tracer)
+        self.smoke = args.smoke
+
+    def mip_build_times(self):
+        """Build time of the pyramid and rip-map with each --mip-filter on one noise texture, in ms per
+        megapixel of level 0 (median of the runs), from `tracer texinfo --json`."""
+        import numpy as np
+        import matplotlib.pyplot as plt
+        tex = self.work / f"noise-{MIP_BUILD_SIZE}.png"
+        if not tex.exists():
+            rng = np.random.default_rng(7)
+            plt.imsave(tex, rng.random((MIP_BUILD_SIZE, MIP_BUILD_SIZE, 3)))
+        mpix = MIP_BUILD_SIZE * MIP_BUILD_SIZE / 1e6
+        rows = []
+        for mip in MIP_FILTERS:
+            times = {}
+            for _ in range(self.runs):
+                info = json.loads(run([self.tracer, "texinfo", str(tex), "--json", "--mip-filter", mip]))
+                for s in info["structures"]:
+                    if s["name"] in ("pyramid", "rip-map"):  # what --mip-filter changes
+                        times.setdefault(s["name"], []).append(s["build_ms"])
+            for structure, t in times.items():
+                rows.append({"mip_filter": mip, "structure": structure, "size": MIP_BUILD_SIZE,
+                             "build_ms_median": statistics.median(t), "ms_per_mpix": statistics.median(t) / mpix})
+                print(f"  build {structure:10s} {mip:8s} {statistics.median(t) / mpix:8.2f} ms/MP", flush=True)
+        return rows
 
     def filters(self):
         listing = json.loads(run([self.tracer, "filters", "--json"]))
@@ -72,23 +102,24 @@ class Sweep:
                  "--threads", str(self.threads), "-o", str(out), "-o", str(png)])
         return out, png
 
-    def measure(self, scene_path, ref_exr, ref_png, filt, spp):
-        key = self.key(file_hash(scene_path), filt, spp, self.res, self.runs, self.ref_spp, self.threads)
+    def measure(self, scene_path, ref_exr, ref_png, filt, spp, mip="box"):
+        key = self.key(file_hash(scene_path), filt, spp, mip, self.res, self.runs, self.ref_spp, self.threads)
         cached = self.cache / f"{key}.json"
         if cached.exists():
             return json.loads(cached.read_text())
-        stem = self.work / scene_path.stem / f"{filt}-{spp}spp"
+        stem = self.work / scene_path.stem / (f"{filt}-{spp}spp" + ("" if mip == "box" else f"-{mip}"))
         exr, png, stats_file = stem.with_suffix(".exr"), stem.with_suffix(".png"), stem.with_suffix(".stats.json")
         times, stats = [], None
         for _ in range(self.runs):
             run([self.tracer, "render", str(scene_path), "--filter", filt, "--spp", str(spp), "--res", self.res,
-                 "--threads", str(self.threads), "-o", str(exr), "-o", str(png), "--stats", str(stats_file)])
+                 "--threads", str(self.threads), "--mip-filter", mip, "-o", str(exr), "-o", str(png),
+                 "--stats", str(stats_file)])
             stats = json.loads(stats_file.read_text())
             times.append(stats["render_ms"])
-        heat = stem.parent / f"{filt}-{spp}spp-heat.png"
+        heat = stem.parent / f"{stem.name}-heat.png"
         cmp = json.loads(run([self.tracer, "compare", str(exr), str(ref_exr), "--json", "--heatmap", str(heat)]))
         row = {
-            "scene": scene_path.stem, "filter": filt, "spp": spp, "res": self.res,
+            "scene": scene_path.stem, "filter": filt, "spp": spp, "mip_filter": mip, "res": self.res,
             "render_ms_median": statistics.median(times), "render_ms_runs": ";".join(f"{t:.3f}" for t in times),
             "mrays_per_s": stats["rays"] / (statistics.median(times) * 1e3),
             "texture_bytes": stats["texture_bytes"], "texture_base_bytes": stats["texture_base_bytes"],
@@ -111,11 +142,13 @@ class Sweep:
             print(f"sweep: skipping {name}: {scene_path} does not exist", file=sys.stderr)
             return []
         ref_exr, ref_png = self.reference(scene_path)
-        configs = [(f, 1) for f in filters] + [(f, s) for f in SUPERSAMPLED for s in SUPERSAMPLE_SPP if s > 1]
+        configs = [(f, 1, "box") for f in filters] + [(f, s, "box") for f in SUPERSAMPLED for s in SUPERSAMPLE_SPP if s > 1]
+        if name in MIP_SCENES and not self.smoke:
+            configs += [(f, 1, m) for f in MIP_TEXTURE_FILTERS for m in MIP_FILTERS if m != "box"]
         rows = []
-        for filt, spp in configs:
-            row = self.measure(scene_path, ref_exr, ref_png, filt, spp)
-            print(f"  {name:14s} {filt:15s} {spp:3d} spp  {row['render_ms_median']:9.2f} ms  "
+        for filt, spp, mip in configs:
+            row = self.measure(scene_path, ref_exr, ref_png, filt, spp, mip)
+            print(f"  {name:14s} {filt:15s} {spp:3d} spp {mip:8s} {row['render_ms_median']:9.2f} ms  "
                   f"PSNR {row['psnr_db']:6.2f} dB  SSIM {row['ssim']:.4f}  FLIP {row['flip']:.4f}", flush=True)
             rows.append(row)
         return rows
@@ -149,6 +182,13 @@ def main():
             w.writeheader()
             w.writerows(rows)
         print(f"sweep: wrote {out / f'{name}{suffix}.csv'}")
+    if not args.smoke:
+        rows = sweep.mip_build_times()
+        with open(out / "mip-build.csv", "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            w.writeheader()
+            w.writerows(rows)
+        print(f"sweep: wrote {out / 'mip-build.csv'}")
 
 
 if __name__ == "__main__":
