@@ -73,6 +73,7 @@ struct RenderArgs {
   int spp = 0, threads = 0, max_aniso = 0;
   long long seed = -1;
   TextureCommandOptions tex;  // only its --texture-budget
+  uint64_t mesh_limit = kDefaultMeshLimit;
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -114,7 +115,7 @@ void run_render(const RenderArgs& a) {
   if (outputs.empty()) outputs.push_back("out/" + std::filesystem::path(a.scene).stem().string() + ".exr");
   for (const auto& o : outputs) check_output_path(o);
 
-  SceneDescription scene = load_scene_or_model(a.scene);
+  SceneDescription scene = load_scene_or_model(a.scene, a.mesh_limit);
   for (const auto& w : scene.warnings) std::fprintf(stderr, "tracer: warning: %s\n", w.c_str());
   for (TextureDesc& t : scene.textures) {
     t.budget_bytes = a.tex.budget_bytes();
@@ -203,6 +204,11 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--no-cache", args->no_cache, "render the reference even if it is cached, and do not store it");
   cmd->add_option("--stats", args->stats, "write the render's figures (times, rays, texture bytes) as JSON");
   args->tex.add_budget_option(*cmd);
+  cmd->add_option("--mesh-limit", args->mesh_limit,
+                  "most triangles (and vertices) all of the scene's meshes may hold together; a mesh that would pass "
+                  "it is refused before it is built")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->callback([args] { run_render(*args); });
 }
 

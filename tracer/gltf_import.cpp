@@ -25,7 +25,8 @@ constexpr int kTriangles = 4;
 
 class GltfReader {
  public:
-  GltfReader(std::string path, std::vector<std::string>* warnings) : path_(std::move(path)), warnings_(warnings) {}
+  GltfReader(std::string path, std::vector<std::string>* warnings, MeshBudget& budget)
+      : path_(std::move(path)), warnings_(warnings), budget_(budget) {}
 
   ImportedModel read() {
     tinygltf::TinyGLTF loader;
@@ -245,6 +246,11 @@ class GltfReader {
     sh.file = path_;
     sh.transform = world;
     MeshData& mesh = sh.mesh;
+    // The counts the accessors declare (view() has checked they fit in their buffers); the last
+    // incomplete triangle is dropped below, as here.
+    const size_t declared_vertices = view(attr("POSITION"), what + ".POSITION").count;
+    const size_t declared_corners = p.indices >= 0 ? view(p.indices, what + ".indices").count : declared_vertices;
+    budget_.take(declared_vertices, declared_corners / 3, path_ + ": " + what);
     mesh.positions = read_vec<glm::dvec3, 3>(attr("POSITION"), what + ".POSITION");
     const size_t n = mesh.positions.size();
     if (attr("NORMAL") >= 0) mesh.normals = read_vec<glm::dvec3, 3>(attr("NORMAL"), what + ".NORMAL");
@@ -369,6 +375,7 @@ class GltfReader {
 
   std::string path_;
   std::vector<std::string>* warnings_;
+  MeshBudget& budget_;
   tinygltf::Model m_;
   ImportedModel out_;
   int default_material_ = -1;
@@ -389,8 +396,9 @@ std::string filter_for_min_filter(int f) {
   }
 }
 
-ImportedModel import_gltf(const std::string& path, std::vector<std::string>* warnings) {
-  return GltfReader(path, warnings).read();
+ImportedModel import_gltf(const std::string& path, std::vector<std::string>* warnings, MeshBudget* budget) {
+  MeshBudget own;
+  return GltfReader(path, warnings, budget ? *budget : own).read();
 }
 
 }  // namespace tt

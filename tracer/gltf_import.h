@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "tracer/mesh_limit.h"
 #include "tracer/scene_description.h"
 
 namespace tt {
@@ -38,6 +39,9 @@ struct ImportedModel {
 // mip-nearest, *_MIPMAP_LINEAR -> trilinear; empty for an unknown or absent (-1) value.
 std::string filter_for_min_filter(int min_filter);
 
-ImportedModel import_gltf(const std::string& path, std::vector<std::string>* warnings = nullptr);
+// Every primitive drawn (once per node that places it) takes its vertices and triangles, as its accessors
+// declare them, from `budget` (a default-limit one of its own when null) before its data is read.
+ImportedModel import_gltf(const std::string& path, std::vector<std::string>* warnings = nullptr,
+                          MeshBudget* budget = nullptr);
 
 }  // namespace tt

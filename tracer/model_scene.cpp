@@ -17,9 +17,9 @@ bool is_model_file(const std::string& path) {
   return ext == ".gltf" || ext == ".glb" || ext == ".obj";
 }
 
-ImportedModel import_model(const std::string& path, std::vector<std::string>* warnings) {
+ImportedModel import_model(const std::string& path, std::vector<std::string>* warnings, MeshBudget* budget) {
   const std::string ext = std::filesystem::path(path).extension().string();
-  return ext == ".obj" || ext == ".OBJ" ? load_obj_model(path, warnings) : import_gltf(path, warnings);
+  return ext == ".obj" || ext == ".OBJ" ? load_obj_model(path, warnings, budget) : import_gltf(path, warnings, budget);
 }
 
 void append_model(SceneDescription& scene, const ImportedModel& model, const glm::dmat4& transform) {
@@ -36,11 +36,12 @@ void append_model(SceneDescription& scene, const ImportedModel& model, const glm
   }
 }
 
-SceneDescription model_scene(const std::string& path) {
+SceneDescription model_scene(const std::string& path, uint64_t mesh_limit) {
   SceneDescription s;
   s.file = path;
   if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no such model file");
-  const ImportedModel m = import_model(path, &s.warnings);
+  MeshBudget meshes(mesh_limit);
+  const ImportedModel m = import_model(path, &s.warnings, &meshes);
   append_model(s, m, glm::dmat4(1.0));
   if (!m.default_filter.empty()) s.film.filter = m.default_filter;
   const glm::dvec3 centre = 0.5 * (m.bounds_min + m.bounds_max);
@@ -61,8 +62,8 @@ SceneDescription model_scene(const std::string& path) {
   return s;
 }
 
-SceneDescription load_scene_or_model(const std::string& path) {
-  return is_model_file(path) ? model_scene(path) : load_scene_file(path);
+SceneDescription load_scene_or_model(const std::string& path, uint64_t mesh_limit) {
+  return is_model_file(path) ? model_scene(path, mesh_limit) : load_scene_file(path, mesh_limit);
 }
 
 }  // namespace tt

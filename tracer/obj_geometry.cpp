@@ -23,7 +23,7 @@ bool in_material(const tinyobj::shape_t& shape, size_t c, int material) {
 
 // One indexed mesh from the faces whose material is `material` (every face when `material` < -1).
 MeshData build_mesh(const tinyobj::ObjReader& reader, const std::string& path, int material,
-                    std::vector<std::string>* warnings) {
+                    std::vector<std::string>* warnings, MeshBudget& budget) {
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   bool all_normals = true, all_uvs = true;
   size_t corners = 0;
@@ -36,6 +36,9 @@ MeshData build_mesh(const tinyobj::ObjReader& reader, const std::string& path, i
       all_uvs = all_uvs && idx.texcoord_index >= 0;
     }
   if (corners == 0) throw Error(path + ": the OBJ file has no faces");
+  // The reader has triangulated, so three corners make a triangle. Vertices are counted once the
+  // distinct (position, uv, normal) triples are known; there are at most `corners` of them.
+  budget.take(0, corners / 3, path);
   const size_t vertex_count = attrib.vertices.size() / 3;
 
   MeshData mesh;
@@ -68,6 +71,7 @@ MeshData build_mesh(const tinyobj::ObjReader& reader, const std::string& path, i
       }
       mesh.indices.push_back(it->second);
     }
+  budget.take(mesh.positions.size(), 0, path);
   if (warnings) {
     if (!all_normals && !attrib.normals.empty())
       warnings->push_back(path + ": only some corners have normals; the mesh is flat shaded");
@@ -79,7 +83,7 @@ MeshData build_mesh(const tinyobj::ObjReader& reader, const std::string& path, i
 
 }  // namespace
 
-MeshData load_obj_geometry(const std::string& path, std::vector<std::string>* warnings) {
+MeshData load_obj_geometry(const std::string& path, std::vector<std::string>* warnings, MeshBudget* budget) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open the OBJ file");
   std::stringstream text;
@@ -93,7 +97,8 @@ MeshData load_obj_geometry(const std::string& path, std::vector<std::string>* wa
   if (!reader.ParseFromString(text.str(), "", config))
     throw Error(path + ": malformed OBJ: " + reader.Error());
 
-  return build_mesh(reader, path, -2, warnings);
+  MeshBudget own;
+  return build_mesh(reader, path, -2, warnings, budget ? *budget : own);
 }
 
 namespace {
@@ -122,7 +127,9 @@ TextureDesc obj_texture(const tinyobj::material_t& m, const std::filesystem::pat
 
 }  // namespace
 
-ImportedModel load_obj_model(const std::string& path, std::vector<std::string>* warnings) {
+ImportedModel load_obj_model(const std::string& path, std::vector<std::string>* warnings, MeshBudget* budget) {
+  MeshBudget own;
+  MeshBudget& meshes = budget ? *budget : own;
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(path).parent_path();
   tinyobj::ObjReaderConfig config;
@@ -153,7 +160,7 @@ ImportedModel load_obj_model(const std::string& path, std::vector<std::string>* 
     sh.kind = ShapeDesc::Kind::Mesh;
     sh.file = path;
     sh.material = int(model.materials.size());
-    sh.mesh = build_mesh(reader, path, id, warnings);
+    sh.mesh = build_mesh(reader, path, id, warnings, meshes);
     model.materials.push_back(md);
     if (model.shapes.empty()) model.bounds_min = model.bounds_max = sh.mesh.positions.front();
     for (const glm::dvec3& p : sh.mesh.positions) {

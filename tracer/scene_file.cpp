@@ -152,7 +152,8 @@ struct NameTable {
 
 class SceneReader {
  public:
-  SceneReader(const json& doc, std::string file, fs::path dir) : doc_(doc), file_(std::move(file)), dir_(std::move(dir)) {}
+  SceneReader(const json& doc, std::string file, fs::path dir, uint64_t mesh_limit)
+      : doc_(doc), file_(std::move(file)), dir_(std::move(dir)), meshes_(mesh_limit) {}
 
   SceneDescription read() {
     SceneDescription s;
@@ -337,10 +338,11 @@ class SceneReader {
     return m;
   }
 
-  void inline_mesh(const json& j, const JsonPath& at, MeshData& mesh) const {
+  void inline_mesh(const json& j, const JsonPath& at, MeshData& mesh) {
     if (!j.contains("positions") || !j.contains("indices"))
       fail(at, std::string("missing required key '") + (j.contains("positions") ? "indices" : "positions") +
                    "' (a mesh needs either 'file', or 'positions' and 'indices')");
+    meshes_.take(j["positions"].size(), j["indices"].size() / 3, file_ + ": " + format_path(at));
     for (const json& p : j["positions"]) mesh.positions.push_back(vec3(p));
     const size_t n = mesh.positions.size();
     if (j.contains("normals")) {
@@ -399,7 +401,7 @@ class SceneReader {
             fail(child(at, k), std::string("key '") + k + "' cannot be used with 'file'; expected either an OBJ file or inline data");
         sh.file = resolve_file(j["file"], child(at, "file"), "OBJ").string();
         try {
-          sh.mesh = load_obj_geometry(sh.file, &warnings_);
+          sh.mesh = load_obj_geometry(sh.file, &warnings_, &meshes_);
         } catch (const Error& e) {
           fail(child(at, "file"), e.what());
         }
@@ -421,7 +423,7 @@ class SceneReader {
     const bool obj = j["type"] == "obj";
     const std::string path = resolve_file(j["file"], child(at, "file"), obj ? "OBJ" : "glTF").string();
     try {
-      append_model(s, obj ? load_obj_model(path, &warnings_) : import_gltf(path, &warnings_), place);
+      append_model(s, obj ? load_obj_model(path, &warnings_, &meshes_) : import_gltf(path, &warnings_, &meshes_), place);
     } catch (const Error& e) {
       fail(child(at, "file"), e.what());
     }
@@ -500,17 +502,19 @@ class SceneReader {
   fs::path dir_;
   NameTable textures_, materials_;
   std::vector<std::string> warnings_;
+  MeshBudget meshes_;  // every mesh of the scene together
 };
 
 }  // namespace
 
-SceneDescription parse_scene(const json& document, const std::string& file, const std::string& dir) {
+SceneDescription parse_scene(const json& document, const std::string& file, const std::string& dir,
+                             uint64_t mesh_limit) {
   if (auto problem = check_scene_schema(document))
     throw Error(file + ": " + format_path(problem->path) + ": " + problem->message);
-  return SceneReader(document, file, fs::path(dir)).read();
+  return SceneReader(document, file, fs::path(dir), mesh_limit).read();
 }
 
-SceneDescription load_scene_file(const std::string& path) {
+SceneDescription load_scene_file(const std::string& path, uint64_t mesh_limit) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open the scene file");
   std::stringstream text;
@@ -518,7 +522,7 @@ SceneDescription load_scene_file(const std::string& path) {
   const json doc = parse_json_text(text.str(), path);
   std::error_code ec;
   fs::path dir = fs::absolute(fs::path(path), ec).parent_path();
-  return parse_scene(doc, path, dir.string());
+  return parse_scene(doc, path, dir.string(), mesh_limit);
 }
 
 }  // namespace tt

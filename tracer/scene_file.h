@@ -12,17 +12,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tracer/mesh_limit.h"
 #include "tracer/scene_description.h"
 
 namespace tt {
 
 // Reads, parses, validates and resolves the scene file at `path`; relative paths inside it are taken
-// from the file's folder.
-SceneDescription load_scene_file(const std::string& path);
+// from the file's folder. All of its meshes together may hold at most `mesh_limit` triangles and as many
+// vertices (tracer/mesh_limit.h); the one that would pass it throws Error with its size and key path.
+SceneDescription load_scene_file(const std::string& path, uint64_t mesh_limit = kDefaultMeshLimit);
 
 // The same for a document already parsed: `file` names it in messages, `dir` is the folder relative
 // paths start from.
-SceneDescription parse_scene(const nlohmann::json& document, const std::string& file, const std::string& dir);
+SceneDescription parse_scene(const nlohmann::json& document, const std::string& file, const std::string& dir,
+                             uint64_t mesh_limit = kDefaultMeshLimit);
 
 // Parses JSON text; a syntax error throws Error "<file>:<line>:<column>: malformed JSON: <reason>", and
 // so does an object that repeats a key (JSON would silently keep the last one).

@@ -64,3 +64,11 @@ mutate("mesh_degenerate", lambda s: s["shapes"].append(dict(tri, positions=[[0, 
 mutate("mesh_without_uvs", lambda s: s["shapes"].append(dict(tri)))
 mutate("mesh_normals_count", lambda s: s["shapes"].append(dict(tri, normals=[[0, 0, 1]])))
 mutate("mesh_file_missing", lambda s: s["shapes"].append({"type": "mesh", "material": "floor", "file": "nowhere.obj"}))
+# Mesh limit (--mesh-limit): the tetrahedra of make_models.py, inline, as an OBJ, and as a glTF placed
+# three times.
+tetra = {"type": "mesh", "material": "floor", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],
+         "indices": [0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3]}
+mutate("mesh_inline_tetra", lambda s: s["shapes"].append(dict(tetra)))
+mutate("mesh_obj_tetra", lambda s: s["shapes"].append({"type": "mesh", "material": "floor", "file": "../models/tetra.obj"}))
+mutate("mesh_inline_and_obj_tetra", lambda s: s["shapes"].extend([dict(tetra), {"type": "mesh", "material": "floor", "file": "../models/tetra.obj"}]))
+mutate("mesh_gltf_tetra3", lambda s: s["shapes"].append({"type": "gltf", "file": "../models/tetra3.gltf"}))
