@@ -15,14 +15,29 @@ inline Texel sample_nearest(const Image& img, glm::dvec2 uv, WrapMode wrap) {
 }
 
 // Bilinear interpolation between the four texel centres around uv (centres at (i + 0.5) / W). Reads 4.
+// The same reads and arithmetic as four Image::fetch calls, with each axis wrapped once instead of once
+// per texel and the counting-mode check made once: this is the innermost loop of every MIP filter.
 inline Texel sample_bilinear(const Image& img, glm::dvec2 uv, WrapMode wrap) {
   double x = reduce_coordinate(uv.x, wrap.u) * img.width - 0.5;
   double y = reduce_coordinate(uv.y, wrap.v) * img.height - 0.5;
   double fx = std::floor(x), fy = std::floor(y);
   auto x0 = int64_t(fx), y0 = int64_t(fy);
   float tx = float(x - fx), ty = float(y - fy);
-  Texel a = img.fetch(x0, y0, wrap), b = img.fetch(x0 + 1, y0, wrap);
-  Texel c = img.fetch(x0, y0 + 1, wrap), d = img.fetch(x0 + 1, y0 + 1, wrap);
+  const int64_t xs[2] = {wrap_index(x0, img.width, wrap.u), wrap_index(x0 + 1, img.width, wrap.u)};
+  const int64_t ys[2] = {wrap_index(y0, img.height, wrap.v), wrap_index(y0 + 1, img.height, wrap.v)};
+  const Texel* p[4] = {nullptr, nullptr, nullptr, nullptr};  // a, b, c, d; null: black outside
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i)
+      if (xs[i] >= 0 && ys[j] >= 0) p[2 * j + i] = &img.texels[img.index(xs[i], ys[j])];
+  if (detail::active_counter) [[unlikely]] {
+    for (const Texel* t : p)
+      if (t) note_read(t, sizeof(Texel));
+  }
+  const Texel zero(0.0f);
+  const Texel& a = p[0] ? *p[0] : zero;
+  const Texel& b = p[1] ? *p[1] : zero;
+  const Texel& c = p[2] ? *p[2] : zero;
+  const Texel& d = p[3] ? *p[3] : zero;
   Texel top = a + (b - a) * tx, bottom = c + (d - c) * tx;
   return top + (bottom - top) * ty;
 }

@@ -39,13 +39,15 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
   } else {
     half_h_ = 0.5 * desc.ortho_height;
   }
+  dsdx_ = right_ * (2.0 * aspect_ * half_h_ / width_);
+  dsdy_ = up_ * (-2.0 * half_h_ / height_);
 }
 
 RayDifferential Camera::generate(double x, double y, double lx, double ly) const {
   const double sx = (2.0 * x / width_ - 1.0) * aspect_ * half_h_;
   const double sy = (1.0 - 2.0 * y / height_) * half_h_;
-  const glm::dvec3 dsdx = right_ * (2.0 * aspect_ * half_h_ / width_);
-  const glm::dvec3 dsdy = up_ * (-2.0 * half_h_ / height_);
+  const glm::dvec3& dsdx = dsdx_;
+  const glm::dvec3& dsdy = dsdy_;
   RayDifferential rd;
   rd.has_differentials = true;
   if (type_ == CameraDesc::Type::Orthographic) {

@@ -49,6 +49,7 @@ class Camera {
   double lens_radius_ = 0.0;
   double focus_ = 1.0;
   int width_, height_;
+  glm::dvec3 dsdx_{0.0}, dsdy_{0.0};  // d(sx r + sy u) / dx and / dy: fixed per camera, needed per ray
 };
 
 }  // namespace tt

@@ -230,12 +230,11 @@ void EmbreeScene::add_analytic(const ShapeDesc& desc, int index) {
   geometries_[id].analytic = int(analytic_.size()) - 1;
 }
 
-SurfaceHit EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, double t, double b1, double b2,
-                                       const Ray& ray) const {
+void EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, double t, double b1, double b2, const Ray& ray,
+                                 SurfaceHit& hit) const {
   const uint32_t i0 = m.indices[3 * prim], i1 = m.indices[3 * prim + 1], i2 = m.indices[3 * prim + 2];
   const glm::dvec3 &p0 = m.positions[i0], &p1 = m.positions[i1], &p2 = m.positions[i2];
   const double b0 = 1.0 - b1 - b2;
-  SurfaceHit hit;
   hit.t = t;
   hit.p = ray.o + t * ray.d;
   hit.shape = m.shape;
@@ -263,7 +262,8 @@ SurfaceHit EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, double t, d
   hit.dndu = dndb1;
   hit.dndv = dndb2;
   hit.uv_valid = false;
-  if (m.uvs.empty()) return hit;
+  hit.uv = glm::dvec2(0.0);
+  if (m.uvs.empty()) return;
   const glm::dvec2 &t0 = m.uvs[i0], &t1 = m.uvs[i1], &t2 = m.uvs[i2];
   hit.uv = b0 * t0 + b1 * t1 + b2 * t2;
   // ... then to uv: (u, v) = t0 + b1 (t1 - t0) + b2 (t2 - t0) is the 2x2 map A; d/du = A^-1 applied to
@@ -271,7 +271,7 @@ SurfaceHit EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, double t, d
   glm::dvec2 e1 = t1 - t0, e2 = t2 - t0;
   double det = e1.x * e2.y - e2.x * e1.y;
   double scale = std::max(glm::dot(e1, e1), glm::dot(e2, e2));
-  if (!(std::abs(det) > 1e-12 * scale) || !std::isfinite(det)) return hit;
+  if (!(std::abs(det) > 1e-12 * scale) || !std::isfinite(det)) return;
   // (b1, b2) as functions of (u, v): db/du = ( e2.y, -e1.y) / det, db/dv = (-e2.x, e1.x) / det.
   double b1u = e2.y / det, b2u = -e1.y / det, b1v = -e2.x / det, b2v = e1.x / det;
   hit.dpdu = b1u * dpdb1 + b2u * dpdb2;
@@ -279,28 +279,35 @@ SurfaceHit EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, double t, d
   hit.dndu = b1u * dndb1 + b2u * dndb2;
   hit.dndv = b1v * dndb1 + b2v * dndb2;
   hit.uv_valid = true;
-  return hit;
 }
 
-std::optional<SurfaceHit> EmbreeScene::refine(const Ray& ray, unsigned geom, unsigned prim) const {
+bool EmbreeScene::refine(const Ray& ray, unsigned geom, unsigned prim, SurfaceHit& hit) const {
   const Geometry& g = geometries_[geom];
   if (g.analytic >= 0) {
     const AnalyticShape& s = *analytic_[g.analytic];
     auto t = s.intersect(ray.o, ray.d, ray.tmin, ray.tmax);
-    if (!t) return std::nullopt;
-    return s.frame(ray.o, ray.d, *t);
+    if (!t) return false;
+    hit = s.frame(ray.o, ray.d, *t);
+    return true;
   }
   const Mesh& m = meshes_[g.mesh];
   const uint32_t* ix = &m.indices[3 * prim];
   double t, b1, b2;
   if (!triangle_hit(ray.o, ray.d, m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], t, b1, b2)) {
-    return std::nullopt;
+    return false;
   }
-  if (!(t > ray.tmin && t < ray.tmax)) return std::nullopt;
-  return triangle_frame(m, prim, t, b1, b2, ray);
+  if (!(t > ray.tmin && t < ray.tmax)) return false;
+  triangle_frame(m, prim, t, b1, b2, ray, hit);
+  return true;
 }
 
 std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray) const {
+  SurfaceHit hit;
+  if (!intersect(ray, hit)) return std::nullopt;
+  return hit;
+}
+
+bool EmbreeScene::intersect(const Ray& ray, SurfaceHit& hit) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   float tnear = float(std::max(ray.tmin, 0.0));
@@ -309,11 +316,11 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray) const {
   for (int attempt = 0; attempt < 4; ++attempt) {
     RTCRayHit rh = make_rayhit(ray, tnear);
     rtcIntersect1(scene_, &ctx, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    if (auto hit = refine(ray, rh.hit.geomID, rh.hit.primID)) return hit;
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    if (refine(ray, rh.hit.geomID, rh.hit.primID, hit)) return true;
     tnear = std::nextafter(rh.ray.tfar, std::numeric_limits<float>::infinity());
   }
-  return std::nullopt;
+  return false;
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {

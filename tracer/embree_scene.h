@@ -37,6 +37,9 @@ class EmbreeScene {
 
   // The closest hit with t in (ray.tmin, ray.tmax), d of unit length.
   std::optional<SurfaceHit> intersect(const Ray& ray) const;
+  // The same, written into `hit` (every field) when there is one: the renderer's per-ray form, which
+  // keeps the frame in the caller's storage instead of copying it out through the optional.
+  bool intersect(const Ray& ray, SurfaceHit& hit) const;
   // True when anything lies on the ray within (tmin, tmax).
   bool occluded(const Ray& ray) const;
 
@@ -63,8 +66,9 @@ class EmbreeScene {
 
   void add_mesh(Mesh mesh);
   void add_analytic(const ShapeDesc& desc, int index);
-  std::optional<SurfaceHit> refine(const Ray& ray, unsigned geom, unsigned prim) const;
-  SurfaceHit triangle_frame(const Mesh& m, unsigned prim, double t, double b1, double b2, const Ray& ray) const;
+  bool refine(const Ray& ray, unsigned geom, unsigned prim, SurfaceHit& hit) const;
+  void triangle_frame(const Mesh& m, unsigned prim, double t, double b1, double b2, const Ray& ray,
+                      SurfaceHit& hit) const;
 
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;

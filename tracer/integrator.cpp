@@ -74,8 +74,9 @@ glm::dvec3 Integrator::direct(const SurfaceHit& hit, const glm::dvec3& n, const 
 glm::dvec3 Integrator::trace(const RayDifferential& ray, const RayCone& cone, int depth, double weight,
                              FirstHit* first, uint64_t& rays) const {
   ++rays;
-  auto hit = geometry_.intersect(ray.ray);
-  if (!hit) return scene_.film.background;
+  SurfaceHit found;
+  if (!geometry_.intersect(ray.ray, found)) return scene_.film.background;
+  const SurfaceHit* hit = &found;
   HitDifferentials diff = compute_differentials(ray, *hit);
   const MaterialDesc& m = scene_.materials[hit->material];
   const bool back = glm::dot(ray.ray.d, hit->ng) > 0.0;

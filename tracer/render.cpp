@@ -170,6 +170,8 @@ OutputImage Renderer::run(RenderStats* stats) const {
   RayCone cone = camera_ray_cone(scene_.camera, opt.height);  // per sample, like the differentials
   cone.width *= scale;
   cone.spread *= scale;
+  const PixelSampler sampler(opt.seed, opt.spp);
+  const bool lens = camera.has_lens(), aovs = !offsets.empty();
   std::atomic<uint64_t> total_rays{0};
   std::atomic<long> nonfinite{0};
 
@@ -184,13 +186,18 @@ OutputImage Renderer::run(RenderStats* stats) const {
           glm::dvec3 sum(0.0);
           double aov_sum[kAovValues] = {};
           for (int s = 0; s < opt.spp; ++s) {
-            glm::dvec2 p = pixel_sample(opt.seed, x, y, s, opt.spp);
-            glm::dvec2 lens = camera.has_lens() ? lens_sample(opt.seed, x, y, s, opt.spp) : glm::dvec2(0.5);
-            RayDifferential ray = camera.generate(x + p.x, y + p.y, lens.x, lens.y);
+            glm::dvec2 p = sampler.pixel(x, y, s);
+            glm::dvec2 l = lens ? sampler.lens(x, y, s) : glm::dvec2(0.5);
+            RayDifferential ray = camera.generate(x + p.x, y + p.y, l.x, l.y);
             ray.scale_differentials(scale);
+            // Without AOVs the first hit is not recorded (saves the footprint statistics per sample) and
+            // its values, all 0, are not summed.
+            if (!aovs) {
+              sum += integrator.radiance(ray, cone, nullptr, rays);
+              continue;
+            }
             FirstHit first;
-            // Without AOVs the first hit is not recorded (saves the footprint statistics per sample).
-            glm::dvec3 L = integrator.radiance(ray, cone, offsets.empty() ? nullptr : &first, rays);
+            glm::dvec3 L = integrator.radiance(ray, cone, &first, rays);
             double v[kAovValues];
             aov_values(first, inv_scale, v);
             for (int i = 0; i < kAovValues; ++i) {

@@ -23,26 +23,49 @@ int permuted(uint64_t key, int s, int n) {
   return p[s];
 }
 
-uint64_t pixel_key(uint64_t seed, int x, int y, uint64_t dimension) {
-  return mix64(seed ^ (dimension * 0x8cb92ba72f3d8dd7ull)) ^ mix64(uint64_t(uint32_t(x)) << 32 | uint32_t(y));
+// The per-render and the per-pixel half of a pixel's shuffle key for one dimension.
+uint64_t dimension_key(uint64_t seed, uint64_t dimension) { return mix64(seed ^ (dimension * 0x8cb92ba72f3d8dd7ull)); }
+uint64_t pixel_key(uint64_t dimension_key, int x, int y) {
+  return dimension_key ^ mix64(uint64_t(uint32_t(x)) << 32 | uint32_t(y));
+}
+uint64_t jitter_seed(uint64_t seed, uint64_t dimension) { return seed ^ (dimension * 0xd1b54a32d192ed03ull); }
+
+int square_side(int spp) {
+  int n = int(std::lround(std::sqrt(double(spp))));
+  return n * n == spp ? n : 0;
 }
 
-glm::dvec2 stratified(uint64_t seed, int x, int y, int s, int spp, uint64_t dimension) {
-  SampleRng rng(seed ^ (dimension * 0xd1b54a32d192ed03ull), x, y, s);
-  double jx = rng.next(), jy = rng.next();
-  int n = int(std::lround(std::sqrt(double(spp))));
-  if (n * n == spp) return {(double(s % n) + jx) / n, (double(s / n) + jy) / n};
-  int row = permuted(pixel_key(seed, x, y, dimension), s, spp);
+// Stratum `s` of `spp` jittered by (jx, jy); n the square side of spp (0 if none) and row the Latin
+// hypercube row when there is none.
+glm::dvec2 stratum(int s, int spp, int n, double jx, double jy, uint64_t row_key) {
+  if (n > 0) return {(double(s % n) + jx) / n, (double(s / n) + jy) / n};
+  int row = permuted(row_key, s, spp);
   return {(double(s) + jx) / spp, (double(row) + jy) / spp};
 }
 
 }  // namespace
 
-glm::dvec2 pixel_sample(uint64_t seed, int x, int y, int s, int spp) { return stratified(seed, x, y, s, spp, 1); }
+glm::dvec2 pixel_sample(uint64_t seed, int x, int y, int s, int spp) { return PixelSampler(seed, spp).pixel(x, y, s); }
+glm::dvec2 lens_sample(uint64_t seed, int x, int y, int s, int spp) { return PixelSampler(seed, spp).lens(x, y, s); }
+
+PixelSampler::PixelSampler(uint64_t seed, int spp)
+    : spp_(spp), n_(square_side(spp)), pixel_(dimension(seed, 1)), lens_(dimension(seed, 2)),
+      lens_order_(dimension(seed, 3)) {}
+
+PixelSampler::Dimension PixelSampler::dimension(uint64_t seed, uint64_t d) {
+  return Dimension{{mix64(jitter_seed(seed, d))}, dimension_key(seed, d)};
+}
+
+glm::dvec2 PixelSampler::stratified(int x, int y, int s, const Dimension& dim) const {
+  SampleRng rng(dim.rng, x, y, s);
+  double jx = rng.next(), jy = rng.next();
+  return stratum(s, spp_, n_, jx, jy, n_ > 0 ? 0 : pixel_key(dim.key, x, y));
+}
+
 // The lens strata are handed out in a shuffled order so that a sample's pixel stratum and lens stratum
 // are not correlated (sample 0 would otherwise take the first cell of both).
-glm::dvec2 lens_sample(uint64_t seed, int x, int y, int s, int spp) {
-  return stratified(seed, x, y, permuted(pixel_key(seed, x, y, 3), s, spp), spp, 2);
+glm::dvec2 PixelSampler::lens(int x, int y, int s) const {
+  return stratified(x, y, permuted(pixel_key(lens_order_.key, x, y), s, spp_), lens_);
 }
 
 }  // namespace tt

@@ -23,8 +23,13 @@ inline uint64_t mix64(uint64_t z) {
 // A stream of uniform numbers in [0, 1) keyed by (seed, x, y, sample).
 class SampleRng {
  public:
-  SampleRng(uint64_t seed, int x, int y, int sample)
-      : state_(mix64(mix64(mix64(seed) ^ (uint64_t(uint32_t(x)) | (uint64_t(uint32_t(y)) << 32))) ^ uint64_t(sample))) {}
+  // mix64(seed), for callers that make many streams of one seed (the first step of every stream).
+  struct Premixed {
+    uint64_t value;
+  };
+  SampleRng(uint64_t seed, int x, int y, int sample) : SampleRng(Premixed{mix64(seed)}, x, y, sample) {}
+  SampleRng(Premixed seed, int x, int y, int sample)
+      : state_(mix64(mix64(seed.value ^ (uint64_t(uint32_t(x)) | (uint64_t(uint32_t(y)) << 32))) ^ uint64_t(sample))) {}
 
   uint64_t next_u64() { return state_ = mix64(state_); }
   // 53 random bits: exactly representable, strictly below 1.
@@ -39,5 +44,25 @@ glm::dvec2 pixel_sample(uint64_t seed, int x, int y, int s, int spp);
 
 // A second, independent 2D sample for the lens of sample `s` (stratified the same way).
 glm::dvec2 lens_sample(uint64_t seed, int x, int y, int s, int spp);
+
+// The same positions as pixel_sample and lens_sample (the same bits) for one (seed, spp), with what
+// depends on those two alone worked out once: the renderer asks for a position per sample.
+class PixelSampler {
+ public:
+  PixelSampler(uint64_t seed, int spp);
+  glm::dvec2 pixel(int x, int y, int s) const { return stratified(x, y, s, pixel_); }
+  glm::dvec2 lens(int x, int y, int s) const;
+
+ private:
+  struct Dimension {
+    SampleRng::Premixed rng;  // the jitter stream's mixed seed
+    uint64_t key;             // the strata shuffle's per-render half of its key
+  };
+  static Dimension dimension(uint64_t seed, uint64_t d);
+  glm::dvec2 stratified(int x, int y, int s, const Dimension& dim) const;
+
+  int spp_, n_;  // n_ = sqrt(spp) when spp is a square, else 0
+  Dimension pixel_, lens_, lens_order_;  // dimensions 1, 2 and 3 of the hash
+};
 
 }  // namespace tt
