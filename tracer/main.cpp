@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   tt::add_render_command(app);
   tt::add_compare_command(app);
   tt::add_filters_command(app);
+  tt::add_footprint_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
