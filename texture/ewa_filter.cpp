@@ -56,34 +56,44 @@ Texel EwaFilter::at_level(int level, glm::dvec2 uv, const double e0[3], long lon
   const double A = e.yy / det, B = -e.xy / det, C = e.xx / det;
   const double cx = reduce_coordinate(uv.x, wrap_.u) * img.width - 0.5;  // centre in texel-index units
   const double cy = reduce_coordinate(uv.y, wrap_.v) * img.height - 0.5;
-  const double half_y = std::sqrt(e.yy);
-  const auto y0 = int64_t(std::ceil(cy - half_y)), y1 = int64_t(std::floor(cy + half_y));
+  // Scan lines run along the ellipse's wider extent, so that a tall thin ellipse (the receding plane's)
+  // costs a few long lines rather than many lines of one or two texels, each with its own square root.
+  // The "outer" axis indexes the lines, the "inner" one runs along them.
+  const bool by_columns = e.yy > e.xx;
+  const double a = by_columns ? C : A, c = by_columns ? A : C;       // r^2 = a i^2 + 2 B i o + c o^2
+  const double ci = by_columns ? cy : cx, co = by_columns ? cx : cy;  // centre (inner, outer)
+  const int64_t n_inner = by_columns ? img.height : img.width, n_outer = by_columns ? img.width : img.height;
+  const Wrap wrap_inner = by_columns ? wrap_.v : wrap_.u, wrap_outer = by_columns ? wrap_.u : wrap_.v;
+  const double half_outer = std::sqrt(by_columns ? e.xx : e.yy), inv_a = 1.0 / a;
+  const auto o0 = int64_t(std::ceil(co - half_outer)), o1 = int64_t(std::floor(co + half_outer));
   glm::vec4 sum(0.0f);
   float wsum = 0.0f;
   long long read = 0;
-  for (int64_t y = y0; y <= y1; ++y) {
-    const double dy = double(y) - cy;
-    // The row's span: A dx^2 + 2 B dy dx + C dy^2 <= 1, a quadratic in dx.
-    const double disc = B * B * dy * dy - A * (C * dy * dy - 1.0);
+  for (int64_t o = o0; o <= o1; ++o) {
+    const double d_o = double(o) - co;
+    // The line's span: a di^2 + 2 B d_o di + c d_o^2 <= 1, a quadratic in di.
+    const double disc = B * B * d_o * d_o - a * (c * d_o * d_o - 1.0);
     if (disc < 0.0) continue;
     const double root = std::sqrt(disc);
-    const auto x0 = int64_t(std::ceil(cx + (-B * dy - root) / A));
-    const auto x1 = int64_t(std::floor(cx + (-B * dy + root) / A));
-    const int64_t yi = wrap_index(y, img.height, wrap_.v);  // -1: a black row (its weights still count)
-    const bool inside = x0 >= 0 && x1 < img.width;          // no wrapping along this row
-    // r^2 at x0 and its forward difference: r^2(dx + 1) - r^2(dx) = A (2 dx + 1) + 2 B dy.
-    const double dx0 = double(x0) - cx;
-    double r2 = A * dx0 * dx0 + 2.0 * B * dx0 * dy + C * dy * dy;
-    double step = A * (2.0 * dx0 + 1.0) + 2.0 * B * dy;
-    for (int64_t x = x0; x <= x1; ++x, r2 += step, step += 2.0 * A) {
-      if (!(r2 <= 1.0)) continue;  // the span's ends may round just outside the ellipse
-      const float w = weight(float(std::max(r2, 0.0)));
+    const auto i0 = int64_t(std::ceil(ci + (-B * d_o - root) * inv_a));
+    const auto i1 = int64_t(std::floor(ci + (-B * d_o + root) * inv_a));
+    const int64_t oi = wrap_index(o, n_outer, wrap_outer);  // -1: a black line (its weights still count)
+    const bool inside = i0 >= 0 && i1 < n_inner;            // no wrapping along this line
+    // r^2 at i0 and its forward difference: r^2(di + 1) - r^2(di) = a (2 di + 1) + 2 B d_o.
+    const double di0 = double(i0) - ci;
+    // In float: over a span of n texels the sums drift by ~n ulps, far inside the table's accuracy.
+    float r2 = float(a * di0 * di0 + 2.0 * B * di0 * d_o + c * d_o * d_o);
+    float step = float(a * (2.0 * di0 + 1.0) + 2.0 * B * d_o);
+    const float step2 = float(2.0 * a);
+    for (int64_t i = i0; i <= i1; ++i, r2 += step, step += step2) {
+      if (!(r2 <= 1.0f)) continue;  // the span's ends may round just outside the ellipse
+      const float w = weight(std::max(r2, 0.0f));
       wsum += w;
       ++read;
-      if (yi < 0) continue;
-      const int64_t xi = inside ? x : wrap_index(x, img.width, wrap_.u);
-      if (xi < 0) continue;
-      const Texel& t = img.texels[img.index(xi, yi)];
+      if (oi < 0) continue;
+      const int64_t ii = inside ? i : wrap_index(i, n_inner, wrap_inner);
+      if (ii < 0) continue;
+      const Texel& t = img.texels[by_columns ? img.index(oi, ii) : img.index(ii, oi)];
       note_read(&t, sizeof(Texel));
       sum += w * t;
     }
