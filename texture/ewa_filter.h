@@ -32,9 +32,10 @@
 //
 // Speed. The weight is read from a table of w(r^2) at kWeightTableSize + 1 even steps of r^2 in [0, 1],
 // interpolated linearly: the error of linear interpolation is at most max|w''| h^2 / 8 = alpha^2 h^2 / 8
-// (h = 1 / kWeightTableSize), 6e-6 at alpha = 2, far below a float texel's 8-bit origin. r^2 is updated
-// along each row by forward differences (r^2(x + 1) - r^2(x) is linear in x), the row's wrapped index is
-// found once per row, and sums are kept in float like the texels (at most 2 * ewa_max_texels terms, so
+// (h = 1 / kWeightTableSize), 6e-6 at alpha = 2, far below a float texel's 8-bit origin. The ellipse is
+// scanned in lines along its wider extent (rows or columns), r^2 is updated along each line by forward
+// differences (r^2(i + 1) - r^2(i) is linear in i), the line's wrapped index is found once per line, and
+// sums are kept in float like the texels (at most 2 * ewa_max_texels terms, so
 // the rounding is < 1e-4 relative in the worst case and ~1e-6 typically).
 #include <array>
 
