@@ -43,7 +43,8 @@ TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
 
 Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const {
   const LevelBlend b = blend_levels(lod, pyramid_->levels());
-  Texel fine = sample_bilinear(pyramid_->level(b.fine), uv, wrap_);
+  const glm::dvec2 reduced = reduce_uv(uv, wrap_);
+  Texel fine = sample_bilinear_reduced(pyramid_->level(b.fine), reduced, wrap_);
   if (b.t == 0.0) {
     if (stats) {
       stats->add_level(b.fine, 1.0);
@@ -51,7 +52,7 @@ Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) con
     }
     return fine;
   }
-  Texel coarse = sample_bilinear(pyramid_->level(b.coarse), uv, wrap_);
+  Texel coarse = sample_bilinear_reduced(pyramid_->level(b.coarse), reduced, wrap_);
   if (stats) {
     stats->add_level(b.fine, 1.0 - b.t);
     stats->add_level(b.coarse, b.t);

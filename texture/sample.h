@@ -17,9 +17,11 @@ inline Texel sample_nearest(const Image& img, glm::dvec2 uv, WrapMode wrap) {
 // Bilinear interpolation between the four texel centres around uv (centres at (i + 0.5) / W). Reads 4.
 // The same reads and arithmetic as four Image::fetch calls, with each axis wrapped once instead of once
 // per texel and the counting-mode check made once: this is the innermost loop of every MIP filter.
-inline Texel sample_bilinear(const Image& img, glm::dvec2 uv, WrapMode wrap) {
-  double x = reduce_coordinate(uv.x, wrap.u) * img.width - 0.5;
-  double y = reduce_coordinate(uv.y, wrap.v) * img.height - 0.5;
+// sample_bilinear_reduced takes uv already through reduce_coordinate (filters that read several levels at
+// one uv reduce it once); sample_bilinear reduces it itself. Both give the same bits.
+[[gnu::always_inline]] inline Texel sample_bilinear_reduced(const Image& img, glm::dvec2 reduced, WrapMode wrap) {
+  double x = reduced.x * img.width - 0.5;
+  double y = reduced.y * img.height - 0.5;
   double fx = std::floor(x), fy = std::floor(y);
   auto x0 = int64_t(fx), y0 = int64_t(fy);
   float tx = float(x - fx), ty = float(y - fy);
@@ -40,6 +42,14 @@ inline Texel sample_bilinear(const Image& img, glm::dvec2 uv, WrapMode wrap) {
   const Texel& d = p[3] ? *p[3] : zero;
   Texel top = a + (b - a) * tx, bottom = c + (d - c) * tx;
   return top + (bottom - top) * ty;
+}
+
+inline glm::dvec2 reduce_uv(glm::dvec2 uv, WrapMode wrap) {
+  return {reduce_coordinate(uv.x, wrap.u), reduce_coordinate(uv.y, wrap.v)};
+}
+
+inline Texel sample_bilinear(const Image& img, glm::dvec2 uv, WrapMode wrap) {
+  return sample_bilinear_reduced(img, reduce_uv(uv, wrap), wrap);
 }
 
 }  // namespace tt
