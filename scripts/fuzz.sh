@@ -21,10 +21,19 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:new_delete_t
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 for t in "${targets[@]}"; do
   exe="$build/tests/fuzz/$t"
+  # Kept inputs are replayed strictly: fuzz_image loads with a 64 MiB texture budget, so one allocation
+  # above that is the loader (or a library under it) allocating from a header the budget did not see, as
+  # OpenImageIO's float conversion buffer did (tests/fuzz/regressions/fuzz_image/exr-oom-header). The
+  # fuzzing run keeps libFuzzer's own limits (2 GiB of RSS, 2 GiB in one allocation): libpng, OpenEXR and
+  # other readers reserve up to that from sizes they read before failing on the missing bytes, and a
+  # tighter limit would fail CI on their headers, not on this project's code.
+  replay_limit=2048
+  [ "$t" != fuzz_image ] || replay_limit=64
   regressions=(tests/fuzz/regressions/$t/*)
   if [ -e "${regressions[0]}" ]; then
     echo "fuzz: $t: replaying ${#regressions[@]} regression inputs"
-    "$exe" -runs=1 "${regressions[@]}" >/dev/null 2>"$build/$t-regressions.log" || { cat "$build/$t-regressions.log"; exit 1; }
+    "$exe" -runs=1 -rss_limit_mb=2048 -malloc_limit_mb=$replay_limit "${regressions[@]}" >/dev/null 2>"$build/$t-regressions.log" ||
+      { cat "$build/$t-regressions.log"; exit 1; }
   fi
   work="$build/corpus/$t"  # new inputs go here, so the committed seed corpus stays small and reviewed
   mkdir -p "$work"

@@ -83,7 +83,9 @@ TEST(Load, RowZeroIsTheTopOfTheFile) {
 }
 
 TEST(Load, OversizedTextureIsRefusedBeforeAllocation) {
-  // 64 x 64 x 3 channels needs 64*64*(16 + 12) = 114688 bytes: a budget of 100000 refuses it.
+  // 64 x 64 x 3 half channels needs 64*64*(16 + 2*6) bytes (RGBA floats, the half texels twice) plus a
+  // row of 64*3 floats = 115456 bytes (texture.cpp, load_bytes): a budget of 100000 refuses it, that
+  // exact figure loads.
   auto path = write("big.exr", 64, 64, 3, OIIO::TypeDesc::HALF, std::vector<float>(64 * 64 * 3, 0.5f));
   try {
     load_texture(path, ColorSpaceChoice::Auto, 100000);
@@ -92,7 +94,8 @@ TEST(Load, OversizedTextureIsRefusedBeforeAllocation) {
     EXPECT_NE(std::string(e.what()).find("64 x 64 x 3 channels"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("budget"), std::string::npos) << e.what();
   }
-  EXPECT_NO_THROW(load_texture(path, ColorSpaceChoice::Auto, 114688));
+  EXPECT_NO_THROW(load_texture(path, ColorSpaceChoice::Auto, 115456));
+  EXPECT_THROW(load_texture(path, ColorSpaceChoice::Auto, 115455), Error);
 }
 
 TEST(Load, TruncatedFileIsAnError) {

@@ -1,0 +1,24 @@
+#pragma once
+// A check of the sizes an image file declares for its own records, made before the library that reads
+// the format sees the file. OpenEXR 3.1 allocates every header attribute's value at the size written in
+// front of it (a 32-bit count, up to 2 GiB) before reading the bytes, and libpng does the same for every
+// chunk: a 337-byte PNG whose tEXt chunk claims 2 GiB costs 2.2 GB of memory and 3 s before libpng finds
+// the file ends. Both formats are lists of (size, record) pairs, so walking them with the file's length
+// in hand finds such a size while holding no more than one record.
+//
+// OpenEXR reads known attribute types by their content (a channel list up to its empty name, a box2i as
+// 16 bytes), so an attribute whose content does not match its size is refused as well: past it, OpenEXR
+// would be reading a different header than the one walked here.
+#include <optional>
+#include <string>
+
+namespace tt {
+
+// Nothing for a file that is neither OpenEXR nor PNG (by its magic number), or whose records all fit
+// in the file (and, for EXR, agree with their types); otherwise what is wrong, e.g. "OpenEXR header
+// attribute 'x' (y) declares 1162412032 bytes, but only 96 remain in the file" or "PNG chunk tEXt
+// declares 2130706525 bytes, but only 250 remain in the file". EXR: single- and multi-part headers;
+// PNG: every chunk up to IEND. Pixel data is not decoded.
+std::optional<std::string> declared_size_problem(const std::string& path);
+
+}  // namespace tt
