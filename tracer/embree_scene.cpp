@@ -72,10 +72,16 @@ void analytic_query(const Args* args) {
 void analytic_intersect(const RTCIntersectFunctionNArguments* args) { analytic_query<false>(args); }
 void analytic_occluded(const RTCOccludedFunctionNArguments* args) { analytic_query<true>(args); }
 
-// Moller-Trumbore in double: t and barycentrics (b1, b2) of o + t d on the triangle's plane.
-bool triangle_hit(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& p0, const glm::dvec3& p1,
-                  const glm::dvec3& p2, double& t, double& b1, double& b2) {
-  glm::dvec3 e1 = p1 - p0, e2 = p2 - p0, s = o - p0;
+// Up to this many triangles of a scene keep their TriangleBasis (160 bytes each, so at most 10 MB): the
+// quads, spheres' stand-ins and small models every scene here has. Beyond it the basis is recomputed per
+// hit, which costs a square root and five divisions a ray but no memory.
+constexpr size_t kBasisTriangles = size_t(1) << 16;
+
+// Moller-Trumbore in double: t and barycentrics (b1, b2) of o + t d on the triangle's plane, with the
+// edges e1 = p1 - p0, e2 = p2 - p0.
+bool triangle_hit(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& p0, const glm::dvec3& e1,
+                  const glm::dvec3& e2, double& t, double& b1, double& b2) {
+  glm::dvec3 s = o - p0;
   glm::dvec3 pv = glm::cross(d, e2);
   double det = glm::dot(e1, pv);
   if (det == 0.0 || !std::isfinite(det)) return false;
@@ -211,6 +217,12 @@ void EmbreeScene::add_mesh(Mesh m) {
   check_device(device_, "adding " + shape_key(m.shape));
   if (geometries_.size() <= id) geometries_.resize(id + 1);
   geometries_[id].mesh = int(meshes_.size());
+  const size_t triangles = m.indices.size() / 3;
+  if (basis_triangles_ + triangles <= kBasisTriangles) {
+    basis_triangles_ += triangles;
+    m.bases.reserve(triangles);
+    for (size_t prim = 0; prim < triangles; ++prim) m.bases.push_back(triangle_basis(m, unsigned(prim)));
+  }
   meshes_.push_back(std::move(m));
 }
 
@@ -230,16 +242,44 @@ void EmbreeScene::add_analytic(const ShapeDesc& desc, int index) {
   geometries_[id].analytic = int(analytic_.size()) - 1;
 }
 
-void EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, double t, double b1, double b2, const Ray& ray,
-                                 SurfaceHit& hit) const {
+EmbreeScene::TriangleBasis EmbreeScene::triangle_basis(const Mesh& m, unsigned prim) {
   const uint32_t i0 = m.indices[3 * prim], i1 = m.indices[3 * prim + 1], i2 = m.indices[3 * prim + 2];
   const glm::dvec3 &p0 = m.positions[i0], &p1 = m.positions[i1], &p2 = m.positions[i2];
+  TriangleBasis tb;
+  tb.e1 = p1 - p0;
+  tb.e2 = p2 - p0;
+  tb.ng = glm::normalize(glm::cross(tb.e1, tb.e2));
+  // Barycentric parameterisation first (always regular for a non-degenerate triangle) ...
+  tb.dpdu = tb.e1;
+  tb.dpdv = tb.e2;
+  if (m.uvs.empty()) return tb;
+  // ... then to uv: (u, v) = t0 + b1 (t1 - t0) + b2 (t2 - t0) is the 2x2 map A; d/du = A^-1 applied to
+  // the barycentric derivatives (the triangle-edge solution in the header, written once for p and n).
+  const glm::dvec2 &t0 = m.uvs[i0], &t1 = m.uvs[i1], &t2 = m.uvs[i2];
+  glm::dvec2 e1 = t1 - t0, e2 = t2 - t0;
+  double det = e1.x * e2.y - e2.x * e1.y;
+  double scale = std::max(glm::dot(e1, e1), glm::dot(e2, e2));
+  if (!(std::abs(det) > 1e-12 * scale) || !std::isfinite(det)) return tb;
+  // (b1, b2) as functions of (u, v): db/du = ( e2.y, -e1.y) / det, db/dv = (-e2.x, e1.x) / det.
+  tb.b1u = e2.y / det;
+  tb.b2u = -e1.y / det;
+  tb.b1v = -e2.x / det;
+  tb.b2v = e1.x / det;
+  tb.dpdu = tb.b1u * tb.e1 + tb.b2u * tb.e2;
+  tb.dpdv = tb.b1v * tb.e1 + tb.b2v * tb.e2;
+  tb.uv_valid = true;
+  return tb;
+}
+
+void EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, const TriangleBasis& tb, double t, double b1,
+                                 double b2, const Ray& ray, SurfaceHit& hit) const {
+  const uint32_t i0 = m.indices[3 * prim], i1 = m.indices[3 * prim + 1], i2 = m.indices[3 * prim + 2];
   const double b0 = 1.0 - b1 - b2;
   hit.t = t;
   hit.p = ray.o + t * ray.d;
   hit.shape = m.shape;
   hit.material = m.material;
-  hit.ng = glm::normalize(glm::cross(p1 - p0, p2 - p0));
+  hit.ng = tb.ng;
   glm::dvec3 N = hit.ng, dN1{0.0}, dN2{0.0};  // interpolated normal and its change along p0->p1, p0->p2
   if (!m.normals.empty()) {
     const glm::dvec3 &n0 = m.normals[i0], &n1 = m.normals[i1], &n2 = m.normals[i2];
@@ -252,33 +292,20 @@ void EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, double t, double 
   }
   hit.ns = glm::normalize(N);
   if (glm::dot(hit.ns, hit.ng) < 0.0) hit.ng = -hit.ng;  // the authored normals say which side is outside
-  // Barycentric parameterisation first (always regular for a non-degenerate triangle) ...
-  glm::dvec3 dpdb1 = p1 - p0, dpdb2 = p2 - p0;
   const bool curved = dN1 != glm::dvec3(0.0) || dN2 != glm::dvec3(0.0);
   glm::dvec3 dndb1 = curved ? normalized_derivative(N, dN1) : dN1;
   glm::dvec3 dndb2 = curved ? normalized_derivative(N, dN2) : dN2;
-  hit.dpdu = dpdb1;
-  hit.dpdv = dpdb2;
-  hit.dndu = dndb1;
-  hit.dndv = dndb2;
-  hit.uv_valid = false;
-  hit.uv = glm::dvec2(0.0);
-  if (m.uvs.empty()) return;
-  const glm::dvec2 &t0 = m.uvs[i0], &t1 = m.uvs[i1], &t2 = m.uvs[i2];
-  hit.uv = b0 * t0 + b1 * t1 + b2 * t2;
-  // ... then to uv: (u, v) = t0 + b1 (t1 - t0) + b2 (t2 - t0) is the 2x2 map A; d/du = A^-1 applied to
-  // the barycentric derivatives (the triangle-edge solution in the header, written once for p and n).
-  glm::dvec2 e1 = t1 - t0, e2 = t2 - t0;
-  double det = e1.x * e2.y - e2.x * e1.y;
-  double scale = std::max(glm::dot(e1, e1), glm::dot(e2, e2));
-  if (!(std::abs(det) > 1e-12 * scale) || !std::isfinite(det)) return;
-  // (b1, b2) as functions of (u, v): db/du = ( e2.y, -e1.y) / det, db/dv = (-e2.x, e1.x) / det.
-  double b1u = e2.y / det, b2u = -e1.y / det, b1v = -e2.x / det, b2v = e1.x / det;
-  hit.dpdu = b1u * dpdb1 + b2u * dpdb2;
-  hit.dpdv = b1v * dpdb1 + b2v * dpdb2;
-  hit.dndu = b1u * dndb1 + b2u * dndb2;
-  hit.dndv = b1v * dndb1 + b2v * dndb2;
-  hit.uv_valid = true;
+  hit.dpdu = tb.dpdu;
+  hit.dpdv = tb.dpdv;
+  hit.uv_valid = tb.uv_valid;
+  hit.uv = m.uvs.empty() ? glm::dvec2(0.0) : b0 * m.uvs[i0] + b1 * m.uvs[i1] + b2 * m.uvs[i2];
+  if (!tb.uv_valid) {
+    hit.dndu = dndb1;
+    hit.dndv = dndb2;
+    return;
+  }
+  hit.dndu = tb.b1u * dndb1 + tb.b2u * dndb2;
+  hit.dndv = tb.b1v * dndb1 + tb.b2v * dndb2;
 }
 
 bool EmbreeScene::refine(const Ray& ray, unsigned geom, unsigned prim, SurfaceHit& hit) const {
@@ -291,13 +318,12 @@ bool EmbreeScene::refine(const Ray& ray, unsigned geom, unsigned prim, SurfaceHi
     return true;
   }
   const Mesh& m = meshes_[g.mesh];
-  const uint32_t* ix = &m.indices[3 * prim];
+  TriangleBasis computed;
+  const TriangleBasis& tb = m.bases.empty() ? (computed = triangle_basis(m, prim)) : m.bases[prim];
   double t, b1, b2;
-  if (!triangle_hit(ray.o, ray.d, m.positions[ix[0]], m.positions[ix[1]], m.positions[ix[2]], t, b1, b2)) {
-    return false;
-  }
+  if (!triangle_hit(ray.o, ray.d, m.positions[m.indices[3 * prim]], tb.e1, tb.e2, t, b1, b2)) return false;
   if (!(t > ray.tmin && t < ray.tmax)) return false;
-  triangle_frame(m, prim, t, b1, b2, ray, hit);
+  triangle_frame(m, prim, tb, t, b1, b2, ray, hit);
   return true;
 }
 

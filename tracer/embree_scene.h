@@ -53,12 +53,24 @@ class EmbreeScene {
   RTCScene handle() const { return scene_; }
 
  private:
+  // What a triangle's frame needs that does not depend on where it is hit (see triangle_frame).
+  struct TriangleBasis {
+    glm::dvec3 e1, e2;        // p1 - p0, p2 - p0: Moller-Trumbore's edges and d p / d(b1, b2)
+    glm::dvec3 ng;            // unit normal of the winding, before the authored normals choose the side
+    bool uv_valid = false;    // the uvs are there and not degenerate
+    double b1u = 0.0, b2u = 0.0, b1v = 0.0, b2v = 0.0;  // d(b1, b2) / d(u, v) when uv_valid
+    glm::dvec3 dpdu, dpdv;    // dp/du, dp/dv (d p / d(b1, b2) when !uv_valid)
+  };
   struct Mesh {
     std::vector<glm::dvec3> positions, normals;
     std::vector<glm::dvec2> uvs;
     std::vector<uint32_t> indices;
     int shape = -1, material = -1;
+    // Every triangle's basis, worked out once when the scene's meshes are small enough (kBasisTriangles
+    // in all); empty for the rest, whose hits compute it (the same function, so the same bits).
+    std::vector<TriangleBasis> bases;
   };
+  static TriangleBasis triangle_basis(const Mesh& m, unsigned prim);
   struct Geometry {
     int mesh = -1;      // index into meshes_, or
     int analytic = -1;  // index into analytic_
@@ -67,8 +79,8 @@ class EmbreeScene {
   void add_mesh(Mesh mesh);
   void add_analytic(const ShapeDesc& desc, int index);
   bool refine(const Ray& ray, unsigned geom, unsigned prim, SurfaceHit& hit) const;
-  void triangle_frame(const Mesh& m, unsigned prim, double t, double b1, double b2, const Ray& ray,
-                      SurfaceHit& hit) const;
+  void triangle_frame(const Mesh& m, unsigned prim, const TriangleBasis& basis, double t, double b1, double b2,
+                      const Ray& ray, SurfaceHit& hit) const;
 
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
@@ -76,6 +88,7 @@ class EmbreeScene {
   std::vector<std::unique_ptr<AnalyticShape>> analytic_;
   std::vector<Geometry> geometries_;  // by Embree geometry id
   double epsilon_ = 1e-9;
+  size_t basis_triangles_ = 0;  // triangles whose basis is stored so far
 };
 
 }  // namespace tt
