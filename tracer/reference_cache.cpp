@@ -8,6 +8,7 @@
 #include <set>
 
 #include "texture/error.h"
+#include "texture/image.h"
 
 namespace tt {
 namespace {
@@ -40,8 +41,14 @@ std::string reference_cache_path(const std::string& cache_dir, const SceneDescri
   f.text("reference v" + std::to_string(kReferenceRulesVersion));
   f.file(scene.file);
   std::set<std::string> inputs;  // sorted and unique: the key does not depend on declaration order
-  for (const TextureDesc& t : scene.textures)
-    if (t.kind == TextureDesc::Kind::Image && !t.file.empty()) inputs.insert(t.file);
+  for (const TextureDesc& t : scene.textures) {
+    // Texels decoded from inside a model (a .glb's images) have no file of their own: their bytes are the
+    // input. Their `file` only names them in messages.
+    if (t.texels)
+      f.bytes(t.texels->texels.data(), t.texels->texels.size() * sizeof(Texel));
+    else if (t.kind == TextureDesc::Kind::Image && !t.file.empty())
+      inputs.insert(t.file);
+  }
   for (const ShapeDesc& s : scene.shapes)
     if (!s.file.empty()) inputs.insert(s.file);
   for (const std::string& p : inputs) f.file(p);

@@ -3,7 +3,8 @@
 // under a cache folder (out/refs/ by default), named by the scene's stem and a key.
 //
 // The key is a 64-bit FNV-1a hash over everything the image depends on: the bytes of the scene file and
-// of every file it reads (image textures, OBJ and glTF models), the resolution, the sample count, the seed,
+// of every file it reads (image textures, OBJ and glTF models; the decoded texels of images embedded in a
+// model), the resolution, the sample count, the seed,
 // and a version of the reference rules (bumped when the renderer's reference changes). A changed input
 // gives a different key, so a stale reference is never reused; old entries are simply left behind.
 #include <optional>

@@ -120,5 +120,25 @@ TEST(RenderCli, MipFilterOfTheSceneFileAndItsOverride) {
   EXPECT_EQ(stats["mip_filter"], "scene");
 }
 
+// A second --reference render with the same inputs reads the cached image instead of rendering it again,
+// --no-cache renders anyway; the cached file is the same pixels.
+TEST(RenderCli, ReferenceIsCachedAndReused) {
+  const std::string dir = test::scratch_dir() + "/refs-cli";
+  fs::remove_all(dir);
+  const std::string args = scene("gltf-box-textured.json") + " --reference --spp 4 --res 16x16 --aov none --ref-cache " + dir;
+  std::string err;
+  for (const char* run : {"first", "second", "forced"}) {
+    const std::string extra = std::string(run) == "forced" ? " --no-cache" : "";
+    ASSERT_EQ(render(args + extra + " -o " + dir + "/" + run + ".exr --stats " + dir + "/" + run + ".json", &err), 0) << err;
+  }
+  auto cached = [&](const char* run) {
+    return nlohmann::json::parse(std::ifstream(dir + "/" + run + ".json"))["cached"].get<bool>();
+  };
+  EXPECT_FALSE(cached("first"));
+  EXPECT_TRUE(cached("second"));
+  EXPECT_FALSE(cached("forced"));
+  EXPECT_EQ(exr_pixels(dir + "/first.exr"), exr_pixels(dir + "/second.exr"));
+}
+
 }  // namespace
 }  // namespace tt
