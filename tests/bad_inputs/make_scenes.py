@@ -72,3 +72,17 @@ mutate("mesh_inline_tetra", lambda s: s["shapes"].append(dict(tetra)))
 mutate("mesh_obj_tetra", lambda s: s["shapes"].append({"type": "mesh", "material": "floor", "file": "../models/tetra.obj"}))
 mutate("mesh_inline_and_obj_tetra", lambda s: s["shapes"].extend([dict(tetra), {"type": "mesh", "material": "floor", "file": "../models/tetra.obj"}]))
 mutate("mesh_gltf_tetra3", lambda s: s["shapes"].append({"type": "gltf", "file": "../models/tetra3.gltf"}))
+# Recursion: max_depth is capped at 64, and reflectance and transmittance at 1, which together bound a
+# camera ray's tree (each branch's weight is at most its parent's, and branches under 1e-3 are not
+# traced). Inside a mirror sphere around nested glass spheres at the largest depth the render still
+# finishes (about 1000 rays a pixel); with reflectance 10 it would not.
+mutate("reflectance_above_one", lambda s: s["materials"].append({"name": "glass", "type": "glass", "reflectance": 10}))
+write("max_depth_64_mirror_sphere", {
+    "camera": {"type": "perspective", "eye": [0, 0, 5], "look_at": [0, 0, 0], "fov": 40},
+    "film": {"width": 8, "height": 8, "spp": 1, "max_depth": 64},
+    "materials": [{"name": "glass", "type": "glass", "ior": 1.5, "reflectance": 1, "transmittance": 1},
+                  {"name": "mirror", "type": "mirror", "reflectance": 1}],
+    "shapes": [{"type": "sphere", "material": "glass", "center": [0, 0, 0], "radius": 1},
+               {"type": "sphere", "material": "glass", "center": [0, 0, 0], "radius": 0.5},
+               {"type": "sphere", "material": "mirror", "center": [0, 0, 0], "radius": 10}],
+    "lights": [{"type": "ambient", "intensity": 1}]})
