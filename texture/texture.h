@@ -46,14 +46,19 @@ class Texture {
 
 using TexturePtr = std::shared_ptr<const Texture>;
 
-// The default limit on one texture's level-0 storage: 4 GiB, a 16384 x 16384 texture. Checked against the
-// size the file declares, before anything is allocated.
+// The default limit on what loading one texture may allocate: 4 GiB, the storage of a 16384 x 16384
+// texture (loading one that large from an 8-bit RGBA file needs 6 GiB, see load_texture). Checked against
+// the size the file declares, before anything is allocated.
 inline constexpr size_t kDefaultTextureBudgetBytes = size_t(4) << 30;
 
 // Reads any image OpenImageIO reads (PNG, JPEG, TIFF, EXR, HDR, ...; 8/16-bit, half, float; 1-4
 // channels, more are cut to the first four). Auto colour: integer formats are sRGB, float formats linear.
-// Throws Error naming the file for a missing, unreadable, empty or truncated image, and for one whose
-// declared size would need more than `budget_bytes` of storage (the message gives both sizes).
+// Throws Error naming the file for a missing, unreadable, empty or truncated image, for a volume or deep
+// image, for records whose declared sizes do not fit the file (texture/declared_sizes.h), and for one
+// whose declared size would need more than `budget_bytes` to load: 16 bytes a texel of storage plus the
+// file's own pixel bytes twice (our copy, and the whole-image copy a reader such as PNG's keeps), a row
+// of whole tiles for tiled files and a row of floats (the message gives both sizes). Only the reader the
+// extension names parses the file; a file without a known extension is probed by every reader.
 TexturePtr load_texture(const std::string& path, ColorSpaceChoice color = ColorSpaceChoice::Auto,
                         size_t budget_bytes = kDefaultTextureBudgetBytes);
 
