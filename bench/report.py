@@ -104,23 +104,28 @@ def headline(rows):
 
 
 def headline_section(scenes):
-    """Per scene: ewa at 1 spp against point sampling at 64 spp, in error and time."""
+    """Per scene: ewa at 1 spp against point sampling at 64 spp, in error and time, and which 1-spp
+    configurations beat 64 point samples at all."""
     lines = ["## Headline: one filtered sample against 64 point samples", "",
              "Per scene, `ewa` at 1 spp against point sampling at 64 spp (the supersampling a renderer without "
              "texture filtering would need), both against the same reference. Target: lower error, at least "
-             "10x faster.", "",
-             "| scene | ewa FLIP | point 64 FLIP | ewa PSNR dB | point 64 PSNR dB | ewa ms | point 64 ms | speed-up |"
-             " lower error (FLIP / PSNR) |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+             "10x faster. The last column lists every 1-spp configuration with a higher PSNR than point at "
+             "64 spp, with its speed-up.", "",
+             "| scene | ewa PSNR dB | point 64 PSNR dB | ewa FLIP | point 64 FLIP | ewa ms | point 64 ms | speed-up |"
+             " ewa lower error (PSNR / FLIP) | 1-spp configurations beating point 64 (PSNR) |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---|---|"]
     for scene, rows in scenes.items():
         h = headline(rows)
         if not h:
             continue
         e, p = h
-        lines.append(f"| {scene} | {e['flip']:.4f} | {p['flip']:.4f} | {e['psnr_db']:.2f} | {p['psnr_db']:.2f} | "
+        beat = [f"{label(r)} ({p['render_ms_median'] / r['render_ms_median']:.0f}x)" for r in rows
+                if r["spp"] == 1 and r["psnr_db"] > p["psnr_db"]]
+        lines.append(f"| {scene} | {e['psnr_db']:.2f} | {p['psnr_db']:.2f} | {e['flip']:.4f} | {p['flip']:.4f} | "
                      f"{e['render_ms_median']:.1f} | {p['render_ms_median']:.1f} | "
                      f"{p['render_ms_median'] / e['render_ms_median']:.1f}x | "
-                     f"{'yes' if e['flip'] < p['flip'] else 'no'} / {'yes' if e['psnr_db'] > p['psnr_db'] else 'no'} |")
+                     f"{'yes' if e['psnr_db'] > p['psnr_db'] else 'no'} / {'yes' if e['flip'] < p['flip'] else 'no'} | "
+                     f"{', '.join(beat) or 'none'} |")
     return lines + [""]
 
 
