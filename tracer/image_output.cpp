@@ -18,6 +18,7 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfStringVectorAttribute.h>
 #include <OpenImageIO/imageio.h>
 
@@ -110,11 +111,30 @@ fs::path temporary_name(const fs::path& final_path) {
   return final_path.parent_path() / name;
 }
 
-void write_exr(const std::string& file, const OutputImage& img, const std::vector<float>& data,
-               const ImageWriteOptions& options) {
-  Imf::Header header(img.width, img.height);
+// The EXR data window (inclusive corners, in display coordinates) the image is written into.
+Imath::Box2i data_window_of(const std::string& path, const OutputImage& img, const ImageWriteOptions& o) {
+  if (o.display_width <= 0) return Imath::Box2i({0, 0}, {img.width - 1, img.height - 1});
+  const PixelWindow& w = o.data_window;
+  if (!inside(w, o.display_width, o.display_height))
+    throw Error(path + ": data window " + to_string(w) + " is not a non-empty window inside the " +
+                std::to_string(o.display_width) + "x" + std::to_string(o.display_height) + " display window");
+  if (w.width() != img.width || w.height() != img.height)
+    throw Error(path + ": data window " + to_string(w) + " is " + std::to_string(w.width()) + "x" +
+                std::to_string(w.height()) + " but the image is " + std::to_string(img.width) + "x" +
+                std::to_string(img.height));
+  return Imath::Box2i({w.x0, w.y0}, {w.x1 - 1, w.y1 - 1});
+}
+
+void write_exr(const std::string& final_path, const std::string& file, const OutputImage& img,
+               const std::vector<float>& data, const ImageWriteOptions& options) {
+  const Imath::Box2i dw = data_window_of(final_path, img, options);
+  const Imath::Box2i display = options.display_width > 0
+                                   ? Imath::Box2i({0, 0}, {options.display_width - 1, options.display_height - 1})
+                                   : dw;
+  Imf::Header header(display, dw);
   header.compression() = Imf::ZIP_COMPRESSION;
   header.insert(kOrderAttribute, Imf::StringVectorAttribute(img.channels));
+  for (const auto& [name, value] : options.attributes) header.insert(name, Imf::StringAttribute(value));
   Imf::FrameBuffer fb;
   const size_t nc = img.channels.size(), pixels = size_t(img.width) * size_t(img.height);
   // The scanline writer does not convert float to half, so half channels get their own planar buffer.
@@ -128,11 +148,11 @@ void write_exr(const std::string& file, const OutputImage& img, const std::vecto
     if (half) {
       std::vector<Imath::half>& plane = halves.emplace_back(pixels);
       for (size_t i = 0; i < pixels; ++i) plane[i] = Imath::half(data[i * nc + c]);
-      fb.insert(name, Imf::Slice(Imf::HALF, (char*)plane.data(), sizeof(Imath::half),
-                                 sizeof(Imath::half) * size_t(img.width)));
+      fb.insert(name, Imf::Slice::Make(Imf::HALF, plane.data(), dw, sizeof(Imath::half),
+                                       sizeof(Imath::half) * size_t(img.width)));
     } else {
-      fb.insert(name, Imf::Slice(Imf::FLOAT, (char*)(data.data() + c), sizeof(float) * nc,
-                                 sizeof(float) * nc * size_t(img.width)));
+      fb.insert(name, Imf::Slice::Make(Imf::FLOAT, data.data() + c, dw, sizeof(float) * nc,
+                                       sizeof(float) * nc * size_t(img.width)));
     }
   }
   Imf::OutputFile out(file.c_str(), header);
@@ -187,9 +207,21 @@ std::vector<std::string> exr_channel_order(const Imf::Header& header) {
   return order;
 }
 
-OutputImage read_exr(const std::string& path) {
+OutputImage read_exr(const std::string& path, ImageFileInfo* info) {
   Imf::InputFile in(path.c_str());
   const Imath::Box2i dw = in.header().dataWindow();
+  if (info) {
+    const Imath::Box2i display = in.header().displayWindow();
+    info->display_width = display.max.x - display.min.x + 1;
+    info->display_height = display.max.y - display.min.y + 1;
+    // Relative to the display window's corner, which OpenEXR allows to be anywhere.
+    info->data_window = {dw.min.x - display.min.x, dw.min.y - display.min.y, dw.max.x - display.min.x + 1,
+                         dw.max.y - display.min.y + 1};
+    info->attributes.clear();
+    for (auto it = in.header().begin(); it != in.header().end(); ++it)
+      if (auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
+        info->attributes.emplace_back(it.name(), s->value());
+  }
   OutputImage img = make_output_image(dw.max.x - dw.min.x + 1, dw.max.y - dw.min.y + 1,
                                       exr_channel_order(in.header()));
   Imf::FrameBuffer fb;
@@ -269,6 +301,9 @@ void write_image(const std::string& path, const OutputImage& img, const ImageWri
   check_consistent(path, img);
   for (const std::string& name : options.half_channels)
     if (img.channel(name) < 0) throw Error(path + ": half channel '" + name + "' is not in the image");
+  if (format == Format::Png && options.display_width > 0)
+    throw Error(path + ": a PNG cannot record that it is the window " + to_string(options.data_window) +
+                " of a larger image; write the window as .exr");
   const fs::path dir = folder_of(path);
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw Error(path + ": output folder '" + dir.string() + "' does not exist");
@@ -278,7 +313,7 @@ void write_image(const std::string& path, const OutputImage& img, const ImageWri
   const std::vector<float>& data = finite_data(path, img, copy);
   const fs::path tmp = temporary_name(dir / fs::path(path).filename());
   try {
-    if (format == Format::Exr) write_exr(tmp.string(), img, data, options);
+    if (format == Format::Exr) write_exr(path, tmp.string(), img, data, options);
     else write_png(path, tmp.string(), img, data);
     fs::rename(tmp, path);
   } catch (const Error&) {
@@ -290,12 +325,16 @@ void write_image(const std::string& path, const OutputImage& img, const ImageWri
   }
 }
 
-OutputImage read_image(const std::string& path) {
+OutputImage read_image(const std::string& path) { return read_image(path, nullptr); }
+
+OutputImage read_image(const std::string& path, ImageFileInfo* info) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw Error(path + ": no such image file");
   try {
-    if (format_of(path) == Format::Exr) return read_exr(path);
-    return read_other(path);
+    if (format_of(path) == Format::Exr) return read_exr(path, info);
+    OutputImage img = read_other(path);
+    if (info) *info = {img.width, img.height, {0, 0, img.width, img.height}, {}};
+    return img;
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {

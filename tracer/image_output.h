@@ -17,7 +17,10 @@
 // folder, which is renamed over the final name only when complete and removed on any failure.
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
+
+#include "tracer/pixel_window.h"
 
 namespace tt {
 
@@ -42,6 +45,20 @@ OutputImage make_output_image(int width, int height, std::vector<std::string> ch
 struct ImageWriteOptions {
   bool all_half = false;                    // every channel as half
   std::vector<std::string> half_channels;   // these channels as half (names not in the image are an error)
+  // EXR only. When display_width > 0 the image is `data_window` of a display_width x display_height
+  // picture: OpenEXR's data window inside its display window, so viewers place it and `tracer merge`
+  // can assemble windows. The image's size must be the window's, and the window must lie inside.
+  int display_width = 0, display_height = 0;
+  PixelWindow data_window;
+  std::vector<std::pair<std::string, std::string>> attributes;  // EXR only: extra string attributes
+};
+
+// What read_image saw in a file besides its pixels. For files without a window (PNG, and EXR whose data
+// window is its display window) data_window is the whole image and the display size the image's size.
+struct ImageFileInfo {
+  int display_width = 0, display_height = 0;
+  PixelWindow data_window;
+  std::vector<std::pair<std::string, std::string>> attributes;  // EXR string attributes, by name
 };
 
 // Writes `img` to `path` (format from the extension). Any NaN or Inf value is written as 0 and counted; a
@@ -62,6 +79,9 @@ bool is_output_extension(std::string_view path);
 // through OpenImageIO: 8/16-bit colour decoded from sRGB to linear, alpha kept linear and colour
 // premultiplied by it (so a PNG written by write_image reads back as the premultiplied original, to within
 // the 8-bit quantisation); grey files expand to R = G = B. Throws tt::Error naming the path.
+// An EXR's data window is read as the image (its pixel (0, 0) is the window's top-left); `info`, when
+// given, receives the window, the display size and the string attributes.
 OutputImage read_image(const std::string& path);
+OutputImage read_image(const std::string& path, ImageFileInfo* info);
 
 }  // namespace tt

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   tt::add_compare_command(app);
   tt::add_filters_command(app);
   tt::add_footprint_command(app);
+  tt::add_merge_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,35 @@
+#include "tracer/render_identity.h"
+
+#include "tracer/input_hash.h"
+
+namespace tt {
+
+std::vector<std::pair<std::string, std::string>> render_identity(const SceneDescription& scene,
+                                                                 const RenderOptions& opt) {
+  Fnv1a f;
+  hash_scene_inputs(f, scene);
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "," + string.
+  std::string mips, channels;
+  for (const TextureDesc& t : scene.textures) {
+    if (!mips.empty()) mips += ',';
+    mips += to_string(t.mip_filter.value_or(opt.mip_filter));
+  }
+  for (const std::string& c : render_channels(opt)) {
+    if (!channels.empty()) channels += ',';
+    channels += c;
+  }
+  const std::string p = kIdentityPrefix;
+  return {{p + "scene", f.hex()},
+          {p + "resolution", std::to_string(opt.width) + "x" + std::to_string(opt.height)},
+          {p + "spp", std::to_string(opt.spp)},
+          {p + "seed", std::to_string(opt.seed)},
+          {p + "filter", opt.filter},
+          {p + "footprint", footprint_method_name(opt.footprint)},
+          {p + "reference", opt.reference ? "1" : "0"},
+          {p + "max_aniso", std::to_string(opt.max_aniso)},
+          {p + "mip_filters", mips},
+          {p + "max_depth", std::to_string(scene.film.max_depth)},
+          {p + "channels", channels}};
+}
+
+}  // namespace tt
