@@ -29,13 +29,7 @@ Footprint Integrator::footprint_at(const RayDifferential& ray, const RayCone& co
 
 glm::dvec3 Integrator::radiance(const RayDifferential& ray, const RayCone& cone, FirstHit* first,
                                 uint64_t& rays) const {
-  SurfaceHit scratch;
-  return radiance(ray, cone, first, rays, scratch);
-}
-
-glm::dvec3 Integrator::radiance(const RayDifferential& ray, const RayCone& cone, FirstHit* first, uint64_t& rays,
-                                SurfaceHit& scratch) const {
-  glm::dvec3 L = trace(ray, cone, 0, 1.0, first, rays, scratch);
+  glm::dvec3 L = trace(ray, cone, 0, 1.0, first, rays);
   // A last guard; every step above is written to stay finite.
   if (!(std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z))) return glm::dvec3(0.0);
   return L;
@@ -78,8 +72,9 @@ glm::dvec3 Integrator::direct(const SurfaceHit& hit, const glm::dvec3& n, const 
 }
 
 glm::dvec3 Integrator::trace(const RayDifferential& ray, const RayCone& cone, int depth, double weight,
-                             FirstHit* first, uint64_t& rays, SurfaceHit& found) const {
+                             FirstHit* first, uint64_t& rays) const {
   ++rays;
+  SurfaceHit found;
   if (!geometry_.intersect(ray.ray, found)) return scene_.film.background;
   const SurfaceHit* hit = &found;
   HitDifferentials diff = compute_differentials(ray, *hit);

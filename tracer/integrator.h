@@ -58,10 +58,6 @@ class Integrator {
   // Radiance along `ray`, whose cone (used unless the method is differentials) is `cone`. `first`
   // (optional) receives the first hit; `rays` counts every ray traced.
   glm::dvec3 radiance(const RayDifferential& ray, const RayCone& cone, FirstHit* first, uint64_t& rays) const;
-  // The same, with the caller's storage for the camera ray's hit: a SurfaceHit is ~200 bytes that its
-  // constructor zeroes, which a renderer does once per thread instead of once per camera ray.
-  glm::dvec3 radiance(const RayDifferential& ray, const RayCone& cone, FirstHit* first, uint64_t& rays,
-                      SurfaceHit& scratch) const;
   glm::dvec3 radiance(const RayDifferential& ray, FirstHit* first, uint64_t& rays) const {
     return radiance(ray, RayCone{}, first, rays);
   }
@@ -71,14 +67,8 @@ class Integrator {
                          const HitDifferentials& diff) const;
 
  private:
-  // `hit` is storage for this ray's hit (its contents on entry do not matter).
   glm::dvec3 trace(const RayDifferential& ray, const RayCone& cone, int depth, double weight, FirstHit* first,
-                   uint64_t& rays, SurfaceHit& hit) const;
-  glm::dvec3 trace(const RayDifferential& ray, const RayCone& cone, int depth, double weight, FirstHit* first,
-                   uint64_t& rays) const {
-    SurfaceHit hit;
-    return trace(ray, cone, depth, weight, first, rays, hit);
-  }
+                   uint64_t& rays) const;
   bool uses_cones() const { return !reference_ && method_ != FootprintMethod::Differentials; }
   glm::dvec3 direct(const SurfaceHit& hit, const glm::dvec3& n, const glm::dvec3& ng, const glm::dvec3& albedo,
                     uint64_t& rays) const;

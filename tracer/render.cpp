@@ -178,7 +178,6 @@ OutputImage Renderer::run(RenderStats* stats) const {
   tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& range) {
     uint64_t rays = 0;
     long bad = 0;
-    SurfaceHit hit;  // the camera rays' hits, one after the other
     for (int tile = range.begin(); tile != range.end(); ++tile) {
       const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
       const int x1 = std::min(x0 + kTile, opt.width), y1 = std::min(y0 + kTile, opt.height);
@@ -194,11 +193,11 @@ OutputImage Renderer::run(RenderStats* stats) const {
             // Without AOVs the first hit is not recorded (saves the footprint statistics per sample) and
             // its values, all 0, are not summed.
             if (!aovs) {
-              sum += integrator.radiance(ray, cone, nullptr, rays, hit);
+              sum += integrator.radiance(ray, cone, nullptr, rays);
               continue;
             }
             FirstHit first;
-            glm::dvec3 L = integrator.radiance(ray, cone, &first, rays, hit);
+            glm::dvec3 L = integrator.radiance(ray, cone, &first, rays);
             double v[kAovValues];
             aov_values(first, inv_scale, v);
             for (int i = 0; i < kAovValues; ++i) {
