@@ -7,7 +7,8 @@
 #include <cmath>
 
 #include <glm/common.hpp>
-#include <tbb/parallel_for.h>
+
+#include "texture/parallel.h"
 
 namespace tt {
 namespace {
@@ -27,12 +28,12 @@ Image downsample(const Image& src, int new_w, int new_h, MipFilter filter, WrapM
     return sum;
   };
   Image mid(new_w, src.height);  // pass 1: x
-  tbb::parallel_for(0, src.height, [&](int y) {
+  parallel_for(0, src.height, [&](int y) {
     for (int x = 0; x < new_w; ++x)
       mid.at(x, y) = Texel(apply(tx[size_t(x)], [&](int i) -> const Texel& { return src.at(i, y); }));
   });
   Image dst(new_w, new_h);  // pass 2: y
-  tbb::parallel_for(0, new_h, [&](int y) {
+  parallel_for(0, new_h, [&](int y) {
     for (int x = 0; x < new_w; ++x) {
       Texel t(apply(ty[size_t(y)], [&](int i) -> const Texel& { return mid.at(x, i); }));
       // Negative lobes can ring below zero: light and coverage cannot be negative (see mip_filter.h).

@@ -1,0 +1,71 @@
+#pragma once
+// Parallel loops that ThreadSanitizer can check.
+//
+// TBB hands a loop's pieces to worker threads, and waits for them, with atomics inside libtbb.so; Debian
+// builds libtbb (and Embree, which builds its BVH on TBB's workers) without -fsanitize=thread, so TSan
+// sees none of that synchronisation and reports every read a worker makes of what the spawning thread
+// wrote as a race. Suppressing those reports by a TBB frame would hide real races in our loop bodies
+// too, since every body runs under such a frame.
+//
+// So the hand-off is declared instead: HandOff::release() before the work is given out, acquire() where
+// a worker starts, and the same in the other direction when a worker finishes and the spawning thread
+// resumes (TSan's __tsan_release / __tsan_acquire on a sync address, which join vector clocks exactly as
+// the hidden atomics do). Without TSan they compile to nothing. parallel_for below wraps tbb::parallel_for
+// with both edges; Embree's callbacks acquire the edge released before rtcCommitScene.
+//
+// What is then left for TSan to report is what it should: two workers touching the same data without
+// synchronisation, and the spawning thread racing with a worker outside the loop's hand-off.
+#include <tbb/parallel_for.h>
+
+#if defined(__SANITIZE_THREAD__)
+#define TT_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define TT_TSAN 1
+#endif
+#endif
+
+#ifdef TT_TSAN
+extern "C" void __tsan_acquire(void* addr);
+extern "C" void __tsan_release(void* addr);
+#endif
+
+namespace tt {
+
+// One synchronisation point (a happens-before edge from every release() to every later acquire()).
+class HandOff {
+ public:
+#ifdef TT_TSAN
+  void release() { __tsan_release(&tag_); }
+  void acquire() { __tsan_acquire(&tag_); }
+#else
+  void release() {}
+  void acquire() {}
+#endif
+
+ private:
+  [[maybe_unused]] char tag_ = 0;
+};
+
+// tbb::parallel_for(range, body) with its hand-off in both directions visible to TSan.
+template <class Range, class Body>
+void parallel_for(const Range& range, const Body& body) {
+  HandOff start, done;
+  start.release();
+  tbb::parallel_for(range, [&](const Range& sub) {
+    start.acquire();
+    body(sub);
+    done.release();
+  });
+  done.acquire();
+}
+
+// The index form: body(i) for i in [begin, end).
+template <class Index, class Body>
+void parallel_for(Index begin, Index end, const Body& body) {
+  parallel_for(tbb::blocked_range<Index>(begin, end), [&](const tbb::blocked_range<Index>& r) {
+    for (Index i = r.begin(); i != r.end(); ++i) body(i);
+  });
+}
+
+}  // namespace tt
