@@ -40,6 +40,18 @@ def run(cmd, **kw):
     return proc.stdout
 
 
+def input_key(tracer_key, *parts):
+    """The key of a task: a hash of the tracer binary's hash and everything else the result depends on."""
+    return hashlib.sha256("|".join(map(str, (tracer_key,) + parts)).encode()).hexdigest()[:20]
+
+
+def write_atomic(path, text):
+    """A complete file or none: written under a name of its own, then renamed over `path`."""
+    tmp = Path(path).with_name(f".{Path(path).name}.{os.getpid()}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
 def file_hash(*paths):
     h = hashlib.sha256()
     for p in paths:
@@ -91,7 +103,7 @@ class Sweep:
         return [f["name"] for f in listing if f["name"] != "reference"]
 
     def key(self, *parts):
-        return hashlib.sha256("|".join(map(str, (self.tracer_key,) + parts)).encode()).hexdigest()[:20]
+        return input_key(self.tracer_key, *parts)
 
     def reference(self, scene_path):
         out = self.work / scene_path.stem / f"reference-{self.res}-{self.ref_spp}.exr"
@@ -128,7 +140,7 @@ class Sweep:
             "ssim": cmp["ssim"], "flip": self.flip(ref_png, png),
             "image": str(png.relative_to(ROOT)), "heatmap": str(heat.relative_to(ROOT)),
         }
-        cached.write_text(json.dumps(row))
+        write_atomic(cached, json.dumps(row))
         return row
 
     def flip(self, ref_png, test_png):
