@@ -159,12 +159,18 @@ def main():
     ref.add_argument("--work", default=str(ROOT / "out" / "bench"), help="folder of the parts (keyed by inputs)")
     args = ap.parse_args()
     start = time.monotonic()
-    with connect(args.scheduler, args.workers) as client:
+    client = connect(args.scheduler, args.workers)
+    try:
         ready = time.monotonic()
         nworkers = len(client.scheduler_info()["workers"])
         tiled_reference(client, args.tracer, args.scene, args.res, args.spp, args.tiles, args.output, args.work,
                         args.threads)
         end = time.monotonic()
+    finally:
+        cluster = client.cluster  # the LocalCluster this run started; None for a remote scheduler
+        client.close()
+        if cluster:
+            cluster.close()
     print(f"scale-out: reference {args.res} {args.spp} spp in {args.tiles} tiles on {nworkers} workers: "
           f"{end - ready:.2f} s rendering and merging (+{ready - start:.2f} s cluster start) -> "
           f"{', '.join(args.output)}", flush=True)

@@ -8,6 +8,7 @@ copies floats), so every comparison is of file bytes: any difference is a failur
 """
 import argparse
 import os
+import shutil
 import signal
 import sys
 import threading
@@ -21,7 +22,21 @@ import scale_out  # noqa: E402
 
 ARGS = None
 SCENE = ROOT / "scenes" / "default.json"  # reads no files, has glass, a mirror and textures
-RES, SPP = "96x64", 512  # ~3.5 s of one core in 4 tiles: long enough to kill a worker mid-tile
+RES, SPP = "96x64", 256  # ~2 s of one core in 4 tiles
+
+
+def tracer_children(pid):
+    """The `tracer render --crop` processes whose parent is `pid`, as {child pid: its command line}."""
+    found = {}
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            ppid = int(stat.read_text().rsplit(")", 1)[1].split()[1])
+            cmd = (stat.parent / "cmdline").read_bytes().split(b"\0")
+        except (OSError, ValueError, IndexError):
+            continue  # the process ended while we looked
+        if ppid == pid and b"--crop" in cmd:
+            found[int(stat.parent.name)] = [c.decode() for c in cmd]
+    return found
 
 
 def run_single(tracer, out):
@@ -48,9 +63,7 @@ class ScaleOut(unittest.TestCase):
 
     def fresh(self, name):
         work = self.scratch / name
-        if work.exists():
-            for p in sorted(work.rglob("*"), reverse=True):
-                p.unlink() if p.is_file() else p.rmdir()
+        shutil.rmtree(work, ignore_errors=True)
         work.mkdir(parents=True)
         return work
 
@@ -80,23 +93,33 @@ class ScaleOut(unittest.TestCase):
 
         thread = threading.Thread(target=render)
         thread.start()
-        # Wait until a worker is running a tile, give its tracer a moment to start, then kill the worker
-        # process outright (SIGKILL: no clean shutdown, its task is lost mid-render).
+        # Wait until a worker's tracer is rendering a tile, then kill the worker process outright (SIGKILL:
+        # no clean shutdown, its task lost mid-render; the tracer dies with it).
+        pids = {}
+        victim, tile, child = None, None, None
         deadline = time.monotonic() + 30
-        busy = {}
-        while time.monotonic() < deadline and not busy:
-            busy = {w: t for w, t in self.client.processing().items() if t}
-            time.sleep(0.05)
-        self.assertTrue(busy, "no worker started a tile within 30 s")
-        time.sleep(0.3)
-        victim = next(iter(busy))
-        pids = self.client.run(os.getpid)
-        done_before = len(list((work / "parts").glob("*.exr"))) if (work / "parts").exists() else 0
+        while time.monotonic() < deadline and victim is None:
+            pids = pids or self.client.run(os.getpid)
+            for address, pid in pids.items():
+                children = tracer_children(pid)
+                if children:
+                    child, tile = next(iter(children.items()))
+                    victim = address
+                    break
+            time.sleep(0.02)
+        self.assertIsNotNone(victim, "no worker started a tile within 30 s")
+        temp = Path(tile[tile.index("-o") + 1])  # the task's own name: .<key>.task-<id>.exr
+        part = temp.with_name(temp.name[1:].split(".task-")[0] + ".exr")
         os.kill(pids[victim], signal.SIGKILL)
+        self.assertFalse(part.exists(), "the killed worker's tile was already finished")
+        gone = time.monotonic() + 10
+        while Path(f"/proc/{child}").exists() and time.monotonic() < gone:
+            time.sleep(0.05)
+        self.assertFalse(Path(f"/proc/{child}").exists(), "the killed worker's tracer rendered on as an orphan")
         thread.join(120)
         self.assertFalse(thread.is_alive(), "the tiled render did not finish within 120 s of the kill")
         self.assertEqual(failure, [])
-        self.assertLess(done_before, 4, "every tile was already finished when the worker was killed")
+        self.assertTrue(part.exists(), "the killed worker's tile was not rendered again")
         self.assertNotIn(victim, self.client.scheduler_info()["workers"], "the killed worker is still registered")
         self.assertEqual(merged.read_bytes(), self.single.read_bytes())
 
