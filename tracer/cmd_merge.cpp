@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "texture/error.h"
@@ -45,6 +46,11 @@ Part read_part(const std::string& path) {
   if (!find_attribute(p.info, std::string(kIdentityPrefix) + "scene"))
     throw Error(path + ": not a part made by `tracer render --crop` (its header has no " +
                 std::string(kIdentityPrefix) + "scene attribute)");
+  // A file written elsewhere could place its window anywhere; only one inside the picture can be copied.
+  if (!inside(p.info.data_window, p.info.display_width, p.info.display_height))
+    throw Error(path + ": data window " + to_string(p.info.data_window) + " is not inside its " +
+                std::to_string(p.info.display_width) + "x" + std::to_string(p.info.display_height) +
+                " display window");
   const std::string res = std::to_string(p.info.display_width) + "x" + std::to_string(p.info.display_height);
   const std::string* recorded = find_attribute(p.info, std::string(kIdentityPrefix) + "resolution");
   if (!recorded || *recorded != res)
@@ -75,27 +81,36 @@ void require_no_overlap(const Part& a, const Part& b) {
     throw Error(a.name() + " and " + b.name() + " overlap in " + to_string(both));
 }
 
-// With no overlaps, the parts cover the image exactly when their areas add up to it; otherwise the first
-// uncovered pixel (in reading order) and the run of uncovered pixels starting there name the gap.
+// With no overlaps, the parts cover the image exactly when their areas add up to it. Otherwise the first
+// uncovered run of pixels in reading order names the gap, found row by row from the windows' spans
+// (no per-pixel map: a display window may be large).
 void require_no_gap(const std::vector<Part>& parts, int width, int height) {
   long long area = 0;
   for (const Part& p : parts) area += (long long)p.info.data_window.width() * p.info.data_window.height();
   if (area == (long long)width * height) return;
-  std::vector<unsigned char> covered(size_t(width) * size_t(height), 0);
-  for (const Part& p : parts)
-    for (int y = p.info.data_window.y0; y < p.info.data_window.y1; ++y)
-      for (int x = p.info.data_window.x0; x < p.info.data_window.x1; ++x) covered[size_t(y) * width + x] = 1;
+  std::string names;
+  for (const Part& p : parts) names += (names.empty() ? "" : ", ") + p.name();
   for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      if (covered[size_t(y) * width + x]) continue;
-      int end = x;
-      while (end < width && !covered[size_t(y) * width + end]) ++end;
-      std::string names;
-      for (const Part& p : parts) names += (names.empty() ? "" : ", ") + p.name();
-      throw Error("the parts leave " + std::to_string((long long)width * height - area) + " of the " +
-                  std::to_string(width) + "x" + std::to_string(height) + " pixels uncovered, first the window " +
-                  to_string(PixelWindow{x, y, end, y + 1}) + "; parts: " + names);
+    std::vector<std::pair<int, int>> spans;
+    for (const Part& p : parts)
+      if (p.info.data_window.y0 <= y && y < p.info.data_window.y1)
+        spans.emplace_back(p.info.data_window.x0, p.info.data_window.x1);
+    std::sort(spans.begin(), spans.end());
+    int x = 0;
+    for (const auto& [x0, x1] : spans) {
+      if (x0 > x) break;  // spans do not overlap, so x..x0 is uncovered
+      x = x1;
     }
+    if (x >= width) continue;
+    int end = width;
+    for (const auto& [x0, x1] : spans)
+      if (x0 >= x) {
+        end = x0;
+        break;
+      }
+    throw Error("the parts leave " + std::to_string((long long)width * height - area) + " of the " +
+                std::to_string(width) + "x" + std::to_string(height) + " pixels uncovered, first the window " +
+                to_string(PixelWindow{x, y, end, y + 1}) + "; parts: " + names);
   }
 }
 
