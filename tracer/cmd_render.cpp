@@ -26,6 +26,7 @@
 #include "tracer/progress.h"
 #include "tracer/render.h"
 #include "tracer/reference_cache.h"
+#include "tracer/resolution.h"
 #include "tracer/scene_file.h"
 #include "tracer/texture_options.h"
 
@@ -86,14 +87,6 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-void parse_resolution(const std::string& res, int& w, int& h) {
-  char x = 0, extra = 0;
-  std::istringstream in(res);
-  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w <= 0 || h <= 0 || w > 65536 || h > 65536) {
-    throw Error("--res: '" + res + "' is not a resolution; expected WxH with 1 <= W, H <= 65536, e.g. 640x360");
-  }
-}
-
 void run_render(const RenderArgs& a) {
   // Everything that can be checked without the scene first, so a typo fails at once.
   if (!a.filter.empty()) require_filter_name(a.filter);
@@ -105,7 +98,7 @@ void run_render(const RenderArgs& a) {
     throw Error("--mip-filter: unknown filter '" + a.mip_filter + "' (valid: " + std::string(kMipFilterNames) + ")");
   if (!a.stats.empty()) check_json_output_path(a.stats);
   int width = 0, height = 0;
-  if (!a.res.empty()) parse_resolution(a.res, width, height);
+  if (!a.res.empty()) parse_film_resolution(a.res, "--res", width, height);
   std::vector<std::string> aovs = aov_names();
   if (!a.aov.empty()) {
     aovs = a.aov == "all" ? aov_names() : a.aov == "none" ? std::vector<std::string>{} : split_list(a.aov);
