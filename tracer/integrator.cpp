@@ -82,12 +82,16 @@ glm::dvec3 Integrator::trace(const RayDifferential& ray, const RayCone& cone, in
   const bool back = glm::dot(ray.ray.d, hit->ng) > 0.0;
   const glm::dvec3 ng = back ? -hit->ng : hit->ng;
   const glm::dvec3 n = glm::dot(ray.ray.d, hit->ns) > 0.0 ? -hit->ns : hit->ns;
+  // The footprint of the chosen method (differentials or a cone): what the texture is filtered with and
+  // what the AOVs show.
+  const bool textured = m.kind == MaterialDesc::Kind::Diffuse && m.texture >= 0 && textures_[m.texture];
+  Footprint fp{};
+  if (first || textured) fp = footprint_at(ray, cone, *hit, diff);
   if (first) {
     first->hit = true;
     first->depth = hit->t;
     first->n = n;
     first->uv = hit->uv;
-    Footprint fp = footprint_at(ray, cone, *hit, diff);
     first->dx = fp.dx;
     first->dy = fp.dy;
     first->aniso = footprint_info(fp, 1.0, 1.0).aniso;
@@ -95,9 +99,9 @@ glm::dvec3 Integrator::trace(const RayDifferential& ray, const RayCone& cone, in
   switch (m.kind) {
     case MaterialDesc::Kind::Diffuse: {
       glm::dvec3 albedo = m.albedo;
-      if (m.texture >= 0 && textures_[m.texture]) {
+      if (textured) {
         TextureLookupInfo info;
-        albedo *= textures_[m.texture]->eval(hit_footprint(*hit, diff), first ? &info : nullptr);
+        albedo *= textures_[m.texture]->eval(fp, first ? &info : nullptr);
         if (first) {
           first->lod = info.lod;
           first->aniso = info.aniso;

@@ -78,5 +78,23 @@ TEST(SceneRender, PerTextureMipFilterBuildsThatTexturesPyramid) {
   EXPECT_NE(by_texture.data, box.data);
 }
 
+// --footprint decides the footprint the texture is filtered with, not only the J AOV: with an
+// anisotropic filter on the grazing plane, the three methods give three different pictures.
+TEST(SceneRender, FootprintMethodReachesTheTexture) {
+  SceneDescription s = load_scene_file((fs::path(test::source_dir()) / "scenes" / "checker-plane.json").string());
+  RenderOptions o = tiny(s);
+  o.spp = 1;
+  o.filter = "ewa";
+  o.aovs = {};
+  std::vector<std::vector<float>> images;
+  for (FootprintMethod m : {FootprintMethod::Differentials, FootprintMethod::Cones, FootprintMethod::ConesAniso}) {
+    o.footprint = m;
+    images.push_back(render(s, o).data);
+  }
+  EXPECT_NE(images[0], images[1]);
+  EXPECT_NE(images[0], images[2]);
+  EXPECT_NE(images[1], images[2]);
+}
+
 }  // namespace
 }  // namespace tt
