@@ -63,7 +63,7 @@ void parallel_for(const Range& range, const Body& body) {
 // The index form: body(i) for i in [begin, end).
 template <class Index, class Body>
 void parallel_for(Index begin, Index end, const Body& body) {
-  parallel_for(tbb::blocked_range<Index>(begin, end), [&](const tbb::blocked_range<Index>& r) {
+  tt::parallel_for(tbb::blocked_range<Index>(begin, end), [&](const tbb::blocked_range<Index>& r) {
     for (Index i = r.begin(); i != r.end(); ++i) body(i);
   });
 }
