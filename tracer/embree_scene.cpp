@@ -9,6 +9,7 @@
 #include <glm/matrix.hpp>
 
 #include "texture/error.h"
+#include "texture/parallel.h"
 
 namespace tt {
 namespace {
@@ -22,7 +23,12 @@ void check_device(RTCDevice device, const std::string& what) {
 
 // Embree user-geometry callbacks for AnalyticShape (the user pointer). They run on the float ray Embree
 // holds; the hit is recomputed in double afterwards (EmbreeScene::refine).
+// rtcCommitScene builds the BVH on TBB's workers inside libembree, where TSan cannot see the hand-off
+// (texture/parallel.h): the shapes the bounds callback reads were written before this edge's release.
+HandOff g_commit;
+
 void analytic_bounds(const RTCBoundsFunctionArguments* args) {
+  g_commit.acquire();
   auto* shape = static_cast<const AnalyticShape*>(args->geometryUserPtr);
   glm::dvec3 lo, hi;
   shape->bounds(lo, hi);
@@ -185,6 +191,7 @@ EmbreeScene::EmbreeScene(const SceneDescription& scene) {
     }
     add_mesh(std::move(m));
   }
+  g_commit.release();
   rtcCommitScene(scene_);
   check_device(device_, "building the scene");
   if (!geometries_.empty()) {

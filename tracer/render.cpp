@@ -9,9 +9,9 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
 
 #include "texture/error.h"
+#include "texture/parallel.h"
 #include "tracer/camera.h"
 #include "tracer/embree_scene.h"
 #include "tracer/integrator.h"
@@ -175,7 +175,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
   std::atomic<uint64_t> total_rays{0};
   std::atomic<long> nonfinite{0};
 
-  tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& range) {
+  tt::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& range) {
     uint64_t rays = 0;
     long bad = 0;
     for (int tile = range.begin(); tile != range.end(); ++tile) {
