@@ -48,6 +48,7 @@ void write_stats(const std::string& path, const std::string& scene, const Render
   nlohmann::json j = {{"scene", scene},
                       {"filter", opt.reference ? "reference" : opt.filter},
                       {"footprint", footprint_method_name(opt.footprint)},
+                      {"samples", opt.samples == PixelSamples::Centred && !opt.reference ? "centred" : "jittered"},
                       {"mip_filter", mip_filter},
                       {"reference", opt.reference},
                       {"cached", cached},
@@ -70,6 +71,7 @@ struct RenderArgs {
   std::string scene;
   std::vector<std::string> outputs;
   std::string filter, res, aov, footprint = "differentials", mip_filter, stats, ref_cache = "out/refs";
+  std::string samples = "jittered";
   bool reference = false, no_cache = false;
   int spp = 0, threads = 0, max_aniso = 0;
   long long seed = -1;
@@ -93,6 +95,8 @@ void run_render(const RenderArgs& a) {
   FootprintMethod footprint;
   if (!parse_footprint_method(a.footprint, &footprint))
     throw Error("--footprint: unknown method '" + a.footprint + "' (valid: differentials, cones, cones-aniso)");
+  if (a.samples != "jittered" && a.samples != "centred")
+    throw Error("--samples: unknown placement '" + a.samples + "' (valid: jittered, centred)");
   const auto mip_filter = a.mip_filter.empty() ? std::optional<MipFilter>{} : parse_mip_filter(a.mip_filter);
   if (!a.mip_filter.empty() && !mip_filter)
     throw Error("--mip-filter: unknown filter '" + a.mip_filter + "' (valid: " + std::string(kMipFilterNames) + ")");
@@ -121,6 +125,7 @@ void run_render(const RenderArgs& a) {
   else if (a.reference) opt.spp = kDefaultReferenceSpp;
   opt.footprint = footprint;
   opt.reference = a.reference;
+  opt.samples = a.samples == "centred" ? PixelSamples::Centred : PixelSamples::Jittered;
   if (width > 0) {
     opt.width = width;
     opt.height = height;
@@ -185,6 +190,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "sample seed (default: the scene's)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-aniso", args->max_aniso, "largest anisotropy honoured by anisotropic filters")
       ->check(CLI::Range(1, 1024));
+  cmd->add_option("--samples", args->samples,
+                  "where samples sit in their pixel strata: jittered, or centred (footprint filters; not the reference)")
+      ->capture_default_str();
   cmd->add_option("--footprint", args->footprint, "footprint method: differentials, cones, cones-aniso")
       ->capture_default_str();
   cmd->add_option("--mip-filter", args->mip_filter,

@@ -171,6 +171,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
   cone.width *= scale;
   cone.spread *= scale;
   const PixelSampler sampler(opt.seed, opt.spp);
+  const bool centred = opt.samples == PixelSamples::Centred && !opt.reference;
   const bool lens = camera.has_lens(), aovs = !offsets.empty();
   std::atomic<uint64_t> total_rays{0};
   std::atomic<long> nonfinite{0};
@@ -186,7 +187,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
           glm::dvec3 sum(0.0);
           double aov_sum[kAovValues] = {};
           for (int s = 0; s < opt.spp; ++s) {
-            glm::dvec2 p = sampler.pixel(x, y, s);
+            glm::dvec2 p = centred ? sampler.pixel_centre(x, y, s) : sampler.pixel(x, y, s);
             glm::dvec2 l = lens ? sampler.lens(x, y, s) : glm::dvec2(0.5);
             RayDifferential ray = camera.generate(x + p.x, y + p.y, l.x, l.y);
             ray.scale_differentials(scale);

@@ -32,11 +32,22 @@
 
 namespace tt {
 
+// Where a pixel's samples sit in their strata (sampling.h). Jittered: uniformly at random, which turns
+// the aliasing of anything sampled at points (geometry edges, point-sampled textures) into noise.
+// Centred: at the stratum's centre. Each sample's texture footprint is the pre-image of its stratum
+// (the differentials are scaled to it), so centred samples make the footprints tile the pixel and the
+// filtered texture approximates the box pixel filter; jitter shifts each footprint off its stratum by up
+// to half a stratum, which is blur and noise the filter cannot remove. At 1 spp on the checker plane
+// that is the difference between 24.3 and 42.8 dB for aniso (docs/benchmarks.md). The reference is
+// always jittered (it has no footprint).
+enum class PixelSamples { Jittered, Centred };
+
 struct RenderOptions {
   std::string filter;                     // texture filter name
   MipFilter mip_filter = MipFilter::Box;  // pyramid/rip-map low-pass filter of textures that name none
   FootprintMethod footprint = FootprintMethod::Differentials;  // ray differentials or ray cones
   bool reference = false;                 // no footprint: level 0, bilinear (the supersampled truth)
+  PixelSamples samples = PixelSamples::Jittered;  // ignored (jittered) for the reference
   int width = 0, height = 0, spp = 1;
   uint64_t seed = 0;
   int max_aniso = 16;

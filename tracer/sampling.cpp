@@ -62,6 +62,10 @@ glm::dvec2 PixelSampler::stratified(int x, int y, int s, const Dimension& dim) c
   return stratum(s, spp_, n_, jx, jy, n_ > 0 ? 0 : pixel_key(dim.key, x, y));
 }
 
+glm::dvec2 PixelSampler::pixel_centre(int x, int y, int s) const {
+  return stratum(s, spp_, n_, 0.5, 0.5, n_ > 0 ? 0 : pixel_key(pixel_.key, x, y));
+}
+
 // The lens strata are handed out in a shuffled order so that a sample's pixel stratum and lens stratum
 // are not correlated (sample 0 would otherwise take the first cell of both).
 glm::dvec2 PixelSampler::lens(int x, int y, int s) const {

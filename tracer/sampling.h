@@ -51,6 +51,9 @@ class PixelSampler {
  public:
   PixelSampler(uint64_t seed, int spp);
   glm::dvec2 pixel(int x, int y, int s) const { return stratified(x, y, s, pixel_); }
+  // The centre of the stratum pixel(x, y, s) jitters inside (for renders whose texture footprints
+  // already cover each sample's stratum; see RenderOptions::samples).
+  glm::dvec2 pixel_centre(int x, int y, int s) const;
   glm::dvec2 lens(int x, int y, int s) const;
 
  private:

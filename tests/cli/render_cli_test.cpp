@@ -83,6 +83,8 @@ TEST(RenderCli, UnknownFilterAndBadResolutionAreErrors) {
   EXPECT_NE(err.find("64by64"), std::string::npos) << err;
   EXPECT_EQ(render(scene("default.json") + " --aov uv,normals -o " + test::scratch_dir() + "/f.exr", &err), 1);
   EXPECT_NE(err.find("normals"), std::string::npos) << err;
+  EXPECT_EQ(render(scene("default.json") + " --samples centered -o " + test::scratch_dir() + "/f.exr", &err), 1);
+  EXPECT_NE(err.find("--samples: unknown placement 'centered' (valid: jittered, centred)"), std::string::npos) << err;
 }
 
 TEST(RenderCli, MissingSceneNamesTheFile) {

@@ -44,6 +44,7 @@ constexpr int kWidth = 128;
 constexpr int kRefSpp = 128;
 constexpr double kFloorMargin = 0.5;  // dB below the measured value
 constexpr double kStrictGap = 1.0;    // dB a "<" in an ordering needs
+constexpr double kCentredAnisoDb = 36.71, kCentredReferenceDb = 36.66;  // measured: see the test
 
 const json& table() {
   static const json t = json::parse(std::ifstream(test::source_dir() + "/tests/data/scene_quality.json"));
@@ -113,11 +114,38 @@ TEST_P(SceneQuality, EveryFilterAgainstTheReference) {
                                         << psnr[b];
     }
   }
-  if (want.contains("equal"))
+  if (want.contains("equal")) {
     for (const json& group : want["equal"])
       for (const json& f : group)
         EXPECT_EQ(pixels[f.get<std::string>()], pixels[group[0].get<std::string>()]) << name << ": " << f << " vs "
                                                                                     << group[0];
+  }
+}
+
+// Centred samples (RenderOptions::samples): at 1 spp each footprint is then the pixel's own pre-image, so
+// a filter that integrates it as a box (aniso's probes, the per-lookup reference) approaches the box-
+// filtered reference instead of a copy shifted by the jitter. Measured at 128 x 128 on the checker plane
+// (PSNR dB, jittered -> centred): aniso 23.03 -> 36.71, reference 22.99 -> 36.66. Asserted: centred
+// at least 10 dB better for both, and above the measured values less kFloorMargin.
+TEST(SceneQualityCentred, CentredSamplesLetBoxFootprintFiltersReachTheBoxPixel) {
+  const SceneDescription s = load_scene_file(test::source_dir() + "/scenes/checker-plane.json");
+  RenderOptions ref_opt = small(s);
+  ref_opt.reference = true;
+  ref_opt.spp = kRefSpp;
+  ref_opt.samples = PixelSamples::Centred;  // ignored: the reference is always jittered
+  const OutputImage ref = render(s, ref_opt);
+  for (const auto& [filter, floor] : {std::pair<std::string, double>{"aniso", kCentredAnisoDb},
+                                      std::pair<std::string, double>{"reference", kCentredReferenceDb}}) {
+    RenderOptions o = small(s);
+    o.spp = 1;
+    o.filter = filter;
+    const double jittered = psnr_from_mse(mse_rgb(render(s, o), ref)).value_or(99.0);
+    o.samples = PixelSamples::Centred;
+    const double centred = psnr_from_mse(mse_rgb(render(s, o), ref)).value_or(99.0);
+    std::printf("checker-plane 128x128 %s: jittered %.2f dB, centred %.2f dB\n", filter.c_str(), jittered, centred);
+    EXPECT_GE(centred, jittered + 10.0) << filter;
+    EXPECT_GE(centred, floor - kFloorMargin) << filter;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SceneQuality, ::testing::ValuesIn(scene_names()),

@@ -1,0 +1,79 @@
+// Pixel sample positions (tracer/sampling.h): stratified, jittered inside their strata, the same bits
+// from the per-call and the per-render interfaces, and the stratum centres of centred sampling.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "tracer/sampling.h"
+
+namespace tt {
+namespace {
+
+// The cell (column, row) of an n x n grid a position in [0, 1)^2 falls in.
+std::pair<int, int> cell(glm::dvec2 p, int n) { return {int(std::floor(p.x * n)), int(std::floor(p.y * n))}; }
+
+TEST(Sampling, SquareCountsPutOneJitteredSampleInEachCellAndCentresAtTheCellCentres) {
+  for (int n : {1, 2, 4, 8}) {
+    const int spp = n * n;
+    const PixelSampler sampler(7, spp);
+    std::set<std::pair<int, int>> cells, centres;
+    for (int s = 0; s < spp; ++s) {
+      const glm::dvec2 p = sampler.pixel(3, 5, s), c = sampler.pixel_centre(3, 5, s);
+      EXPECT_EQ(p, pixel_sample(7, 3, 5, s, spp)) << "the two interfaces must give the same bits";
+      EXPECT_EQ(cell(p, n), cell(c, n)) << "the centre is the centre of the sample's own stratum";
+      cells.insert(cell(p, n));
+      // Exactly (i + 1/2) / n: the arithmetic is exact for these n (powers of two).
+      EXPECT_EQ(c.x * n - std::floor(c.x * n), 0.5);
+      EXPECT_EQ(c.y * n - std::floor(c.y * n), 0.5);
+      centres.insert(cell(c, n));
+    }
+    EXPECT_EQ(int(cells.size()), spp) << n;
+    EXPECT_EQ(int(centres.size()), spp) << n;
+  }
+}
+
+TEST(Sampling, OtherCountsAreLatinHypercubesWithCentresOnTheStrata) {
+  for (int spp : {2, 3, 5, 7}) {
+    const PixelSampler sampler(11, spp);
+    std::set<int> cols, rows, centre_cols, centre_rows;
+    for (int s = 0; s < spp; ++s) {
+      const glm::dvec2 p = sampler.pixel(2, 9, s), c = sampler.pixel_centre(2, 9, s);
+      cols.insert(int(p.x * spp));
+      rows.insert(int(p.y * spp));
+      centre_cols.insert(int(c.x * spp));
+      centre_rows.insert(int(c.y * spp));
+      EXPECT_NEAR(c.x * spp - std::floor(c.x * spp), 0.5, 1e-12);  // (k + 1/2) / spp, rounded once
+      EXPECT_NEAR(c.y * spp - std::floor(c.y * spp), 0.5, 1e-12);
+      EXPECT_EQ(int(p.x * spp), int(c.x * spp));  // same column and row as the jittered sample
+      EXPECT_EQ(int(p.y * spp), int(c.y * spp));
+    }
+    EXPECT_EQ(int(cols.size()), spp);
+    EXPECT_EQ(int(rows.size()), spp);
+    EXPECT_EQ(centre_cols, cols);
+    EXPECT_EQ(centre_rows, rows);
+  }
+}
+
+TEST(Sampling, OneSampleIsCentredAtThePixelCentreAndJitteredAnywhere) {
+  const PixelSampler sampler(0, 1);
+  EXPECT_EQ(sampler.pixel_centre(10, 20, 0), glm::dvec2(0.5));
+  // Jittered single samples spread over the whole pixel: over many pixels both halves of each axis occur.
+  int left = 0, low = 0;
+  for (int x = 0; x < 200; ++x) {
+    const glm::dvec2 p = sampler.pixel(x, 0, 0);
+    ASSERT_GE(std::min(p.x, p.y), 0.0);
+    ASSERT_LT(std::max(p.x, p.y), 1.0);
+    left += p.x < 0.5;
+    low += p.y < 0.5;
+  }
+  // Binomial(200, 1/2): 60..140 holds with probability 1 - 1e-8; the hash is fixed, so this cannot flake.
+  EXPECT_GT(left, 60);
+  EXPECT_LT(left, 140);
+  EXPECT_GT(low, 60);
+  EXPECT_LT(low, 140);
+}
+
+}  // namespace
+}  // namespace tt
