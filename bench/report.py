@@ -29,6 +29,7 @@ def load_rows():
             rows = list(csv.DictReader(f))
         for r in rows:
             r.setdefault("mip_filter", "box")
+            r.setdefault("samples", "jittered")
             for k in ("spp",):
                 r[k] = int(r[k])
             for k in ("render_ms_median", "mrays_per_s", "memory_ratio", "rmse", "psnr_db", "ssim", "flip"):
@@ -41,7 +42,8 @@ def load_rows():
 
 
 def label(r):
-    return r["filter"] if r["spp"] == 1 else f"{r['filter']} {r['spp']}spp"
+    name = r["filter"] if r["spp"] == 1 else f"{r['filter']} {r['spp']}spp"
+    return name + (" centred" if r.get("samples") == "centred" else "")
 
 
 def pareto(rows):
@@ -75,7 +77,7 @@ def plot_pareto(scene, rows):
 
 
 def contact_sheet(scene, rows):
-    ones = [r for r in rows if r["spp"] == 1]
+    ones = [r for r in rows if r["spp"] == 1 and r["samples"] == "jittered"]
     ref = next(iter(sorted((ROOT / "out" / "bench" / scene).glob("reference-*.png"))), None)
     cols = len(ones) + 1
     fig, axes = plt.subplots(2, cols, figsize=(1.6 * cols, 3.4), dpi=100)
@@ -96,7 +98,7 @@ def contact_sheet(scene, rows):
 
 
 def headline(rows):
-    ewa = next((r for r in rows if r["filter"] == "ewa" and r["spp"] == 1), None)
+    ewa = next((r for r in rows if r["filter"] == "ewa" and r["spp"] == 1 and r["samples"] == "jittered"), None)
     point64 = next((r for r in rows if r["filter"] == "point" and r["spp"] == 64), None)
     if not ewa or not point64:
         return None
@@ -142,7 +144,8 @@ def mip_section(scenes):
             continue
         any_rows = True
         lines += [f"### {scene}", "", "| filter | mip filter | PSNR dB | SSIM | FLIP | time ms |", "|---|---|---:|---:|---:|---:|"]
-        for r in sorted((r for r in rows if r["spp"] == 1 and r["filter"] in ("trilinear", "ewa")),
+        for r in sorted((r for r in rows if r["spp"] == 1 and r["filter"] in ("trilinear", "ewa") and
+                         r["samples"] == "jittered"),
                         key=lambda r: (r["filter"], r["mip_filter"] != "box", r["mip_filter"])):
             lines.append(f"| {r['filter']} | {r['mip_filter']} | {r['psnr_db']:.2f} | {r['ssim']:.4f} | {r['flip']:.4f} | "
                          f"{r['render_ms_median']:.1f} |")

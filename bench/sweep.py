@@ -26,6 +26,8 @@ SCENES = ["checker-plane", "tunnel", "zone-plate", "mirror-sphere", "default", "
 SMOKE_SCENES = ["checker-plane"]
 SUPERSAMPLED = ["point", "bilinear"]
 SUPERSAMPLE_SPP = [1, 4, 16, 64]
+# Footprint filters also rendered with --samples centred (each footprint its stratum's pre-image).
+CENTRED_FILTERS = ["trilinear", "aniso", "ewa", "sat", "oiio-aniso"]
 # The pyramid low-pass filters (--mip-filter), each with trilinear and ewa, on the scenes that show them best.
 MIP_SCENES = ["zone-plate", "checker-plane"]
 MIP_FILTERS = ["box", "tent", "lanczos3", "kaiser"]
@@ -114,24 +116,25 @@ class Sweep:
                  "--threads", str(self.threads), "-o", str(out), "-o", str(png)])
         return out, png
 
-    def measure(self, scene_path, ref_exr, ref_png, filt, spp, mip="box"):
-        key = self.key(file_hash(scene_path), filt, spp, mip, self.res, self.runs, self.ref_spp, self.threads)
+    def measure(self, scene_path, ref_exr, ref_png, filt, spp, mip="box", samples="jittered"):
+        key = self.key(file_hash(scene_path), filt, spp, mip, samples, self.res, self.runs, self.ref_spp, self.threads)
         cached = self.cache / f"{key}.json"
         if cached.exists():
             return json.loads(cached.read_text())
-        stem = self.work / scene_path.stem / (f"{filt}-{spp}spp" + ("" if mip == "box" else f"-{mip}"))
+        stem = self.work / scene_path.stem / (f"{filt}-{spp}spp" + ("" if mip == "box" else f"-{mip}") +
+                                              ("" if samples == "jittered" else f"-{samples}"))
         exr, png, stats_file = stem.with_suffix(".exr"), stem.with_suffix(".png"), stem.with_suffix(".stats.json")
         times, stats = [], None
         for _ in range(self.runs):
             run([self.tracer, "render", str(scene_path), "--filter", filt, "--spp", str(spp), "--res", self.res,
-                 "--threads", str(self.threads), "--mip-filter", mip, "-o", str(exr), "-o", str(png),
+                 "--threads", str(self.threads), "--mip-filter", mip, "--samples", samples, "-o", str(exr), "-o", str(png),
                  "--stats", str(stats_file)])
             stats = json.loads(stats_file.read_text())
             times.append(stats["render_ms"])
         heat = stem.parent / f"{stem.name}-heat.png"
         cmp = json.loads(run([self.tracer, "compare", str(exr), str(ref_exr), "--json", "--heatmap", str(heat)]))
         row = {
-            "scene": scene_path.stem, "filter": filt, "spp": spp, "mip_filter": mip, "res": self.res,
+            "scene": scene_path.stem, "filter": filt, "spp": spp, "mip_filter": mip, "samples": samples, "res": self.res,
             "render_ms_median": statistics.median(times), "render_ms_runs": ";".join(f"{t:.3f}" for t in times),
             "mrays_per_s": stats["rays"] / (statistics.median(times) * 1e3),
             "texture_bytes": stats["texture_bytes"], "texture_base_bytes": stats["texture_base_bytes"],
@@ -154,13 +157,15 @@ class Sweep:
             print(f"sweep: skipping {name}: {scene_path} does not exist", file=sys.stderr)
             return []
         ref_exr, ref_png = self.reference(scene_path)
-        configs = [(f, 1, "box") for f in filters] + [(f, s, "box") for f in SUPERSAMPLED for s in SUPERSAMPLE_SPP if s > 1]
+        configs = [(f, 1, "box", "jittered") for f in filters]
+        configs += [(f, s, "box", "jittered") for f in SUPERSAMPLED for s in SUPERSAMPLE_SPP if s > 1]
+        configs += [(f, 1, "box", "centred") for f in CENTRED_FILTERS if f in filters]
         if name in MIP_SCENES and not self.smoke:
-            configs += [(f, 1, m) for f in MIP_TEXTURE_FILTERS for m in MIP_FILTERS if m != "box"]
+            configs += [(f, 1, m, "jittered") for f in MIP_TEXTURE_FILTERS for m in MIP_FILTERS if m != "box"]
         rows = []
-        for filt, spp, mip in configs:
-            row = self.measure(scene_path, ref_exr, ref_png, filt, spp, mip)
-            print(f"  {name:14s} {filt:15s} {spp:3d} spp {mip:8s} {row['render_ms_median']:9.2f} ms  "
+        for filt, spp, mip, samples in configs:
+            row = self.measure(scene_path, ref_exr, ref_png, filt, spp, mip, samples)
+            print(f"  {name:14s} {filt:15s} {spp:3d} spp {mip:8s} {samples:8s} {row['render_ms_median']:9.2f} ms  "
                   f"PSNR {row['psnr_db']:6.2f} dB  SSIM {row['ssim']:.4f}  FLIP {row['flip']:.4f}", flush=True)
             rows.append(row)
         return rows
