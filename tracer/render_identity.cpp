@@ -26,6 +26,7 @@ std::vector<std::pair<std::string, std::string>> render_identity(const SceneDesc
           {p + "filter", opt.filter},
           {p + "footprint", footprint_method_name(opt.footprint)},
           {p + "reference", opt.reference ? "1" : "0"},
+          {p + "samples", opt.samples == PixelSamples::Centred && !opt.reference ? "centred" : "jittered"},
           {p + "max_aniso", std::to_string(opt.max_aniso)},
           {p + "mip_filters", mips},
           {p + "max_depth", std::to_string(scene.film.max_depth)},
