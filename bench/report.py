@@ -5,6 +5,7 @@ and the micro-benchmarks' lookups/s with ours/OIIO ratios when their JSON is the
 import csv
 import json
 import math
+import os
 from pathlib import Path
 
 import matplotlib
@@ -114,8 +115,8 @@ def headline_section(scenes):
              "10x faster. The last column lists every 1-spp configuration with a higher PSNR than point at "
              "64 spp, with its speed-up.", "",
              "| scene | ewa PSNR dB | point 64 PSNR dB | ewa FLIP | point 64 FLIP | ewa ms | point 64 ms | speed-up |"
-             " ewa lower error (PSNR / FLIP) | 1-spp configurations beating point 64 (PSNR) |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---|---|"]
+             " ewa lower error (PSNR / FLIP) | ewa / aniso centred PSNR dB | 1-spp configurations beating point 64 (PSNR) |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---|---|---|"]
     for scene, rows in scenes.items():
         h = headline(rows)
         if not h:
@@ -123,12 +124,28 @@ def headline_section(scenes):
         e, p = h
         beat = [f"{label(r)} ({p['render_ms_median'] / r['render_ms_median']:.0f}x)" for r in rows
                 if r["spp"] == 1 and r["psnr_db"] > p["psnr_db"]]
+        centred = {r["filter"]: r["psnr_db"] for r in rows if r["spp"] == 1 and r["samples"] == "centred"}
+        cell = f"{centred.get('ewa', float('nan')):.2f} / {centred.get('aniso', float('nan')):.2f}"
         lines.append(f"| {scene} | {e['psnr_db']:.2f} | {p['psnr_db']:.2f} | {e['flip']:.4f} | {p['flip']:.4f} | "
                      f"{e['render_ms_median']:.1f} | {p['render_ms_median']:.1f} | "
                      f"{p['render_ms_median'] / e['render_ms_median']:.1f}x | "
                      f"{'yes' if e['psnr_db'] > p['psnr_db'] else 'no'} / {'yes' if e['flip'] < p['flip'] else 'no'} | "
-                     f"{', '.join(beat) or 'none'} |")
-    return lines + [""]
+                     f"{cell} | {', '.join(beat) or 'none'} |")
+    return lines + ["", HEADLINE_READING, ""]
+
+
+HEADLINE_READING = (
+    "How to read it. The reference is the box pixel filter, estimated with many point samples of level 0; "
+    "point supersampling converges to exactly that, so at 64 spp it is already close. A jittered 1-spp render "
+    "carries two errors no texture filter removes: its one sample sits anywhere in the pixel, so its footprint "
+    "is the pre-image of a pixel-sized square shifted by up to half a pixel (blur and noise), and `ewa`'s "
+    "Gaussian is a different pixel filter from the box (smoother, so it is penalised at every sharp edge the "
+    "box keeps). `--samples centred` removes the first: each footprint is then its pixel's own pre-image, and "
+    "filters that integrate it as a box (`aniso`, `sat`) pass 64 point samples where the picture is texture "
+    "alone (the checker plane, the zone plate; the last two columns); where it has geometric edges (the spheres, "
+    "the box, the mirror's outline) one sample per pixel also aliases them, which no texture filter can fix. "
+    "`ewa` gains too but keeps its Gaussian's difference. Time is the other half of the "
+    "target: every 1-spp configuration is 20x to 90x faster than point at 64 spp.")
 
 
 def mip_section(scenes):
@@ -178,13 +195,18 @@ def ratio_section():
     """The targets stated as ratios measured in one run: ours against OIIO, 2-thread scaling, the renderer
     against raw Embree."""
     lines = []
-    f = medians("filters_bench")
+    f = medians("filters_ratios") or medians("filters_bench")
+    load = RESULTS / "loadavg-ratios.txt"
     rate = lambda run: f.get(run, {}).get("items_per_second")  # noqa: E731
     if f:
         lines += ["## Ratios measured side by side", "",
-                  "Medians of `filters_bench --benchmark_repetitions=5` (lookups/s on a 1024² noise texture; sets in "
+                  "Medians of `filters_bench --benchmark_repetitions=5` for these four filters alone "
+                  "(`bench/results/filters_ratios.json`; lookups/s on a 1024² noise texture; sets in "
                   "`bench/filters_bench.cpp`). Targets: trilinear ours/OIIO >= 4, ewa / oiio-aniso (max_aniso 16) >= 2, "
-                  "2-thread scaling >= 1.8.", "",
+                  "2-thread scaling >= 1.8."
+                  + (f" Load average (1, 5, 15 min) when they started: {' '.join(load.read_text().split()[:3])} on "
+                     f"{os.cpu_count()} cores; a second thread can only scale when a core is free." if load.exists() else ""),
+                  "",
                   "| set | trilinear / oiio-trilinear | ewa / oiio-aniso | trilinear 2T/1T | ewa 2T/1T | oiio-trilinear 2T/1T |",
                   "|---|---:|---:|---:|---:|---:|"]
         for s in ("plane", "shuffled", "isotropic"):

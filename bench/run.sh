@@ -14,6 +14,7 @@ if [ "${BENCH_SMOKE:-0}" = 1 ]; then
   "$venv/bin/python" "$root/bench/sweep.py" --tracer "$root/$build/tracer/tracer" --smoke --out "$root/$build/bench-smoke"
   exit 0
 fi
+cat /proc/loadavg > "$root/bench/results/loadavg.txt"  # the report says how busy the machine was
 for exe in "$root/$build"/bench/*_bench; do
   [ -x "$exe" ] || continue
   name=$(basename "$exe")
@@ -21,5 +22,11 @@ for exe in "$root/$build"/bench/*_bench; do
   "$exe" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
     --benchmark_out="$root/bench/results/$name.json" --benchmark_out_format=json
 done
+# The targets' ratios once more, alone and back to back (ours and OIIO's in one run): the full run above
+# takes many minutes, over which a shared machine's load changes.
+cat /proc/loadavg > "$root/bench/results/loadavg-ratios.txt"
+"$root/$build/bench/filters_bench" --benchmark_filter='lookups/(trilinear|oiio-trilinear|ewa|oiio-aniso)/' \
+  --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_out="$root/bench/results/filters_ratios.json" --benchmark_out_format=json >/dev/null
 "$venv/bin/python" "$root/bench/sweep.py" --tracer "$root/$build/tracer/tracer"
 "$venv/bin/python" "$root/bench/report.py"
