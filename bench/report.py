@@ -161,11 +161,18 @@ def mip_section(scenes):
             continue
         any_rows = True
         lines += [f"### {scene}", "", "| filter | mip filter | PSNR dB | SSIM | FLIP | time ms |", "|---|---|---:|---:|---:|---:|"]
-        for r in sorted((r for r in rows if r["spp"] == 1 and r["filter"] in ("trilinear", "ewa") and
-                         r["samples"] == "jittered"),
-                        key=lambda r: (r["filter"], r["mip_filter"] != "box", r["mip_filter"])):
+        chosen = [r for r in rows if r["spp"] == 1 and r["filter"] in ("trilinear", "ewa") and r["samples"] == "jittered"]
+        for r in sorted(chosen, key=lambda r: (r["filter"], r["mip_filter"] != "box", r["mip_filter"])):
             lines.append(f"| {r['filter']} | {r['mip_filter']} | {r['psnr_db']:.2f} | {r['ssim']:.4f} | {r['flip']:.4f} | "
                          f"{r['render_ms_median']:.1f} |")
+        lines.append("")
+        for f in ("trilinear", "ewa"):
+            mine = {r["mip_filter"]: r["psnr_db"] for r in chosen if r["filter"] == f}
+            if "box" in mine and len(mine) > 1:
+                best = max(mine, key=mine.get)
+                worst = min(mine, key=mine.get)
+                lines.append(f"- {f}: best `{best}` ({mine[best] - mine['box']:+.2f} dB against box), "
+                             f"worst `{worst}` ({mine[worst] - mine['box']:+.2f} dB).")
         lines.append("")
     build = RESULTS / "mip-build.csv"
     if build.exists():
@@ -176,6 +183,13 @@ def mip_section(scenes):
             lines.append(f"| {r['structure']} | {r['mip_filter']} | {float(r['build_ms_median']):.1f} | "
                          f"{float(r['ms_per_mpix']):.1f} |")
         lines.append("")
+    lines += ["How to read it: a better low-pass keeps detail below each level's Nyquist limit and aliases less "
+              "above it, which pays where the texture has content at every frequency (the zone plate, where "
+              "lanczos3 and kaiser lead); on hard-edged checks the box pyramid is already exact for the box "
+              "footprint, and tent's wider kernel only adds blur to what trilinear over-blurs along the short "
+              "axis. ewa, whose Gaussian reads several texels of the finer level, depends little on how the "
+              "levels were made. The windowed sincs cost several times the box's build time, most of all for the "
+              "rip-map's many images.", ""]
     return lines if any_rows or build.exists() else []
 
 
