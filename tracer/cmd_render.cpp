@@ -6,6 +6,7 @@
 // is checked before rendering starts, so a typo costs no render time. One summary line goes to stderr at
 // the end: time, rays traced, Mrays/s and the filter; a progress bar is drawn while rendering when stderr
 // is a terminal.
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,7 @@
 #include "tracer/progress.h"
 #include "tracer/render.h"
 #include "tracer/reference_cache.h"
+#include "tracer/render_identity.h"
 #include "tracer/resolution.h"
 #include "tracer/scene_file.h"
 #include "tracer/texture_options.h"
@@ -70,7 +72,7 @@ void write_stats(const std::string& path, const std::string& scene, const Render
 struct RenderArgs {
   std::string scene;
   std::vector<std::string> outputs;
-  std::string filter, res, aov, footprint = "differentials", mip_filter, stats, ref_cache = "out/refs";
+  std::string filter, res, aov, footprint = "differentials", mip_filter, stats, ref_cache = "out/refs", crop;
   std::string samples = "jittered";
   bool reference = false, no_cache = false;
   int spp = 0, threads = 0, max_aniso = 0;
@@ -111,6 +113,17 @@ void run_render(const RenderArgs& a) {
   std::vector<std::string> outputs = a.outputs;
   if (outputs.empty()) outputs.push_back("out/" + std::filesystem::path(a.scene).stem().string() + ".exr");
   for (const auto& o : outputs) check_output_path(o);
+  // A crop is a part for `tracer merge`: only EXR records which window of which render it is.
+  const std::optional<PixelWindow> crop = a.crop.empty() ? std::nullopt : parse_pixel_window(a.crop);
+  if (!a.crop.empty() && !crop)
+    throw Error("--crop: '" + a.crop + "' is not a window; expected x0,y0,x1,y1 with x0 < x1 and y0 < y1 " +
+                "(x1, y1 exclusive)");
+  for (const auto& o : outputs) {
+    std::string ext = std::filesystem::path(o).extension().string();
+    for (char& c : ext) c = char(std::tolower((unsigned char)c));
+    if (crop && ext != ".exr")
+      throw Error(o + ": --crop writes EXR only (the file records its window and render for `tracer merge`)");
+  }
 
   SceneDescription scene = load_scene_or_model(a.scene, a.mesh_limit);
   for (const auto& w : scene.warnings) std::fprintf(stderr, "tracer: warning: %s\n", w.c_str());
@@ -134,12 +147,17 @@ void run_render(const RenderArgs& a) {
   if (a.max_aniso > 0) opt.max_aniso = a.max_aniso;
   opt.threads = a.threads;
   opt.aovs = aovs;
+  if (crop && !inside(*crop, opt.width, opt.height))
+    throw Error("--crop: window " + to_string(*crop) + " is not inside the " + std::to_string(opt.width) + "x" +
+                std::to_string(opt.height) + " image");
+  opt.crop = crop;
 
   install_interrupt_handler();  // Ctrl-C: the next tile throws, the render unwinds, nothing is written
   RenderStats stats;
   std::string cache_path;
   std::optional<OutputImage> cached;
-  if (opt.reference && !a.no_cache) {
+  // The cache holds whole references; a crop's tiles are keyed and kept by whoever splits the render.
+  if (opt.reference && !a.no_cache && !crop) {
     cache_path = reference_cache_path(a.ref_cache, scene, opt);
     cached = read_cached_reference(cache_path, opt, render_channels(opt));
   }
@@ -148,7 +166,8 @@ void run_render(const RenderArgs& a) {
     img = std::move(*cached);
     std::fprintf(stderr, "render: reference from the cache %s\n", cache_path.c_str());
   } else {
-    Progress progress(opt.reference ? "reference" : "render", int64_t(opt.width) * opt.height);
+    const PixelWindow win = crop.value_or(PixelWindow{0, 0, opt.width, opt.height});
+    Progress progress(opt.reference ? "reference" : "render", int64_t(win.width()) * win.height());
     opt.on_progress = [&progress](long pixels) { progress.advance(pixels); throw_if_interrupted("image"); };
     img = render(scene, opt, &stats);
     progress.finish();
@@ -158,7 +177,14 @@ void run_render(const RenderArgs& a) {
     }
   }
   throw_if_interrupted("image");
-  for (const auto& o : outputs) write_image(o, img);
+  ImageWriteOptions window;
+  if (crop) {
+    window.display_width = opt.width;
+    window.display_height = opt.height;
+    window.data_window = *crop;
+    window.attributes = render_identity(scene, opt);
+  }
+  for (const auto& o : outputs) write_image(o, img, window);
   if (!a.stats.empty()) write_stats(a.stats, a.scene, opt, stats, cached.has_value(), a.mip_filter.empty() ? "scene" : a.mip_filter);
 
   std::string names;
@@ -169,8 +195,10 @@ void run_render(const RenderArgs& a) {
     return;
   }
   double mrays = stats.seconds > 0.0 ? double(stats.rays) / stats.seconds * 1e-6 : 0.0;
-  std::fprintf(stderr, "render: %dx%d, %d spp, %.3f s (+%.3f s build), %llu rays, %.2f Mrays/s, %s%s -> %s\n",
-               opt.width, opt.height, opt.spp, stats.seconds, stats.build_seconds, (unsigned long long)stats.rays,
+  const std::string window_text = crop ? " window " + to_string(*crop) : "";
+  std::fprintf(stderr, "render: %dx%d%s, %d spp, %.3f s (+%.3f s build), %llu rays, %.2f Mrays/s, %s%s -> %s\n",
+               opt.width, opt.height, window_text.c_str(), opt.spp,
+               stats.seconds, stats.build_seconds, (unsigned long long)stats.rays,
                mrays, opt.reference ? "reference" : ("filter " + opt.filter).c_str(),
                opt.footprint == FootprintMethod::Differentials ? "" : (", " + a.footprint).c_str(), names.c_str());
 }
@@ -203,6 +231,9 @@ void add_render_command(CLI::App& app) {
                     std::to_string(kDefaultReferenceSpp) + " spp unless --spp; cached");
   cmd->add_option("--ref-cache", args->ref_cache, "folder of cached references")->capture_default_str();
   cmd->add_flag("--no-cache", args->no_cache, "render the reference even if it is cached, and do not store it");
+  cmd->add_option("--crop", args->crop,
+                  "render only the window x0,y0,x1,y1 (x1, y1 exclusive) of the image, the same bits as the full "
+                  "render's; writes an EXR part for `tracer merge` (references: not cached)");
   cmd->add_option("--stats", args->stats, "write the render's figures (times, rays, texture bytes) as JSON");
   args->tex.add_budget_option(*cmd);
   cmd->add_option("--mesh-limit", args->mesh_limit,

@@ -116,6 +116,9 @@ Renderer::Renderer(const SceneDescription& scene, const RenderOptions& opt)
                 " must be positive");
   }
   if (opt.spp <= 0) throw Error("render: spp " + std::to_string(opt.spp) + " must be at least 1");
+  if (opt.crop && !inside(*opt.crop, opt.width, opt.height))
+    throw Error("render: crop " + to_string(*opt.crop) + " is not a window inside the " + std::to_string(opt.width) +
+                "x" + std::to_string(opt.height) + " image");
   require_aov_names(opt.aovs);
   built_->textures.resize(scene.textures.size());
   for (const MaterialDesc& m : scene.materials) {
@@ -164,8 +167,9 @@ OutputImage Renderer::run(RenderStats* stats) const {
     for (const auto& g : aov_groups())
       if (g.name == name)
         for (size_t c = 0; c < g.channels.size(); ++c) offsets.push_back(value_offset(name) + int(c));
-  OutputImage img = make_output_image(opt.width, opt.height, channels);
-  const int tiles_x = (opt.width + kTile - 1) / kTile, tiles_y = (opt.height + kTile - 1) / kTile;
+  const PixelWindow win = opt.crop.value_or(PixelWindow{0, 0, opt.width, opt.height});
+  OutputImage img = make_output_image(win.width(), win.height(), channels);
+  const int tiles_x = (win.width() + kTile - 1) / kTile, tiles_y = (win.height() + kTile - 1) / kTile;
   const double scale = spp_footprint_scale(opt.spp), inv_scale = 1.0 / scale, inv_spp = 1.0 / opt.spp;
   RayCone cone = camera_ray_cone(scene_.camera, opt.height);  // per sample, like the differentials
   cone.width *= scale;
@@ -180,8 +184,8 @@ OutputImage Renderer::run(RenderStats* stats) const {
     uint64_t rays = 0;
     long bad = 0;
     for (int tile = range.begin(); tile != range.end(); ++tile) {
-      const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
-      const int x1 = std::min(x0 + kTile, opt.width), y1 = std::min(y0 + kTile, opt.height);
+      const int x0 = win.x0 + (tile % tiles_x) * kTile, y0 = win.y0 + (tile / tiles_x) * kTile;
+      const int x1 = std::min(x0 + kTile, win.x1), y1 = std::min(y0 + kTile, win.y1);
       for (int y = y0; y < y1; ++y) {
         for (int x = x0; x < x1; ++x) {
           glm::dvec3 sum(0.0);
@@ -210,7 +214,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
             }
             sum += L;
           }
-          float* px = img.pixel(x, y);
+          float* px = img.pixel(x - win.x0, y - win.y0);
           px[0] = float(sum.x * inv_spp);
           px[1] = float(sum.y * inv_spp);
           px[2] = float(sum.z * inv_spp);

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,10 @@ struct RenderOptions {
   int max_aniso = 16;
   int threads = 0;                        // 0: TBB's default
   std::vector<std::string> aovs;          // AOV group names (see above), in output order
+  // Only this window of the width x height image: the image is the window's size and its pixel (0, 0) is
+  // the full render's (x0, y0), the same bits (a pixel depends only on the seed, its coordinates and the
+  // sample index). Unset: the whole image.
+  std::optional<PixelWindow> crop;
   std::function<void(long pixels_done)> on_progress;  // called from worker threads after each tile
 };
 
