@@ -35,8 +35,11 @@ sanitize: deps
 	@ASAN_OPTIONS=$(ASAN_OPTIONS_CI) LSAN_OPTIONS=$(LSAN_OPTIONS_CI) UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
 
+# The sweep's references and renders run on Dask (bench/scale_out.py): a LocalCluster on this machine
+# unless DASK_SCHEDULER names a scheduler (tcp://host:8786), or none to keep them in one process.
+DASK_SCHEDULER ?=
 bench: build
-	@bash bench/run.sh $(BUILD)
+	@DASK_SCHEDULER=$(DASK_SCHEDULER) bash bench/run.sh $(BUILD)
 
 # The sweep on one scene at 48x48: what CI runs so the benchmark cannot rot.
 bench-smoke: build

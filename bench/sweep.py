@@ -8,6 +8,10 @@ FLIP (flip-evaluator, LDR, on the sRGB PNGs). One CSV per scene goes to bench/re
 
 Every task is keyed by its inputs (scene file bytes, options, tracer binary), and its result stored under
 that key, so a rerun repeats no finished work and a changed input invalidates only what it touches.
+
+With --dask (or DASK_SCHEDULER: "local" for a LocalCluster on this machine, or a scheduler's address) the
+references are rendered as tiles and the configurations measured as tasks on Dask (bench/scale_out.py);
+"none" keeps everything in this process. --smoke stays in this process unless --dask is given.
 """
 import argparse
 import csv
@@ -74,6 +78,12 @@ class Sweep:
         self.cache.mkdir(parents=True, exist_ok=True)
         self.tracer_key = file_hash(self.tracer)
         self.smoke = args.smoke
+        self.client = None  # a Dask client when the sweep runs on a cluster (main sets it)
+        self.tiles = args.tiles
+
+    def __getstate__(self):
+        # A task carries the sweep's settings to a worker, not the client that sent it.
+        return {k: (None if k == "client" else v) for k, v in self.__dict__.items()}
 
     def mip_build_times(self):
         """Build time of the pyramid and rip-map with each --mip-filter on one noise texture, in ms per
@@ -107,17 +117,24 @@ class Sweep:
     def key(self, *parts):
         return input_key(self.tracer_key, *parts)
 
+    def measure_key(self, scene_path, filt, spp, mip, samples):
+        return self.key(file_hash(scene_path), filt, spp, mip, samples, self.res, self.runs, self.ref_spp, self.threads)
+
     def reference(self, scene_path):
         out = self.work / scene_path.stem / f"reference-{self.res}-{self.ref_spp}.exr"
         out.parent.mkdir(parents=True, exist_ok=True)
         png = out.with_suffix(".png")
-        if not out.exists() or not png.exists():
+        if self.client and (not out.exists() or not png.exists()):
+            import scale_out
+            scale_out.tiled_reference(self.client, self.tracer, scene_path, self.res, self.ref_spp, self.tiles,
+                                      [out, png], self.work, self.threads)
+        elif not out.exists() or not png.exists():
             run([self.tracer, "render", str(scene_path), "--reference", "--spp", str(self.ref_spp), "--res", self.res,
                  "--threads", str(self.threads), "-o", str(out), "-o", str(png)])
         return out, png
 
     def measure(self, scene_path, ref_exr, ref_png, filt, spp, mip="box", samples="jittered"):
-        key = self.key(file_hash(scene_path), filt, spp, mip, samples, self.res, self.runs, self.ref_spp, self.threads)
+        key = self.measure_key(scene_path, filt, spp, mip, samples)
         cached = self.cache / f"{key}.json"
         if cached.exists():
             return json.loads(cached.read_text())
@@ -163,8 +180,13 @@ class Sweep:
         if name in MIP_SCENES and not self.smoke:
             configs += [(f, 1, m, "jittered") for f in MIP_TEXTURE_FILTERS for m in MIP_FILTERS if m != "box"]
         rows = []
-        for filt, spp, mip, samples in configs:
-            row = self.measure(scene_path, ref_exr, ref_png, filt, spp, mip, samples)
+        if self.client:
+            import scale_out
+            measured = scale_out.gather(self.client, [
+                (f"measure-{self.measure_key(scene_path, *c)}", self.measure, (scene_path, ref_exr, ref_png, *c))
+                for c in configs], name)
+        for i, (filt, spp, mip, samples) in enumerate(configs):
+            row = measured[i] if self.client else self.measure(scene_path, ref_exr, ref_png, filt, spp, mip, samples)
             print(f"  {name:14s} {filt:15s} {spp:3d} spp {mip:8s} {samples:8s} {row['render_ms_median']:9.2f} ms  "
                   f"PSNR {row['psnr_db']:6.2f} dB  SSIM {row['ssim']:.4f}  FLIP {row['flip']:.4f}", flush=True)
             rows.append(row)
@@ -181,11 +203,22 @@ def main():
     ap.add_argument("--ref-spp", type=int, default=1024)
     ap.add_argument("--threads", type=int, default=os.cpu_count())
     ap.add_argument("--out", default=str(ROOT / "bench" / "results"))
+    ap.add_argument("--dask", default=None,
+                    help="local (a LocalCluster), a scheduler address, or none (default: none with --smoke, "
+                         "else DASK_SCHEDULER, else local)")
+    ap.add_argument("--tiles", type=int, default=4, help="windows per reference on Dask")
     args = ap.parse_args()
+    if args.dask is None:
+        args.dask = "none" if args.smoke else os.environ.get("DASK_SCHEDULER") or "local"
+    if args.dask != "none" and "--threads" not in sys.argv:
+        args.threads = 1  # one tracer thread per task: a worker process per core keeps every core busy
     scenes = args.scenes.split(",")
     if args.smoke:
         scenes, args.res, args.runs, args.ref_spp = SMOKE_SCENES, "48x48", 1, 256
     sweep = Sweep(args)
+    if args.dask != "none":
+        import scale_out
+        sweep.client = scale_out.connect(args.dask)
     filters = sweep.filters()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -206,6 +239,11 @@ def main():
             w.writeheader()
             w.writerows(rows)
         print(f"sweep: wrote {out / 'mip-build.csv'}")
+    if sweep.client:
+        cluster = sweep.client.cluster  # None for a remote scheduler, which keeps running
+        sweep.client.close()
+        if cluster:
+            cluster.close()
 
 
 if __name__ == "__main__":

@@ -21,3 +21,6 @@ tt_test_suite(cli_tests cli texture OpenImageIO::OpenImageIO)
 if(TARGET cli_tests)
   add_dependencies(cli_tests tracer)
 endif()
+
+# The scale-out layer's Python tests (bench venv).
+add_subdirectory(bench)
