@@ -275,14 +275,22 @@ FootprintCase glass_slab_case() {
 
 // ---- Finite-difference cases -----------------------------------------------------------------------
 
-// A mirror sphere over a textured ground: the ground as the sphere's lower half reflects it.
-FootprintCase mirror_sphere_case() {
-  FootprintCase c = specular_case("mirror-sphere", pinhole({0, 1.5, 4}, {0, 0, 0}, 35.0), MaterialDesc::Kind::Mirror);
+// A unit sphere of `kind` at the origin over a textured ground at height `ground_y`; the case is the
+// ground's uv after `step` specular events.
+FootprintCase sphere_over_ground_case(const char* name, const CameraDesc& cam, MaterialDesc::Kind kind,
+                                      double ground_y, int step) {
+  FootprintCase c = specular_case(name, cam, kind);
   add_sphere(c.scene, kSpecular, {0, 0, 0}, 1.0);
-  ground(c.scene, kDiffuse, glm::translate(glm::dmat4(1.0), {0, -1.2, 0}), 200.0, 1.0);
-  c.step = 1;
+  ground(c.scene, kDiffuse, glm::translate(glm::dmat4(1.0), {0, ground_y, 0}), 200.0, 1.0);
+  c.step = step;
   c.shape = 1;
   return c;
+}
+
+// A mirror sphere over a textured ground: the ground as the sphere's lower half reflects it.
+FootprintCase mirror_sphere_case() {
+  return sphere_over_ground_case("mirror-sphere", pinhole({0, 1.5, 4}, {0, 0, 0}, 35.0), MaterialDesc::Kind::Mirror,
+                                 -1.2, 1);
 }
 
 // The camera inside a mirror tube: every ray bounces along it; the case is the wall's uv after `bounces`
@@ -302,12 +310,8 @@ FootprintCase mirror_tube_case(int bounces) {
 
 // A glass sphere (index 1.5) over a textured ground: the ground as seen through it, refracted in and out.
 FootprintCase glass_sphere_case() {
-  FootprintCase c = specular_case("glass-sphere", pinhole({0, 2.5, 3.5}, {0, 0, 0}, 35.0), MaterialDesc::Kind::Glass);
-  add_sphere(c.scene, kSpecular, {0, 0, 0}, 1.0);
-  ground(c.scene, kDiffuse, glm::translate(glm::dmat4(1.0), {0, -1.1, 0}), 200.0, 1.0);
-  c.step = 2;
-  c.shape = 1;
-  return c;
+  return sphere_over_ground_case("glass-sphere", pinhole({0, 2.5, 3.5}, {0, 0, 0}, 35.0), MaterialDesc::Kind::Glass,
+                                 -1.1, 2);
 }
 
 std::vector<FootprintCase> all_footprint_cases() {
