@@ -24,6 +24,19 @@ class AnisoFilter final : public TextureFilter {
   std::string_view name() const override { return "aniso"; }
   size_t bytes() const override { return trilinear_.bytes(); }
 
+  // What a lookup reads: n probes, all trilinear at `lod`, at probe_uv(fp, k) for k = 0 .. n-1, averaged
+  // in double (n = 1: the one probe at fp.uv). lookup and the batched lookup both follow this plan.
+  struct Probes {
+    int n = 1;
+    double lod = 0.0;
+    glm::dvec2 axis_uv{0.0};  // the major axis's full length s1, in uv (n > 1 only)
+  };
+  Probes probes(const Footprint& fp) const;
+  static glm::dvec2 probe_uv(const Footprint& fp, const Probes& pr, int k) {
+    return fp.uv + ((k + 0.5) / pr.n - 0.5) * pr.axis_uv;
+  }
+  const TrilinearFilter& trilinear() const { return trilinear_; }
+
  private:
   TexturePtr tex_;
   TrilinearFilter trilinear_;

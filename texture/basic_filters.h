@@ -30,6 +30,8 @@ class BilinearFilter final : public TextureFilter {
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
   std::string_view name() const override { return "bilinear"; }
   size_t bytes() const override { return tex_->base().bytes(); }
+  const Image& image() const { return tex_->base(); }
+  WrapMode wrap() const { return wrap_; }
 
  private:
   TexturePtr tex_;
@@ -58,6 +60,8 @@ class TrilinearFilter final : public TextureFilter {
 
   // Trilinear at an explicit lod: the building block of the anisotropic probes.
   Texel at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const;
+  const MipPyramid& pyramid() const { return *pyramid_; }
+  WrapMode wrap() const { return wrap_; }
 
  private:
   TexturePtr tex_;

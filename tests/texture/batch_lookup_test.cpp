@@ -1,0 +1,130 @@
+// lookup_batch against lookup, for every SIMD path this CPU has: random footprints mixed with the
+// degenerate ones every filter must survive, batch sizes that are not multiples of the lane count.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "texture/batch_lookup.h"
+#include "texture/error.h"
+#include "texture/filter_registry.h"
+
+namespace tt {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// 67 x 45: odd sizes, so levels round down (67, 33, 16, 8, 4, 2, 1) and wrap at odd widths.
+TexturePtr noise() {
+  static const TexturePtr tex = [] {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    Image img(67, 45);
+    for (Texel& t : img.texels) t = Texel(u(rng), u(rng), u(rng), u(rng));
+    return make_texture(std::move(img), "noise 67x45");
+  }();
+  return tex;
+}
+
+std::vector<Footprint> footprints() {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-3.0, 3.0), unit(0.0, 1.0);
+  std::vector<Footprint> fps;
+  for (int i = 0; i < 900; ++i) {  // widths 1e-4 .. 3 periods, any orientation, ratios up to 1000
+    const double major = std::pow(10.0, -4.0 + 4.5 * unit(rng)), minor = major * std::pow(10.0, -3.0 * unit(rng));
+    const double a = 6.283185307179586 * unit(rng);
+    fps.push_back({{u(rng), u(rng)}, {major * std::cos(a), major * std::sin(a)}, {-minor * std::sin(a), minor * std::cos(a)}});
+  }
+  // Widths of exactly 2^k level-0 texels (integer lods) and texel-centre coordinates.
+  for (int k = 0; k < 8; ++k) fps.push_back({{(3 + 0.5) / 67, (7 + 0.5) / 45}, {std::ldexp(1.0, k) / 67, 0.0}, {0.0, 0.0}});
+  const double odd[] = {0.0, kNaN, kInf, -kInf, 1e300, -1e300, 1e-300, 5e-324, 1e18, -1e-20, 1.0, -1.0, 0.5};
+  for (double x : odd) {
+    fps.push_back({{0.3, 0.7}, {x, 0.0}, {0.0, x}});        // J itself
+    fps.push_back({{0.3, 0.7}, {0.01, x}, {x, 0.02}});      // one entry of J
+    fps.push_back({{x, 0.7}, {0.01, 0.0}, {0.0, 0.01}});    // the coordinates
+    fps.push_back({{0.3, x}, {0.0, 0.0}, {0.0, 0.0}});
+    fps.push_back({{x, x}, {x, x}, {x, x}});
+  }
+  std::shuffle(fps.begin(), fps.end(), rng);
+  return fps;
+}
+
+// The largest per-channel difference, in units of max(1, |scalar value|).
+double worst(const std::vector<Texel>& a, const std::vector<Texel>& b) {
+  double w = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+    for (int c = 0; c < 4; ++c) w = std::max(w, std::abs(double(a[i][c]) - b[i][c]) / std::max(1.0, std::abs(double(b[i][c]))));
+  return w;
+}
+
+class BatchLookup : public ::testing::TestWithParam<SimdPath> {};
+
+TEST_P(BatchLookup, MatchesScalarLookup) {
+  const SimdPath path = GetParam();
+  if (!simd_path_supported(path)) GTEST_SKIP() << to_string(path) << " not available on this CPU";
+  const std::vector<Footprint> fps = footprints();
+  // Tolerances, from the contract in texture/batch_lookup.h: bilinear and aniso repeat the scalar
+  // arithmetic exactly (0); trilinear's polynomial log2 moves the lod by ~1e-15, which can flip the float
+  // rounding of the blend weight (one float ulp of t, 2^-24, times |coarse - fine| <= 1) or swap an
+  // integer lod k for (k-1, k) at t = 1 (two float roundings of the level's value): a few 2^-24,
+  // bounded here by 8 * 2^-24 = 2^-21 relative to max(1, |value|). sat runs the scalar loop: 0.
+  const struct {
+    const char* name;
+    double tolerance;
+    bool kernel;
+  } cases[] = {{"bilinear", 0.0, true}, {"trilinear", std::ldexp(1.0, -21), true}, {"aniso", 0.0, true}, {"sat", 0.0, false}};
+  for (const auto& c : cases) {
+    const auto filter = make_filter(c.name, noise(), FilterOptions{});
+    EXPECT_EQ(batch_has_kernel(*filter, path), c.kernel) << c.name;
+    for (size_t n : {size_t(0), size_t(1), size_t(7), size_t(17), fps.size()}) {
+      const std::span<const Footprint> in(fps.data(), n);
+      std::vector<Texel> batched(n, Texel(-7.0f)), scalar(n);
+      lookup_batch(*filter, in, batched, path);
+      for (size_t i = 0; i < n; ++i) scalar[i] = filter->lookup(fps[i], nullptr);
+      EXPECT_LE(worst(batched, scalar), c.tolerance) << c.name << " " << to_string(path) << " n=" << n;
+      if (c.tolerance == 0.0) {
+        for (size_t i = 0; i < n; ++i) ASSERT_EQ(batched[i], scalar[i]) << c.name << " footprint " << i;
+      }
+    }
+  }
+}
+
+// Storage and wrap modes without a kernel take the scalar loop: the same bits.
+TEST_P(BatchLookup, FallsBackForOtherLayoutsAndWraps) {
+  const SimdPath path = GetParam();
+  if (!simd_path_supported(path)) GTEST_SKIP() << to_string(path) << " not available on this CPU";
+  const std::vector<Footprint> fps = footprints();
+  FilterOptions tiled;
+  tiled.texel_layout = TexelLayout::Tiled;
+  FilterOptions clamp;
+  clamp.wrap = {Wrap::Clamp, Wrap::Repeat};
+  for (const FilterOptions& opt : {tiled, clamp})
+    for (const char* name : {"trilinear", "aniso"}) {
+      const auto filter = make_filter(name, noise(), opt);
+      EXPECT_FALSE(batch_has_kernel(*filter, path)) << name;
+      std::vector<Texel> batched(fps.size());
+      lookup_batch(*filter, fps, batched, path);
+      for (size_t i = 0; i < fps.size(); ++i) ASSERT_EQ(batched[i], filter->lookup(fps[i], nullptr)) << name << " " << i;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, BatchLookup, ::testing::Values(SimdPath::Avx2, SimdPath::Avx512),
+                         [](const auto& info) { return std::string(to_string(info.param)); });
+
+TEST(BatchLookupApi, RejectsMismatchedSpansAndNamesPaths) {
+  const auto filter = make_filter("trilinear", noise(), FilterOptions{});
+  std::vector<Footprint> fps(3);
+  std::vector<Texel> out(2);
+  EXPECT_THROW(lookup_batch(*filter, fps, out, SimdPath::Scalar), Error);
+  for (SimdPath p : {SimdPath::Scalar, SimdPath::Avx2, SimdPath::Avx512}) EXPECT_EQ(parse_simd_path(to_string(p)), p);
+  EXPECT_FALSE(parse_simd_path("sse9").has_value());
+  EXPECT_TRUE(simd_path_supported(SimdPath::Scalar));
+  EXPECT_TRUE(simd_path_supported(active_simd_path()));
+}
+
+}  // namespace
+}  // namespace tt

@@ -1,0 +1,51 @@
+#pragma once
+// Batched lookups: a span of footprints in, a span of colours out, through SIMD kernels where the filter
+// and its storage allow it and through TextureFilter::lookup everywhere else.
+//
+// Contract. out[i] is filter.lookup(fps[i]) for every i, within these bounds (tests/texture/
+// batch_lookup_test.cpp checks them on random and degenerate footprints for every path the CPU has):
+//   bilinear, aniso   bit for bit: the kernels repeat the scalar path's double and float operations in
+//                     its order (no fused multiply-add) and take aniso's probe plan from AnisoFilter.
+//   trilinear         within 2^-21 * max(1, |texel|) per channel: the kernel takes log2 of the squared
+//                     width by polynomial instead of std::log2 of the width; the lod moves by ~1e-15,
+//                     which can flip the float rounding of the blend weight t (one float ulp of t times
+//                     |coarse - fine|) or, at an integer lod, blend (k-1, k) with t = 1 - 1e-16 where the
+//                     scalar path reads k alone (both within a few float ulps of that level's value).
+//   sat               bit for bit: the scalar loop (no SIMD kernel yet).
+//   any other filter  bit for bit: the scalar loop.
+// LookupStats are not filled (use lookup for statistics). Thread-safe like lookup: the filter is only
+// read and the kernels keep their scratch on the stack.
+//
+// What runs in SIMD: float32 RGBA levels in the row-major layout with fewer than 2^31 texels and repeat
+// wrap on both axes. Tiled levels (texture/texel_layout.h), other storage, other wrap modes and filters
+// without a kernel take the scalar loop, with the same results.
+//
+// Dispatch. The library is built for baseline x86-64; the AVX2 and AVX-512 kernels live in their own
+// translation units (texture/simd/) built with those instruction sets and are called only when the CPU
+// reports them (__builtin_cpu_supports, which also checks that the OS saves the wide registers).
+// active_simd_path() picks the widest once; the environment variable TT_SIMD=scalar|avx2|avx512 overrides
+// it (an unknown name or a path the CPU lacks throws Error at first use). Tests and benchmarks pass a path
+// explicitly to compare all of them in one process.
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "texture/filter.h"
+
+namespace tt {
+
+enum class SimdPath { Scalar, Avx2, Avx512 };
+
+std::string_view to_string(SimdPath path);                   // "scalar" | "avx2" | "avx512"
+std::optional<SimdPath> parse_simd_path(std::string_view name);
+bool simd_path_supported(SimdPath path);  // built into this binary and reported by this CPU
+SimdPath active_simd_path();              // the widest supported, or TT_SIMD
+
+// out.size() must equal fps.size() (else Error). A path the CPU lacks throws Error.
+void lookup_batch(const TextureFilter& filter, std::span<const Footprint> fps, std::span<Texel> out,
+                  SimdPath path = active_simd_path());
+
+// Whether lookup_batch runs `filter` through a SIMD kernel (false: the scalar loop), for `path`.
+bool batch_has_kernel(const TextureFilter& filter, SimdPath path = active_simd_path());
+
+}  // namespace tt

@@ -1,0 +1,180 @@
+// The trilinear kernel, written once for both instruction sets. Included by trilinear_avx2.cpp and
+// trilinear_avx512.cpp inside an anonymous namespace, after each has defined `struct V`: its vector of
+// doubles D (V::kLanes of them), the int32 vector I and float vector F of the same lane count, the
+// 64-bit integer vector Q, the comparison mask M, and the operations used below. Everything here has
+// internal linkage, so no copy compiled with AVX can stand in for code that runs before the CPU check.
+//
+// A block of kBlock = 2 * V::kLanes items runs in two phases:
+//   1. set-up, V::kLanes items a vector: the level pair and blend weight (blend_levels of lod.h), the
+//      coordinate reduced into one period (reduce_coordinate, repeat), and per level the four texel
+//      indices and the two bilinear weights (sample_bilinear_reduced), with the same double operations
+//      in the same order as the scalar code, so every index and weight has the scalar path's bits;
+//   2. filtering, one item at a time on its four channels: eight 16-byte texel loads and the same float
+//      lerps as the scalar path (no fused multiply-add: the kernels are built with -ffp-contract=off).
+// The only arithmetic that differs from the scalar path is the log2 of trilinear_footprints (below).
+
+constexpr int kBlock = 2 * V::kLanes;
+static_assert(kBlock <= 16, "Block arrays hold 16 items");
+
+struct Block {
+  alignas(64) int32_t level[2][16];
+  alignas(64) int32_t idx[2][4][16];  // level, texel (a b / c d), item
+  alignas(64) float tx[2][16];
+  alignas(64) float ty[2][16];
+  alignas(64) float t[16];
+  alignas(64) double t_exact[16];  // the scalar path tests this double against 0, not its float
+};
+
+// reduce_coordinate for repeat: NaN -> 0, +inf -> 1, -inf -> 0, else u - floor(u).
+D reduce_repeat(D u) {
+  const D r = V::sub(u, V::floor(u));
+  const D finite = V::select(V::cmp<_CMP_ORD_Q>(r, r), r, V::set1(0.0));  // inf - inf and NaN: NaN
+  return V::select(V::cmp<_CMP_EQ_OQ>(u, V::set1(__builtin_inf())), V::set1(1.0), finite);
+}
+
+// One level's bilinear set-up: texel indices (repeat wrap) and weights, into slot `which` of the block.
+void bilinear_setup(const tt::simd::PyramidView& p, D ru, D rv, I level, Block& b, int which, int o) {
+  const I w = V::gather_i(p.widths, level), h = V::gather_i(p.heights, level);
+  const D x = V::sub(V::mul(ru, V::cvt_i_d(w)), V::set1(0.5));
+  const D y = V::sub(V::mul(rv, V::cvt_i_d(h)), V::set1(0.5));
+  const D fx = V::floor(x), fy = V::floor(y);
+  V::store_f(&b.tx[which][o], V::cvt_d_f(V::sub(x, fx)));
+  V::store_f(&b.ty[which][o], V::cvt_d_f(V::sub(y, fy)));
+  // ru, rv in [0, 1]: x0 in [-1, W - 1] and x0 + 1 in [0, W]; wrap -1 -> W - 1 and W -> 0.
+  const I one = V::set1_i(1);
+  const I x0 = V::cvt_d_i(fx), y0 = V::cvt_d_i(fy);
+  const I x1 = V::add_i(x0, one), y1 = V::add_i(y0, one);
+  const I xa = V::add_i(x0, V::and_i(w, V::srai31_i(x0)));
+  const I ya = V::add_i(y0, V::and_i(h, V::srai31_i(y0)));
+  const I xb = V::sub_i(x1, V::and_i(w, V::cmpeq_i(x1, w)));
+  const I yb = V::sub_i(y1, V::and_i(h, V::cmpeq_i(y1, h)));
+  const I ra = V::mullo_i(ya, w), rb = V::mullo_i(yb, w);
+  V::store_i(&b.idx[which][0][o], V::add_i(ra, xa));
+  V::store_i(&b.idx[which][1][o], V::add_i(ra, xb));
+  V::store_i(&b.idx[which][2][o], V::add_i(rb, xa));
+  V::store_i(&b.idx[which][3][o], V::add_i(rb, xb));
+}
+
+// blend_levels and the per-level set-up for V::kLanes items at lane offset o of the block.
+void setup_lanes(const tt::simd::PyramidView& p, D u, D v, D lod, Block& b, int o) {
+  const D top = V::set1(double(p.count - 1));
+  const D fl = V::floor(lod);
+  const M low = V::cmp<_CMP_NGT_UQ>(lod, V::set1(0.0));  // !(lod > 0): NaN too
+  const M high = V::cmp<_CMP_GE_OQ>(lod, top);
+  const D fine = V::select(low, V::set1(0.0), V::select(high, top, fl));
+  const D coarse = V::select(low, V::set1(0.0), V::select(high, top, V::add(fl, V::set1(1.0))));
+  const D t = V::select(V::or_m(low, high), V::set1(0.0), V::sub(lod, fl));
+  const I fine_i = V::cvt_d_i(fine), coarse_i = V::cvt_d_i(coarse);
+  V::store_i(&b.level[0][o], fine_i);
+  V::store_i(&b.level[1][o], coarse_i);
+  V::store_f(&b.t[o], V::cvt_d_f(t));
+  V::store_d(&b.t_exact[o], t);
+  const D ru = reduce_repeat(u), rv = reduce_repeat(v);
+  bilinear_setup(p, ru, rv, fine_i, b, 0, o);
+  if (p.count > 1) bilinear_setup(p, ru, rv, coarse_i, b, 1, o);
+}
+
+__m128 lerp4(__m128 a, __m128 b, __m128 t) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), t)); }
+
+__m128 bilinear4(const float* texels, const Block& b, int which, int k) {
+  const __m128 a = _mm_loadu_ps(texels + 4 * size_t(uint32_t(b.idx[which][0][k])));
+  const __m128 c1 = _mm_loadu_ps(texels + 4 * size_t(uint32_t(b.idx[which][1][k])));
+  const __m128 c2 = _mm_loadu_ps(texels + 4 * size_t(uint32_t(b.idx[which][2][k])));
+  const __m128 d = _mm_loadu_ps(texels + 4 * size_t(uint32_t(b.idx[which][3][k])));
+  const __m128 tx = _mm_set1_ps(b.tx[which][k]);
+  const __m128 top = lerp4(a, c1, tx), bottom = lerp4(c2, d, tx);
+  return lerp4(top, bottom, _mm_set1_ps(b.ty[which][k]));
+}
+
+// Phase 2 for the first `count` items of the block.
+void finish(const tt::simd::PyramidView& p, const Block& b, int count, float* out) {
+  if (p.count == 1) {
+    for (int k = 0; k < count; ++k) _mm_storeu_ps(out + 4 * k, bilinear4(p.levels[0].texels, b, 0, k));
+    return;
+  }
+  for (int k = 0; k < count; ++k) {
+    const __m128 fine = bilinear4(p.levels[b.level[0][k]].texels, b, 0, k);
+    const __m128 coarse = bilinear4(p.levels[b.level[1][k]].texels, b, 1, k);
+    const __m128 blended = lerp4(fine, coarse, _mm_set1_ps(b.t[k]));
+    _mm_storeu_ps(out + 4 * k, b.t_exact[k] == 0.0 ? fine : blended);
+  }
+}
+
+// log2 of a positive normal double: exponent e and mantissa m in [sqrt(1/2), sqrt(2)), then
+// ln m = 2 atanh(s), s = (m - 1) / (m + 1), |s| <= 0.1716, by its series through s^21. The truncation
+// (s^23 / 23 < 1e-18) is far below the rounding of the final sums: the result is within a few 1e-16 of
+// log2(x), against std::log2's correctly rounded one.
+D log2_normal(D x) {
+  const Q bits = V::castpd_q(x);
+  const D biased = V::castq_pd(V::or_q(V::srli52_q(bits), V::set1_q(0x4330000000000000LL)));  // 2^52 + exponent
+  D e = V::sub(biased, V::set1(4503599627370496.0 + 1023.0));
+  D m = V::castq_pd(V::or_q(V::and_q(bits, V::set1_q(0x000FFFFFFFFFFFFFLL)), V::set1_q(0x3FF0000000000000LL)));
+  const M big = V::cmp<_CMP_GT_OQ>(m, V::set1(1.4142135623730951));
+  m = V::select(big, V::mul(m, V::set1(0.5)), m);
+  e = V::select(big, V::add(e, V::set1(1.0)), e);
+  const D s = V::div(V::sub(m, V::set1(1.0)), V::add(m, V::set1(1.0)));
+  const D z = V::mul(s, s);
+  static const double odd[11] = {21.0, 19.0, 17.0, 15.0, 13.0, 11.0, 9.0, 7.0, 5.0, 3.0, 1.0};
+  D poly = V::set1(1.0 / odd[0]);
+  for (int k = 1; k < 11; ++k) poly = V::add(V::mul(poly, z), V::set1(1.0 / odd[k]));
+  const D ln_m = V::mul(V::mul(V::set1(2.0), s), poly);
+  return V::add(e, V::mul(ln_m, V::set1(1.4426950408889634)));  // 1 / ln 2
+}
+
+// lod.h's lod for the footprint's axes (dx.u, dx.v, dy.u, dy.v): 0 for widths <= 1 texel (level 0
+// alone), the coarsest level for widths beyond it or NaN / infinite, else log2(width) from the squared
+// width (log2(w^2) / 2, which skips the square root and differs from log2(sqrt(w^2)) by rounding only).
+D lod_from_axes(const tt::simd::PyramidView& p, D dxu, D dxv, D dyu, D dyv) {
+  const D w = V::set1(double(p.widths[0])), h = V::set1(double(p.heights[0]));
+  const D a0 = V::mul(dxu, w), a1 = V::mul(dxv, h), b0 = V::mul(dyu, w), b1 = V::mul(dyv, h);
+  const D a2 = V::add(V::mul(a0, a0), V::mul(a1, a1)), b2 = V::add(V::mul(b0, b0), V::mul(b1, b1));
+  const D w2 = V::max(a2, b2);
+  const D top = V::set1(double(p.count - 1));
+  double top_w2 = 1.0;  // (2^(count - 1))^2: the coarsest level's width, squared
+  for (int k = 1; k < p.count; ++k) top_w2 *= 4.0;
+  const M low = V::cmp<_CMP_LE_OQ>(w2, V::set1(1.0));
+  const M high = V::or_m(V::cmp<_CMP_UNORD_Q>(a2, b2), V::cmp<_CMP_GE_OQ>(w2, V::set1(top_w2)));
+  const D lod = V::mul(V::set1(0.5), log2_normal(V::select(V::or_m(low, high), V::set1(2.0), w2)));
+  return V::select(low, V::set1(0.0), V::select(high, top, lod));
+}
+
+// The 6 doubles of footprint `lane` (uv, dx, dy) gathered for V::kLanes lanes from offset o.
+D field(const double* fps, int o, int f) { return V::gather(fps, V::add_i(V::mullo_i(V::add_i(V::iota_i(), V::set1_i(o)), V::set1_i(6)), V::set1_i(f))); }
+
+void footprints(const tt::simd::PyramidView& p, const double* fps, size_t n, float* out) {
+  Block b;
+  alignas(64) double pad[6 * kBlock];
+  for (size_t i = 0; i < n; i += kBlock) {
+    const int m = int(n - i < size_t(kBlock) ? n - i : size_t(kBlock));
+    const double* src = fps + 6 * i;
+    if (m < kBlock) {  // the tail: zero footprints fill the block, their results are not stored
+      for (int k = 0; k < 6 * kBlock; ++k) pad[k] = k < 6 * m ? src[k] : 0.0;
+      src = pad;
+    }
+    for (int o = 0; o < kBlock; o += V::kLanes) {
+      const D lod = lod_from_axes(p, field(src, o, 2), field(src, o, 3), field(src, o, 4), field(src, o, 5));
+      setup_lanes(p, field(src, o, 0), field(src, o, 1), lod, b, o);
+    }
+    finish(p, b, m, out + 4 * i);
+  }
+}
+
+void at_lod(const tt::simd::PyramidView& p, const double* u, const double* v, const double* lod, size_t n,
+            float* out) {
+  Block b;
+  alignas(64) double pad[3][kBlock];
+  for (size_t i = 0; i < n; i += kBlock) {
+    const int m = int(n - i < size_t(kBlock) ? n - i : size_t(kBlock));
+    const double *su = u + i, *sv = v + i, *sl = lod + i;
+    if (m < kBlock) {
+      for (int k = 0; k < kBlock; ++k) {
+        pad[0][k] = k < m ? su[k] : 0.0;
+        pad[1][k] = k < m ? sv[k] : 0.0;
+        pad[2][k] = k < m ? sl[k] : 0.0;
+      }
+      su = pad[0], sv = pad[1], sl = pad[2];
+    }
+    for (int o = 0; o < kBlock; o += V::kLanes) setup_lanes(p, V::load(su + o), V::load(sv + o), V::load(sl + o), b, o);
+    finish(p, b, m, out + 4 * i);
+  }
+}
