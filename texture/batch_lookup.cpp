@@ -88,22 +88,21 @@ struct View {
     return q;
   }
 
-  void add(const Image& img) {
-    levels[size_t(p.count)] = {reinterpret_cast<const float*>(img.texels.data()), img.width, img.height};
-    p.widths[p.count] = img.width;
-    p.heights[p.count] = img.height;
-    ++p.count;
+  // Appends a level if the kernels can read it: their storage, and the size they derive from level 0's.
+  bool add(const Image& img) {
+    if (p.count == 0) p.width = img.width, p.height = img.height;
+    if (!kernel_storage(img) || img.width != std::max(1, p.width >> p.count) ||
+        img.height != std::max(1, p.height >> p.count))
+      return false;
+    levels[size_t(p.count++)] = {reinterpret_cast<const float*>(img.texels.data()), img.width, img.height};
+    return true;
   }
   explicit View(const Image& img, WrapMode wrap) {
-    ok = repeat(wrap) && kernel_storage(img);
-    if (ok) add(img);
+    ok = repeat(wrap) && add(img);
   }
   View(const MipPyramid& pyr, WrapMode wrap) {
     ok = repeat(wrap) && pyr.levels() <= 32;
-    for (int i = 0; ok && i < pyr.levels(); ++i) {
-      ok = kernel_storage(pyr.level(i));
-      if (ok) add(pyr.level(i));
-    }
+    for (int i = 0; ok && i < pyr.levels(); ++i) ok = add(pyr.level(i));
   }
 };
 

@@ -23,9 +23,9 @@ struct LevelView {
 // A MIP pyramid's levels, finest first (a single level for the bilinear filter).
 struct PyramidView {
   const LevelView* levels;
-  int32_t count;  // 1 .. 32
-  int32_t widths[32];   // levels[i].width, as a table the kernels gather from
-  int32_t heights[32];
+  int32_t count;   // 1 .. 32
+  int32_t width;   // level 0; level k must be max(1, width >> k) x max(1, height >> k), as MipPyramid builds
+  int32_t height;
 };
 
 // Trilinear from whole footprints: `fps` holds n footprints of 6 doubles each (uv, dx, dy: the layout of

@@ -26,13 +26,13 @@ struct V {
 
   static D set1(double x) { return _mm512_set1_pd(x); }
   static D load(const double* p) { return _mm512_loadu_pd(p); }
-  static D gather(const double* base, I idx) { return _mm512_i32gather_pd(idx, base, 8); }
   static void store_d(double* p, D a) { _mm512_storeu_pd(p, a); }
   static D add(D a, D b) { return _mm512_add_pd(a, b); }
   static D sub(D a, D b) { return _mm512_sub_pd(a, b); }
   static D mul(D a, D b) { return _mm512_mul_pd(a, b); }
   static D div(D a, D b) { return _mm512_div_pd(a, b); }
   static D max(D a, D b) { return _mm512_max_pd(a, b); }
+  static D fma(D a, D b, D c) { return _mm512_fmadd_pd(a, b, c); }  // not where the scalar path rounds
   static D floor(D a) { return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
   template <int P>
   static M cmp(D a, D b) { return _mm512_cmp_pd_mask(a, b, P); }
@@ -51,7 +51,8 @@ struct V {
   static I srai31_i(I a) { return _mm256_srai_epi32(a, 31); }
   static I cmpeq_i(I a, I b) { return _mm256_cmpeq_epi32(a, b); }
   static I mullo_i(I a, I b) { return _mm256_mullo_epi32(a, b); }
-  static I gather_i(const int32_t* table, I idx) { return _mm256_i32gather_epi32(table, idx, 4); }
+  static I srlv_i(I a, I count) { return _mm256_srlv_epi32(a, count); }
+  static I max_i(I a, I b) { return _mm256_max_epi32(a, b); }
   static void store_i(int32_t* p, I a) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), a); }
 
   static Q castpd_q(D a) { return _mm512_castpd_si512(a); }

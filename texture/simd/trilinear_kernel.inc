@@ -23,6 +23,7 @@ struct Block {
   alignas(64) float ty[2][16];
   alignas(64) float t[16];
   alignas(64) double t_exact[16];  // the scalar path tests this double against 0, not its float
+  alignas(64) float blends[16];    // 0 where t_exact == 0 (the fine level alone), else 1
 };
 
 // reduce_coordinate for repeat: NaN -> 0, +inf -> 1, -inf -> 0, else u - floor(u).
@@ -33,15 +34,17 @@ D reduce_repeat(D u) {
 }
 
 // One level's bilinear set-up: texel indices (repeat wrap) and weights, into slot `which` of the block.
-void bilinear_setup(const tt::simd::PyramidView& p, D ru, D rv, I level, Block& b, int which, int o) {
-  const I w = V::gather_i(p.widths, level), h = V::gather_i(p.heights, level);
+[[gnu::always_inline]] inline void bilinear_setup(const tt::simd::PyramidView& p, D ru, D rv, I level, Block& b, int which, int o) {
+  // Level k is max(1, W >> k) x max(1, H >> k) (pyramid.h; batch_lookup.cpp checks it before calling).
+  const I one = V::set1_i(1);
+  const I w = V::max_i(V::srlv_i(V::set1_i(p.width), level), one);
+  const I h = V::max_i(V::srlv_i(V::set1_i(p.height), level), one);
   const D x = V::sub(V::mul(ru, V::cvt_i_d(w)), V::set1(0.5));
   const D y = V::sub(V::mul(rv, V::cvt_i_d(h)), V::set1(0.5));
   const D fx = V::floor(x), fy = V::floor(y);
   V::store_f(&b.tx[which][o], V::cvt_d_f(V::sub(x, fx)));
   V::store_f(&b.ty[which][o], V::cvt_d_f(V::sub(y, fy)));
   // ru, rv in [0, 1]: x0 in [-1, W - 1] and x0 + 1 in [0, W]; wrap -1 -> W - 1 and W -> 0.
-  const I one = V::set1_i(1);
   const I x0 = V::cvt_d_i(fx), y0 = V::cvt_d_i(fy);
   const I x1 = V::add_i(x0, one), y1 = V::add_i(y0, one);
   const I xa = V::add_i(x0, V::and_i(w, V::srai31_i(x0)));
@@ -56,7 +59,7 @@ void bilinear_setup(const tt::simd::PyramidView& p, D ru, D rv, I level, Block& 
 }
 
 // blend_levels and the per-level set-up for V::kLanes items at lane offset o of the block.
-void setup_lanes(const tt::simd::PyramidView& p, D u, D v, D lod, Block& b, int o) {
+[[gnu::always_inline]] inline void setup_lanes(const tt::simd::PyramidView& p, D u, D v, D lod, Block& b, int o) {
   const D top = V::set1(double(p.count - 1));
   const D fl = V::floor(lod);
   const M low = V::cmp<_CMP_NGT_UQ>(lod, V::set1(0.0));  // !(lod > 0): NaN too
@@ -69,6 +72,7 @@ void setup_lanes(const tt::simd::PyramidView& p, D u, D v, D lod, Block& b, int 
   V::store_i(&b.level[1][o], coarse_i);
   V::store_f(&b.t[o], V::cvt_d_f(t));
   V::store_d(&b.t_exact[o], t);
+  V::store_f(&b.blends[o], V::cvt_d_f(V::select(V::cmp<_CMP_EQ_OQ>(t, V::set1(0.0)), V::set1(0.0), V::set1(1.0))));
   const D ru = reduce_repeat(u), rv = reduce_repeat(v);
   bilinear_setup(p, ru, rv, fine_i, b, 0, o);
   if (p.count > 1) bilinear_setup(p, ru, rv, coarse_i, b, 1, o);
@@ -86,13 +90,54 @@ __m128 bilinear4(const float* texels, const Block& b, int which, int k) {
   return lerp4(top, bottom, _mm_set1_ps(b.ty[which][k]));
 }
 
+#if defined(__AVX512F__)
+// Phase 2, four items a 512-bit vector (each item's 4 channels in one 128-bit quarter): the same float
+// operations as bilinear4 and finish's blend, lane by lane.
+__m512 lerp16(__m512 a, __m512 b, __m512 t) { return _mm512_add_ps(a, _mm512_mul_ps(_mm512_sub_ps(b, a), t)); }
+
+// Per-item floats w[k .. k+3], each repeated over its item's 4 channels.
+__m512 spread4(const float* w) {
+  const __m512i pattern = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+  return _mm512_permutexvar_ps(pattern, _mm512_castps128_ps512(_mm_loadu_ps(w)));
+}
+
+__m512 taps4(const float* const* base, const int32_t* idx) {
+  __m512 r = _mm512_castps128_ps512(_mm_loadu_ps(base[0] + 4 * size_t(uint32_t(idx[0]))));
+  r = _mm512_insertf32x4(r, _mm_loadu_ps(base[1] + 4 * size_t(uint32_t(idx[1]))), 1);
+  r = _mm512_insertf32x4(r, _mm_loadu_ps(base[2] + 4 * size_t(uint32_t(idx[2]))), 2);
+  return _mm512_insertf32x4(r, _mm_loadu_ps(base[3] + 4 * size_t(uint32_t(idx[3]))), 3);
+}
+
+__m512 bilinear16(const tt::simd::PyramidView& p, const Block& b, int which, int k) {
+  const float* base[4];
+  for (int j = 0; j < 4; ++j) base[j] = p.levels[b.level[which][k + j]].texels;
+  const __m512 a = taps4(base, &b.idx[which][0][k]), c1 = taps4(base, &b.idx[which][1][k]);
+  const __m512 c2 = taps4(base, &b.idx[which][2][k]), d = taps4(base, &b.idx[which][3][k]);
+  const __m512 tx = spread4(&b.tx[which][k]);
+  return lerp16(lerp16(a, c1, tx), lerp16(c2, d, tx), spread4(&b.ty[which][k]));
+}
+#endif
+
 // Phase 2 for the first `count` items of the block.
 void finish(const tt::simd::PyramidView& p, const Block& b, int count, float* out) {
+  int k = 0;
+#if defined(__AVX512F__)
+  for (; k + 4 <= count; k += 4) {
+    const __m512 fine = bilinear16(p, b, 0, k);
+    if (p.count == 1) {
+      _mm512_storeu_ps(out + 4 * k, fine);
+      continue;
+    }
+    const __m512 blended = lerp16(fine, bilinear16(p, b, 1, k), spread4(&b.t[k]));
+    const __mmask16 alone = _mm512_cmp_ps_mask(spread4(&b.blends[k]), _mm512_setzero_ps(), _CMP_EQ_OQ);
+    _mm512_storeu_ps(out + 4 * k, _mm512_mask_blend_ps(alone, blended, fine));
+  }
+#endif
   if (p.count == 1) {
-    for (int k = 0; k < count; ++k) _mm_storeu_ps(out + 4 * k, bilinear4(p.levels[0].texels, b, 0, k));
+    for (; k < count; ++k) _mm_storeu_ps(out + 4 * k, bilinear4(p.levels[0].texels, b, 0, k));
     return;
   }
-  for (int k = 0; k < count; ++k) {
+  for (; k < count; ++k) {
     const __m128 fine = bilinear4(p.levels[b.level[0][k]].texels, b, 0, k);
     const __m128 coarse = bilinear4(p.levels[b.level[1][k]].texels, b, 1, k);
     const __m128 blended = lerp4(fine, coarse, _mm_set1_ps(b.t[k]));
@@ -101,7 +146,8 @@ void finish(const tt::simd::PyramidView& p, const Block& b, int count, float* ou
 }
 
 // log2 of a positive normal double: exponent e and mantissa m in [sqrt(1/2), sqrt(2)), then
-// ln m = 2 atanh(s), s = (m - 1) / (m + 1), |s| <= 0.1716, by its series through s^21. The truncation
+// ln m = 2 atanh(s), s = (m - 1) / (m + 1), |s| <= 0.1716, by its series through s^21 (a polynomial of
+// degree 10 in z = s^2, evaluated by Estrin's scheme to keep the dependency chain short). The truncation
 // (s^23 / 23 < 1e-18) is far below the rounding of the final sums: the result is within a few 1e-16 of
 // log2(x), against std::log2's correctly rounded one.
 D log2_normal(D x) {
@@ -113,19 +159,22 @@ D log2_normal(D x) {
   m = V::select(big, V::mul(m, V::set1(0.5)), m);
   e = V::select(big, V::add(e, V::set1(1.0)), e);
   const D s = V::div(V::sub(m, V::set1(1.0)), V::add(m, V::set1(1.0)));
-  const D z = V::mul(s, s);
-  static const double odd[11] = {21.0, 19.0, 17.0, 15.0, 13.0, 11.0, 9.0, 7.0, 5.0, 3.0, 1.0};
-  D poly = V::set1(1.0 / odd[0]);
-  for (int k = 1; k < 11; ++k) poly = V::add(V::mul(poly, z), V::set1(1.0 / odd[k]));
-  const D ln_m = V::mul(V::mul(V::set1(2.0), s), poly);
-  return V::add(e, V::mul(ln_m, V::set1(1.4426950408889634)));  // 1 / ln 2
+  const D z = V::mul(s, s), z2 = V::mul(z, z), z4 = V::mul(z2, z2), z8 = V::mul(z4, z4);
+  auto c = [](int k) { return V::set1(1.0 / double(2 * k + 1)); };  // coefficient of z^k
+  auto pair = [&](int k) { return V::fma(c(k + 1), z, c(k)); };     // c_k + c_{k+1} z
+  const D p0 = V::fma(pair(2), z2, pair(0));                          // z^0 .. z^3
+  const D p1 = V::fma(pair(6), z2, pair(4));                          // z^4 .. z^7
+  const D p2 = V::fma(c(10), z2, pair(8));                            // z^8 .. z^10
+  const D poly = V::fma(p2, z8, V::fma(p1, z4, p0));
+  const D ln_m = V::mul(V::add(s, s), poly);
+  return V::fma(ln_m, V::set1(1.4426950408889634), e);  // 1 / ln 2
 }
 
 // lod.h's lod for the footprint's axes (dx.u, dx.v, dy.u, dy.v): 0 for widths <= 1 texel (level 0
 // alone), the coarsest level for widths beyond it or NaN / infinite, else log2(width) from the squared
 // width (log2(w^2) / 2, which skips the square root and differs from log2(sqrt(w^2)) by rounding only).
 D lod_from_axes(const tt::simd::PyramidView& p, D dxu, D dxv, D dyu, D dyv) {
-  const D w = V::set1(double(p.widths[0])), h = V::set1(double(p.heights[0]));
+  const D w = V::set1(double(p.width)), h = V::set1(double(p.height));
   const D a0 = V::mul(dxu, w), a1 = V::mul(dxv, h), b0 = V::mul(dyu, w), b1 = V::mul(dyv, h);
   const D a2 = V::add(V::mul(a0, a0), V::mul(a1, a1)), b2 = V::add(V::mul(b0, b0), V::mul(b1, b1));
   const D w2 = V::max(a2, b2);
@@ -138,22 +187,22 @@ D lod_from_axes(const tt::simd::PyramidView& p, D dxu, D dxv, D dyu, D dyv) {
   return V::select(low, V::set1(0.0), V::select(high, top, lod));
 }
 
-// The 6 doubles of footprint `lane` (uv, dx, dy) gathered for V::kLanes lanes from offset o.
-D field(const double* fps, int o, int f) { return V::gather(fps, V::add_i(V::mullo_i(V::add_i(V::iota_i(), V::set1_i(o)), V::set1_i(6)), V::set1_i(f))); }
-
 void footprints(const tt::simd::PyramidView& p, const double* fps, size_t n, float* out) {
   Block b;
-  alignas(64) double pad[6 * kBlock];
+  alignas(64) double soa[6][kBlock];  // the block's footprints field by field (zeros past the end)
   for (size_t i = 0; i < n; i += kBlock) {
     const int m = int(n - i < size_t(kBlock) ? n - i : size_t(kBlock));
     const double* src = fps + 6 * i;
-    if (m < kBlock) {  // the tail: zero footprints fill the block, their results are not stored
-      for (int k = 0; k < 6 * kBlock; ++k) pad[k] = k < 6 * m ? src[k] : 0.0;
-      src = pad;
+    if (m == kBlock) {
+      for (int k = 0; k < kBlock; ++k)
+        for (int f = 0; f < 6; ++f) soa[f][k] = src[6 * k + f];
+    } else {
+      for (int k = 0; k < kBlock; ++k)
+        for (int f = 0; f < 6; ++f) soa[f][k] = k < m ? src[6 * k + f] : 0.0;
     }
     for (int o = 0; o < kBlock; o += V::kLanes) {
-      const D lod = lod_from_axes(p, field(src, o, 2), field(src, o, 3), field(src, o, 4), field(src, o, 5));
-      setup_lanes(p, field(src, o, 0), field(src, o, 1), lod, b, o);
+      const D lod = lod_from_axes(p, V::load(soa[2] + o), V::load(soa[3] + o), V::load(soa[4] + o), V::load(soa[5] + o));
+      setup_lanes(p, V::load(soa[0] + o), V::load(soa[1] + o), lod, b, o);
     }
     finish(p, b, m, out + 4 * i);
   }

@@ -1,0 +1,88 @@
+// Batched lookups (texture/batch_lookup.h) against single lookups and OIIO, 1 thread, in one run, on the
+// footprint sets of bench/lookup_sets.h (those of filters_bench). Results quoted in docs/simd.md from
+//   build/bench/batch_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Rows:
+//   lookups/FILTER/SET        TextureFilter::lookup per footprint (filters_bench's row, here for the ratio);
+//   batch/FILTER/SET/PATH     lookup_batch on 1024 consecutive footprints a call, PATH scalar (the
+//                             fallback loop), avx2 or avx512 (skipped when the CPU lacks it).
+// items/s is lookups/s; every row walks its set in order from footprint 0 (the batch rows in whole chunks,
+// leaving out the set's last partial chunk).
+#include <memory>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "bench/lookup_sets.h"
+#include "texture/batch_lookup.h"
+#include "texture/filter_registry.h"
+
+namespace tt {
+namespace {
+
+constexpr size_t kChunk = 1024;
+
+const TextureFilter& filter(const std::string& name) {
+  static std::vector<std::pair<std::string, std::unique_ptr<TextureFilter>>> made;
+  for (const auto& [n, f] : made)
+    if (n == name) return *f;
+  made.emplace_back(name, make_filter(name, bench::white_noise_texture(), FilterOptions{}));
+  return *made.back().second;
+}
+
+void single(benchmark::State& state, const std::string& name, const std::string& set) {
+  const TextureFilter& f = filter(name);
+  const std::vector<Footprint>& fps = bench::lookup_set(set);
+  size_t at = 0;
+  for (auto _ : state)
+    for (size_t k = 0; k < kChunk; ++k) {
+      benchmark::DoNotOptimize(f.lookup(fps[at], nullptr));
+      if (++at == fps.size()) at = 0;
+    }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(kChunk));
+}
+
+void batched(benchmark::State& state, const std::string& name, const std::string& set, SimdPath path) {
+  if (!simd_path_supported(path)) {
+    state.SkipWithError((std::string(to_string(path)) + " not available on this CPU").c_str());
+    return;
+  }
+  const TextureFilter& f = filter(name);
+  const std::vector<Footprint>& fps = bench::lookup_set(set);
+  std::vector<Texel> out(kChunk);
+  size_t at = 0;
+  for (auto _ : state) {  // a chunk that would run past the end starts over at 0
+    if (at + kChunk > fps.size()) at = 0;
+    lookup_batch(f, std::span<const Footprint>(fps.data() + at, kChunk), out, path);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    at += kChunk;
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(kChunk));
+  state.counters["kernel"] = batch_has_kernel(f, path) ? 1.0 : 0.0;
+}
+
+[[maybe_unused]] const bool registered = [] {
+  for (const char* set : {"plane", "shuffled", "isotropic"}) {
+    const std::string s = set;
+    for (const char* name : {"oiio-trilinear", "bilinear", "trilinear", "aniso", "sat"}) {
+      const std::string n = name;
+      benchmark::RegisterBenchmark(("lookups/" + n + "/" + s).c_str(),
+                                   [n, s](benchmark::State& st) { single(st, n, s); })
+          ->UseRealTime();
+      if (n.rfind("oiio", 0) == 0) continue;
+      for (SimdPath p : {SimdPath::Scalar, SimdPath::Avx2, SimdPath::Avx512})
+        benchmark::RegisterBenchmark(("batch/" + n + "/" + s + "/" + std::string(to_string(p))).c_str(),
+                                     [n, s, p](benchmark::State& st) { batched(st, n, s, p); })
+            ->UseRealTime();
+    }
+  }
+  return true;
+}();
+
+}  // namespace
+}  // namespace tt
+
+BENCHMARK_MAIN();

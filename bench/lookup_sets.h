@@ -1,0 +1,52 @@
+#pragma once
+// The lookup benchmarks' texture and footprint sets (the definitions of bench/filters_bench.cpp's header
+// comment): a 1024^2 white-noise texture, repeat wrap, and
+//   plane      the receding plane of bench/oblique_plane.h (256 x 160 view), in scan order;
+//   shuffled   the same footprints in a fixed random order;
+//   isotropic  random uv, square footprints 0.5 .. 32 texels wide (log-uniform).
+// Same seeds as filters_bench, so a row here and a row there measure the same lookups.
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bench/oblique_plane.h"
+#include "texture/texture.h"
+
+namespace tt::bench {
+
+inline constexpr int kSetTexture = 1024;
+
+inline TexturePtr white_noise_texture() {
+  static const TexturePtr tex = [] {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    Image img(kSetTexture, kSetTexture);
+    for (Texel& t : img.texels) t = Texel(u(rng), u(rng), u(rng), 1.0f);
+    return make_texture(std::move(img), "white noise 1024^2");
+  }();
+  return tex;
+}
+
+inline const std::vector<Footprint>& lookup_set(const std::string& set) {
+  static const std::vector<Footprint> plane = ObliqueView{}.scan();
+  static const std::vector<Footprint> shuffled = [] {
+    std::vector<Footprint> s = plane;
+    std::shuffle(s.begin(), s.end(), std::mt19937(9));
+    return s;
+  }();
+  static const std::vector<Footprint> isotropic = [] {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<Footprint> s(plane.size());
+    for (Footprint& fp : s) {
+      const double w = 0.5 * std::pow(64.0, u(rng)) / kSetTexture;
+      fp = {{u(rng), u(rng)}, {w, 0.0}, {0.0, w}};
+    }
+    return s;
+  }();
+  return set == "plane" ? plane : set == "shuffled" ? shuffled : isotropic;
+}
+
+}  // namespace tt::bench
