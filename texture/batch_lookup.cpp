@@ -11,6 +11,7 @@
 #include "texture/aniso_filter.h"
 #include "texture/basic_filters.h"
 #include "texture/error.h"
+#include "texture/sat_filter.h"
 #include "texture/simd/kernels.h"
 
 namespace tt {
@@ -24,12 +25,15 @@ static_assert(sizeof(Texel) == 4 * sizeof(float));
 struct Kernels {
   void (*footprints)(const simd::PyramidView&, const double*, size_t, float*);
   void (*at_lod)(const simd::PyramidView&, const double*, const double*, const double*, size_t, float*);
+  void (*sat)(const simd::SatView&, const double*, const double*, const double*, const double*, size_t, float*);
 };
 
 const Kernels* kernels(SimdPath path) {
 #if TT_X86_KERNELS
-  static const Kernels avx2{simd::trilinear_footprints_avx2, simd::trilinear_at_lod_avx2};
-  static const Kernels avx512{simd::trilinear_footprints_avx512, simd::trilinear_at_lod_avx512};
+  // sat's kernel works on one item's 4 channels (256 bits): the same for both paths.
+  static const Kernels avx2{simd::trilinear_footprints_avx2, simd::trilinear_at_lod_avx2, simd::sat_boxes_avx2};
+  static const Kernels avx512{simd::trilinear_footprints_avx512, simd::trilinear_at_lod_avx512,
+                              simd::sat_boxes_avx2};
   if (path == SimdPath::Avx2) return &avx2;
   if (path == SimdPath::Avx512) return &avx512;
 #else
@@ -115,6 +119,24 @@ std::optional<View> kernel_view(const TextureFilter& f) {
   return std::nullopt;
 }
 
+// The sat kernel's view of the filter's table; nullopt for a storage it does not read (Float32, or
+// Sum64 entries beyond 2^52, which its integer-to-double conversion needs).
+std::optional<simd::SatView> sat_view(const SatFilter& f) {
+  const SummedAreaTable& t = f.table();
+  simd::SatView v{t.nodes(), 0, t.width(), t.height(), t.scale(), {0.0, 0.0, 0.0, 0.0}};
+  for (int c = 0; c < 4; ++c) v.offset[c] = t.offset()[c];
+  switch (t.storage()) {
+    case SatStorage::Sum32: v.kind = 0; break;
+    case SatStorage::Sum64:
+      if (65535.0 * double(t.width()) * double(t.height()) >= 4503599627370496.0) return std::nullopt;
+      v.kind = 1;
+      break;
+    case SatStorage::Double: v.kind = 2; break;
+    case SatStorage::Float32: return std::nullopt;
+  }
+  return v;
+}
+
 void scalar_loop(const TextureFilter& f, std::span<const Footprint> fps, std::span<Texel> out) {
   for (size_t i = 0; i < fps.size(); ++i) out[i] = f.lookup(fps[i], nullptr);
 }
@@ -154,6 +176,32 @@ void aniso_batch(const AnisoFilter& f, const simd::PyramidView& view, const Kern
   }
 }
 
+// Sat: each footprint's rectangle from footprint_rect (the scalar filter's), the boxes inside the
+// table's [0, W] x [0, H] through the kernel, the rest (across a wrap boundary, NaN or infinite J)
+// through lookup.
+void sat_batch(const SatFilter& f, const simd::SatView& view, const Kernels& k, std::span<const Footprint> fps,
+               std::span<Texel> out) {
+  constexpr size_t kRun = 256;
+  std::array<double, kRun> x1, x2, y1, y2;
+  std::array<size_t, kRun> at;
+  std::array<Texel, kRun> means;
+  for (size_t first = 0; first < fps.size(); first += kRun) {
+    const size_t n = std::min(kRun, fps.size() - first);
+    size_t m = 0;
+    for (size_t i = first; i < first + n; ++i) {
+      const TexelRect r = footprint_rect(fps[i], view.width, view.height, f.wrap(), 0.5);
+      const double a = r.cx - r.hx, b = r.cx + r.hx, c = r.cy - r.hy, d = r.cy + r.hy;
+      if (r.finite && a >= 0.0 && b <= view.width && c >= 0.0 && d <= view.height) {
+        x1[m] = a, x2[m] = b, y1[m] = c, y2[m] = d, at[m++] = i;
+      } else {
+        out[i] = f.lookup(fps[i], nullptr);
+      }
+    }
+    k.sat(view, x1.data(), x2.data(), y1.data(), y2.data(), m, reinterpret_cast<float*>(means.data()));
+    for (size_t j = 0; j < m; ++j) out[at[j]] = means[j];
+  }
+}
+
 }  // namespace
 
 std::string_view to_string(SimdPath path) {
@@ -182,6 +230,7 @@ SimdPath active_simd_path() {
 
 bool batch_has_kernel(const TextureFilter& filter, SimdPath path) {
   if (path == SimdPath::Scalar || !simd_path_supported(path)) return false;
+  if (const auto* s = dynamic_cast<const SatFilter*>(&filter)) return sat_view(*s).has_value();
   const auto view = kernel_view(filter);
   return view && view->ok;
 }
@@ -194,6 +243,8 @@ void lookup_batch(const TextureFilter& filter, std::span<const Footprint> fps, s
   if (!simd_path_supported(path))
     throw Error("lookup_batch: SIMD path '" + std::string(to_string(path)) + "' is not supported by this CPU or build");
   const Kernels* k = kernels(path);
+  if (const auto* s = dynamic_cast<const SatFilter*>(&filter); s && k && !fps.empty())
+    if (const auto sv = sat_view(*s)) return sat_batch(*s, *sv, *k, fps, out);
   const auto view = k ? kernel_view(filter) : std::nullopt;
   if (!view || !view->ok || fps.empty()) return scalar_loop(filter, fps, out);
   const simd::PyramidView p = view->pyramid();

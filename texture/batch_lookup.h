@@ -11,13 +11,20 @@
 //                     which can flip the float rounding of the blend weight t (one float ulp of t times
 //                     |coarse - fine|) or, at an integer lod, blend (k-1, k) with t = 1 - 1e-16 where the
 //                     scalar path reads k alone (both within a few float ulps of that level's value).
-//   sat               bit for bit: the scalar loop (no SIMD kernel yet).
+//   sat               within one float ulp of each channel (2^-22 * max(1, |texel|) is asserted): boxes
+//                     inside the table ([0, W] x [0, H] after footprint_rect, the scalar filter's rectangle)
+//                     interpolate the table at their four corners where the scalar path sums exact integer
+//                     boxes; the double means differ by ~1e-16 of the largest entry over the box's area,
+//                     which can flip one float rounding. Boxes across a wrap boundary, NaN / infinite J
+//                     and the Float32 storage take lookup.
 //   any other filter  bit for bit: the scalar loop.
 // LookupStats are not filled (use lookup for statistics). Thread-safe like lookup: the filter is only
 // read and the kernels keep their scratch on the stack.
 //
-// What runs in SIMD: float32 RGBA levels in the row-major layout with fewer than 2^31 texels and repeat
-// wrap on both axes. Tiled levels (texture/texel_layout.h), other storage, other wrap modes and filters
+// What runs in SIMD: bilinear, trilinear and aniso on float32 RGBA levels in the row-major layout with
+// fewer than 2^31 texels and the sizes MipPyramid builds, repeat wrap on both axes; sat on its table's
+// integer and double storages under any wrap. Tiled levels (texture/texel_layout.h), other texel storage
+// (the kernels read `Image::texels` and require it to hold every texel), other wrap modes and filters
 // without a kernel take the scalar loop, with the same results.
 //
 // Dispatch. The library is built for baseline x86-64; the AVX2 and AVX-512 kernels live in their own

@@ -35,6 +35,7 @@ class SatFilter final : public TextureFilter {
   std::string_view name() const override { return "sat"; }
   size_t bytes() const override { return table_->bytes(); }
   const SummedAreaTable& table() const { return *table_; }
+  WrapMode wrap() const { return wrap_; }
 
  private:
   TexturePtr tex_;

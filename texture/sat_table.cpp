@@ -135,6 +135,10 @@ size_t SummedAreaTable::bytes() const {
   return std::visit([](const auto& t) { return t.data.size() * sizeof(t.data[0]); }, table_);
 }
 
+const void* SummedAreaTable::nodes() const {
+  return std::visit([](const auto& t) -> const void* { return t.data.data(); }, table_);
+}
+
 std::string SummedAreaTable::element() const {
   switch (storage_) {
     case SatStorage::Sum32: return "uint32 x 4";

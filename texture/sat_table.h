@@ -71,6 +71,13 @@ class SummedAreaTable {
   size_t bytes() const;
   std::string element() const;  // e.g. "uint32 x 4"
 
+  // The raw table, for the batched kernels (texture/batch_lookup.cpp): entries() nodes of 4 channels of
+  // the storage's type (uint32, uint64, double, float), node (i, j) at j * (width() + 1) + i, and
+  // texel value = node difference / scale() (+ offset() for Double).
+  const void* nodes() const;
+  double scale() const { return scale_; }
+  const glm::dvec4& offset() const { return offset_; }
+
  private:
   int w_, h_;
   SatStorage storage_;

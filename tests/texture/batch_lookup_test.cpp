@@ -11,6 +11,7 @@
 #include "texture/batch_lookup.h"
 #include "texture/error.h"
 #include "texture/filter_registry.h"
+#include "texture/sat_table.h"
 
 namespace tt {
 namespace {
@@ -18,16 +19,15 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// 67 x 45: odd sizes, so levels round down (67, 33, 16, 8, 4, 2, 1) and wrap at odd widths.
-TexturePtr noise() {
-  static const TexturePtr tex = [] {
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    Image img(67, 45);
-    for (Texel& t : img.texels) t = Texel(u(rng), u(rng), u(rng), u(rng));
-    return make_texture(std::move(img), "noise 67x45");
-  }();
-  return tex;
+// 67 x 45: odd sizes, so levels round down (67, 33, 16, 8, 4, 2, 1) and wrap at odd widths. `grid` 0:
+// any float (the summed-area table stores double), 255 or 65535: values k / grid (uint32 / uint64 sums).
+TexturePtr noise(int grid = 0) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  auto value = [&] { return grid ? float(std::round(u(rng) * grid) / grid) : u(rng); };
+  Image img(67, 45);
+  for (Texel& t : img.texels) t = Texel(value(), value(), value(), value());
+  return make_texture(std::move(img), "noise 67x45");
 }
 
 std::vector<Footprint> footprints() {
@@ -71,15 +71,29 @@ TEST_P(BatchLookup, MatchesScalarLookup) {
   // arithmetic exactly (0); trilinear's polynomial log2 moves the lod by ~1e-15, which can flip the float
   // rounding of the blend weight (one float ulp of t, 2^-24, times |coarse - fine| <= 1) or swap an
   // integer lod k for (k-1, k) at t = 1 (two float roundings of the level's value): a few 2^-24,
-  // bounded here by 8 * 2^-24 = 2^-21 relative to max(1, |value|). sat runs the scalar loop: 0.
+  // bounded here by 8 * 2^-24 = 2^-21 relative to max(1, |value|). sat interpolates the table at the
+  // corners where the scalar path sums integer boxes: the double means differ by ~1e-16 of the largest
+  // entry over the box area (< 1e-12 of a value for 67 x 45), so the float results differ by at most one
+  // rounding flip, one ulp (<= 2^-23 for |value| <= 1): 2^-22 leaves a factor 2. Each storage of the table.
+  const double sat_tolerance = std::ldexp(1.0, -22);
+  const TexturePtr tex = noise();
   const struct {
     const char* name;
+    TexturePtr texture;
     double tolerance;
-    bool kernel;
-  } cases[] = {{"bilinear", 0.0, true}, {"trilinear", std::ldexp(1.0, -21), true}, {"aniso", 0.0, true}, {"sat", 0.0, false}};
+  } cases[] = {{"bilinear", tex, 0.0},
+               {"trilinear", tex, std::ldexp(1.0, -21)},
+               {"aniso", tex, 0.0},
+               {"sat", tex, sat_tolerance},
+               {"sat", noise(255), sat_tolerance},
+               {"sat", noise(65535), sat_tolerance}};
+  // The three sat textures cover the table's three storages.
+  EXPECT_EQ(SummedAreaTable::choose_storage(cases[3].texture->base()), SatStorage::Double);
+  EXPECT_EQ(SummedAreaTable::choose_storage(cases[4].texture->base()), SatStorage::Sum32);
+  EXPECT_EQ(SummedAreaTable::choose_storage(cases[5].texture->base()), SatStorage::Sum64);
   for (const auto& c : cases) {
-    const auto filter = make_filter(c.name, noise(), FilterOptions{});
-    EXPECT_EQ(batch_has_kernel(*filter, path), c.kernel) << c.name;
+    const auto filter = make_filter(c.name, c.texture, FilterOptions{});
+    EXPECT_TRUE(batch_has_kernel(*filter, path)) << c.name;
     for (size_t n : {size_t(0), size_t(1), size_t(7), size_t(17), fps.size()}) {
       const std::span<const Footprint> in(fps.data(), n);
       std::vector<Texel> batched(n, Texel(-7.0f)), scalar(n);
@@ -102,9 +116,10 @@ TEST_P(BatchLookup, FallsBackForOtherLayoutsAndWraps) {
   tiled.texel_layout = TexelLayout::Tiled;
   FilterOptions clamp;
   clamp.wrap = {Wrap::Clamp, Wrap::Repeat};
+  const TexturePtr tex = noise();
   for (const FilterOptions& opt : {tiled, clamp})
     for (const char* name : {"trilinear", "aniso"}) {
-      const auto filter = make_filter(name, noise(), opt);
+      const auto filter = make_filter(name, tex, opt);
       EXPECT_FALSE(batch_has_kernel(*filter, path)) << name;
       std::vector<Texel> batched(fps.size());
       lookup_batch(*filter, fps, batched, path);

@@ -39,4 +39,20 @@ void trilinear_at_lod_avx2(const PyramidView& p, const double* u, const double* 
 void trilinear_at_lod_avx512(const PyramidView& p, const double* u, const double* v, const double* lod, size_t n,
                              float* out);
 
+// A summed-area table (texture/sat_table.h) as the sat kernel reads it.
+struct SatView {
+  const void* nodes;  // (width + 1) x (height + 1) nodes, 4 channels each, of `kind`
+  int32_t kind;       // 0: uint32, 1: uint64 (every entry below 2^52), 2: double
+  int32_t width;      // texels
+  int32_t height;
+  double scale;       // value = node / scale + offset
+  double offset[4];
+};
+
+// Box means over [x1, x2] x [y1, y2] (texel units, inside [0, width] x [0, height], non-empty): the
+// table bilinearly interpolated at the four corners (exact for piecewise-constant texels), 4 channels in
+// one 256-bit vector. One kernel serves the avx2 and avx512 paths.
+void sat_boxes_avx2(const SatView& t, const double* x1, const double* x2, const double* y1, const double* y2,
+                    size_t n, float* out);
+
 }  // namespace tt::simd
