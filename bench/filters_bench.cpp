@@ -15,8 +15,12 @@
 // counting mode (texture/counted_lookup.h), outside the timed loop. lookups-tiled/ rows are the same
 // filters on pyramid / rip-map levels in the tiled layout (texture/texel_layout.h).
 //   filters_bench --workload=FILTER,SET,LAYOUT,FIRST,COUNT
-// filters footprints FIRST..FIRST+COUNT-1 of SET once inside run_workload and exits: the fixed workload
-// bench/cache_measure.sh runs under a cache simulator.
+// (repeatable) is the fixed workload bench/cache_measure.sh runs under valgrind's cache simulator: it builds
+// the filter, counts and prints reads and lines of footprints FIRST..FIRST+COUNT-1 of SET, then, per
+// workload, evicts the caches, filters the COUNT footprints before FIRST (wrapping round the set; the
+// warm-up) and FIRST..FIRST+COUNT-1 (the measured pass) inside run_workload. Under callgrind
+// (--instr-atstart=no --collect-atstart=no) the simulator starts after all building and counting, and each
+// pass is a dump of its own ("cold SPEC", "warm SPEC"): the texture and structures are built uninstrumented.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -34,6 +38,15 @@
 #include "texture/counted_lookup.h"
 #include "texture/error.h"
 #include "texture/filter_registry.h"
+
+// Callgrind's client requests (no-ops outside valgrind); the build never needs valgrind's headers.
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_TOGGLE_COLLECT
+#define CALLGRIND_DUMP_STATS_AT(name)
+#endif
 
 namespace tt {
 namespace {
@@ -100,18 +113,26 @@ const std::vector<Footprint>& footprint_set(const std::string& set) {
   return set == "plane" ? plane : set == "shuffled" ? shuffled : isotropic;
 }
 
-// Reads and distinct cache lines per lookup over the whole set (counting mode; not timed).
+// Reads and distinct cache lines per lookup over the whole set (counting mode; not timed). Counted once per
+// filter and set: Google Benchmark runs the function once per repetition and more to size the loop.
 void count_lines(benchmark::State& state, const TextureFilter& f, const std::vector<Footprint>& fps) {
   if (!f.counts_reads() || state.thread_index() != 0) return;
-  double reads = 0.0, lines = 0.0;
-  for (const Footprint& fp : fps) {
-    LookupStats st;
-    counted_lookup(f, fp, st);
-    reads += double(st.reads);
-    lines += double(st.cache_lines);
+  static std::map<std::pair<const TextureFilter*, const void*>, std::pair<double, double>> counted;
+  static std::mutex m;
+  std::lock_guard<std::mutex> lock(m);
+  auto [it, fresh] = counted.try_emplace({&f, &fps});
+  if (fresh) {
+    double reads = 0.0, lines = 0.0;
+    for (const Footprint& fp : fps) {
+      LookupStats st;
+      counted_lookup(f, fp, st);
+      reads += double(st.reads);
+      lines += double(st.cache_lines);
+    }
+    it->second = {reads / double(fps.size()), lines / double(fps.size())};
   }
-  state.counters["reads/lookup"] = reads / double(fps.size());
-  state.counters["lines/lookup"] = lines / double(fps.size());
+  state.counters["reads/lookup"] = it->second.first;
+  state.counters["lines/lookup"] = it->second.second;
 }
 
 void lookups(benchmark::State& state, const std::string& name, const std::string& set,
@@ -162,6 +183,18 @@ void by_size(benchmark::State& state, const std::string& name) {
                                    [n, s](benchmark::State& st) { lookups(st, n, s, TexelLayout::Tiled); })
           ->UseRealTime();
     }
+  // The anisotropy sets of the cache measurement (bench/cache_measure.sh), one thread, both layouts.
+  for (const char* name : {"trilinear", "ripmap", "sat", "aniso", "ewa"})
+    for (const char* set : {"ratio1", "ratio4", "ratio16"}) {
+      const std::string n = name, s = set;
+      benchmark::RegisterBenchmark(("lookups/" + n + "/" + s).c_str(), [n, s](benchmark::State& st) { lookups(st, n, s); })
+          ->Threads(1)
+          ->UseRealTime();
+      if (n == "sat") continue;  // reads its tables, not pyramid levels
+      benchmark::RegisterBenchmark(("lookups-tiled/" + n + "/" + s).c_str(),
+                                   [n, s](benchmark::State& st) { lookups(st, n, s, TexelLayout::Tiled); })
+          ->UseRealTime();
+    }
   for (const char* name : {"sat", "sat-tent", "ewa", "trilinear"}) {
     const std::string n = name;
     benchmark::RegisterBenchmark(("size/" + n).c_str(), [n](benchmark::State& st) { by_size(st, n); })
@@ -174,17 +207,41 @@ void by_size(benchmark::State& state, const std::string& name) {
 
 }  // namespace
 
-// Not inlined, so a simulator can collect inside it alone (callgrind --toggle-collect).
-[[gnu::noinline]] double run_workload(const TextureFilter& f, const std::vector<Footprint>& fps, size_t first,
-                                      size_t count) {
+// Not inlined, so a profile of the workload shows the lookups apart from their set-up.
+[[gnu::noinline]] double run_workload(const TextureFilter& f, const std::vector<Footprint>& fps) {
   double sum = 0.0;
-  for (size_t k = first; k < first + count && k < fps.size(); ++k) sum += double(f.lookup(fps[k], nullptr).r);
+  for (const Footprint& fp : fps) sum += double(f.lookup(fp, nullptr).r);
   return sum;
 }
 
-// --workload=FILTER,SET,LAYOUT,FIRST,COUNT: see the top of the file. Returns false if absent.
+// Footprints first, first + 1, ... (count of them, wrapping round the set), copied so that both passes
+// walk a contiguous array as the timed loop does.
+std::vector<Footprint> window(const std::vector<Footprint>& fps, size_t first, size_t count) {
+  std::vector<Footprint> out;
+  for (size_t k = 0; k < count; ++k) out.push_back(fps[(first + k) % fps.size()]);
+  return out;
+}
+
+struct Workload {
+  std::string spec;  // FILTER,SET,LAYOUT
+  const TextureFilter* filter;
+  const std::vector<Footprint>* fps;
+  size_t first, count;
+};
+
+// Reads one line of every 64-byte block of 64 MiB, twice any last-level cache here: what the previous
+// workload left in the (simulated) caches is evicted, so each workload starts cold.
+[[gnu::noinline]] void evict_caches() {
+  static std::vector<unsigned char> junk(size_t(64) << 20, 1);
+  unsigned sum = 0;
+  for (size_t i = 0; i < junk.size(); i += 64) sum += junk[i];
+  benchmark::DoNotOptimize(sum);
+}
+
+// --workload=FILTER,SET,LAYOUT,FIRST,COUNT (repeatable): see the top of the file. Returns false if absent.
 bool workload(int argc, char** argv) {
   const std::string flag = "--workload=";
+  std::vector<Workload> todo;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a.rfind(flag, 0) != 0) continue;
@@ -194,12 +251,42 @@ bool workload(int argc, char** argv) {
     if (parts.size() != 5) throw Error("--workload: expected FILTER,SET,LAYOUT,FIRST,COUNT, got '" + a + "'");
     const auto layout = parse_texel_layout(parts[2]);
     if (!layout) throw Error("--workload: unknown layout '" + parts[2] + "' (valid: row, tiled)");
-    const TextureFilter& f = filter(parts[0], *layout);
-    const double sum = run_workload(f, footprint_set(parts[1]), std::stoul(parts[3]), std::stoul(parts[4]));
-    std::printf("%s %s %s: checksum %.6f\n", parts[0].c_str(), parts[1].c_str(), parts[2].c_str(), sum);
-    return true;
+    const std::vector<Footprint>& fps = footprint_set(parts[1]);
+    todo.push_back({parts[0] + "," + parts[1] + "," + parts[2], &filter(parts[0], *layout), &fps,
+                    std::stoul(parts[3]) % fps.size(), std::min(size_t(std::stoul(parts[4])), fps.size())});
   }
-  return false;
+  if (todo.empty()) return false;
+  // Everything built and counted before the simulator starts (under valgrind: uninstrumented).
+  for (const Workload& w : todo) {
+    double reads = 0.0, lines = 0.0;
+    for (size_t k = 0; k < w.count; ++k) {
+      LookupStats st;
+      counted_lookup(*w.filter, (*w.fps)[(w.first + k) % w.fps->size()], st);
+      reads += double(st.reads);
+      lines += double(st.cache_lines);
+    }
+    std::printf("%s: lookups %zu reads/lookup %.4f lines/lookup %.4f\n", w.spec.c_str(), w.count,
+                reads / double(w.count), lines / double(w.count));
+  }
+  std::fflush(stdout);
+  CALLGRIND_START_INSTRUMENTATION;
+  for (const Workload& w : todo) {
+    // The measured pass after a warm-up over other footprints: the steady state lookups/s run in (the
+    // timed loop never starts cold), without the measured lookups finding their own texels cached. The
+    // footprint arrays are made under the simulator, so it sees them as the timed loop's caches do.
+    evict_caches();
+    const std::vector<Footprint> measured = window(*w.fps, w.first, w.count),
+                                 warm = window(*w.fps, w.first + w.fps->size() - w.count, w.count);
+    const std::string cold_name = "cold " + w.spec, warm_name = "warm " + w.spec;  // live until the dumps
+    CALLGRIND_TOGGLE_COLLECT;
+    double sum = run_workload(*w.filter, warm);
+    CALLGRIND_DUMP_STATS_AT(cold_name.c_str());
+    sum += run_workload(*w.filter, measured);
+    CALLGRIND_DUMP_STATS_AT(warm_name.c_str());
+    CALLGRIND_TOGGLE_COLLECT;
+    benchmark::DoNotOptimize(sum);
+  }
+  return true;
 }
 
 }  // namespace tt

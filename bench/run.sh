@@ -19,7 +19,9 @@ for exe in "$root/$build"/bench/*_bench; do
   [ -x "$exe" ] || continue
   name=$(basename "$exe")
   echo "bench: $name"
-  "$exe" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  filter=()  # the anisotropy sets of filters_bench are measured by bench/cache_measure.sh below
+  [ "$name" = filters_bench ] && filter=(--benchmark_filter=-/ratio)
+  "$exe" "${filter[@]}" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
     --benchmark_out="$root/bench/results/$name.json" --benchmark_out_format=json
 done
 # The targets' ratios once more, alone and back to back (ours and OIIO's in one run): the full run above
@@ -28,5 +30,12 @@ cat /proc/loadavg > "$root/bench/results/loadavg-ratios.txt"
 "$root/$build/bench/filters_bench" --benchmark_filter='lookups/(trilinear|oiio-trilinear|ewa|oiio-aniso)/' \
   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_out="$root/bench/results/filters_ratios.json" --benchmark_out_format=json >/dev/null
+# Cache behaviour (docs/cache.md): simulated misses of a fixed workload per filter, set and layout, and
+# lookups/s of the same rows (bench/results/cache/; about 2-3 minutes on this 2-core machine).
+if command -v valgrind >/dev/null; then
+  bash "$root/bench/cache_measure.sh" "$root/$build" "$root/bench/results/cache"
+else
+  echo "bench: valgrind missing (scripts/install-deps.sh), cache measurement skipped" >&2
+fi
 "$venv/bin/python" "$root/bench/sweep.py" --tracer "$root/$build/tracer/tracer"
 "$venv/bin/python" "$root/bench/report.py"

@@ -10,6 +10,7 @@ packages=(
   libtinyobjloader-dev libtinygltf-dev assimp-testmodels
   python3 python3-venv
   clang libclang-rt-14-dev
+  valgrind  # bench/cache_measure.sh: callgrind's cache simulation; its valgrind/callgrind.h is optional
 )
 
 missing=()

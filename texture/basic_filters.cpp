@@ -22,7 +22,7 @@ Texel BilinearFilter::lookup(const Footprint& fp, LookupStats* stats) const {
 }
 
 MipNearestFilter::MipNearestFilter(TexturePtr tex, const FilterOptions& opt)
-    : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout)), wrap_(opt.wrap) {}
+    : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)), wrap_(opt.wrap) {}
 
 Texel MipNearestFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   const double lod = lod_from_width(footprint_width_texels(fp, tex_->width(), tex_->height()));
@@ -39,7 +39,7 @@ Texel MipNearestFilter::lookup(const Footprint& fp, LookupStats* stats) const {
 }
 
 TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
-    : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout)), wrap_(opt.wrap) {}
+    : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)), wrap_(opt.wrap) {}
 
 Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const {
   const LevelBlend b = blend_levels(lod, pyramid_->levels());

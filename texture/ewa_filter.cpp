@@ -11,7 +11,7 @@ namespace tt {
 
 EwaFilter::EwaFilter(TexturePtr tex, const FilterOptions& opt)
     : tex_(std::move(tex)),
-      pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout)),
+      pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)),
       wrap_(opt.wrap),
       max_aniso_(std::max(1, opt.max_aniso)),
       alpha_(opt.ewa_alpha > 0.0 ? opt.ewa_alpha : 2.0),
@@ -93,9 +93,15 @@ Texel EwaFilter::at_level(int level, glm::dvec2 uv, const double e0[3], long lon
       if (oi < 0) continue;
       const int64_t ii = inside ? i : wrap_index(i, n_inner, wrap_inner);
       if (ii < 0) continue;
-      const Texel& t = img.texels[by_columns ? img.index(oi, ii) : img.index(ii, oi)];
-      note_read(&t, sizeof(Texel));
-      sum += w * t;
+      const size_t slot = by_columns ? img.index(oi, ii) : img.index(ii, oi);
+      if (img.format == TexelFormat::Float32) [[likely]] {
+        const Texel& t = img.texels[slot];
+        note_read(&t, sizeof(Texel));
+        sum += w * t;
+      } else {  // half / srgb8 levels: decoded to linear, then weighted as float32 would be
+        note_read(img.address(slot), img.texel_bytes());
+        sum += w * img.decode_packed(slot);
+      }
     }
   }
   if (texels) *texels += read;

@@ -26,6 +26,9 @@ struct FilterOptions {
   int ewa_max_texels = 4096;  // EWA: most texels one level of one lookup may read (else a coarser level)
   int reference_samples = 1024;  // reference: samples over the footprint's parallelogram
   TexelLayout texel_layout = TexelLayout::RowMajor;  // pyramid and rip-map levels (texture/texel_layout.h)
+  // Storage of pyramid and rip-map levels (texture/texel_format.h). Filters that read the base texture
+  // (point, bilinear), the summed-area tables (sat, sat-tent) or OIIO's cache keep float32.
+  TexelFormat texel_format = TexelFormat::Float32;
 };
 
 // One level read by a lookup. For a rip-map, `level` is the u index and `level_v` the v index.

@@ -1,10 +1,15 @@
 #pragma once
-// Texel storage: one image level, always four float32 channels (RGBA, linear light). 16 bytes a texel.
+// Texel storage: one image level, four channels (RGBA, linear light), float32 (16 bytes a texel) unless
+// `format` says otherwise.
 // Grey, grey-alpha and RGB sources are expanded on load (alpha = 1).
 //
 // Texel order in memory (`layout`, see texture/texel_layout.h): row-major (row 0 first; what loaders,
 // OIIO and the tables expect), or tiled (8 x 8 tiles, Morton order inside, padded to whole tiles) for
 // pyramid and rip-map levels. at() and fetch() hide the order: filters never compute an address.
+//
+// Texel format (`format`, see texture/texel_format.h): float32 in `texels` (the base texture, always), or
+// half / srgb8 in `packed` for pyramid and rip-map levels. texel() and fetch() decode to linear float32;
+// at() is the float32 storage itself and exists only for float32 images.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -13,6 +18,7 @@
 
 #include "texture/aligned_allocator.h"
 #include "texture/cache_lines.h"
+#include "texture/texel_format.h"
 #include "texture/texel_layout.h"
 #include "texture/wrap.h"
 
@@ -27,6 +33,8 @@ struct Image {
   std::vector<Texel, CacheAlignedAllocator<Texel>> texels;  // starts on a cache line
   TexelLayout layout = TexelLayout::RowMajor;
   int tiles_x = 0;  // Tiled: tiles per row of tiles
+  TexelFormat format = TexelFormat::Float32;
+  std::vector<uint32_t, CacheAlignedAllocator<uint32_t>> packed;  // half: 2 words a texel, srgb8: 1
 
   Image() = default;
   Image(int w, int h, Texel fill = Texel(0.0f)) : width(w), height(h), texels(size_t(w) * size_t(h), fill) {}
@@ -39,13 +47,38 @@ struct Image {
   Texel& at(int x, int y) { return texels[index(x, y)]; }
   const Texel& at(int x, int y) const { return texels[index(x, y)]; }
   size_t texel_count() const { return size_t(width) * size_t(height); }  // padding not included
-  size_t bytes() const { return texels.size() * kBytesPerTexel; }
+  size_t bytes() const { return format == TexelFormat::Float32 ? texels.size() * kBytesPerTexel : packed.size() * 4; }
+
+  // Storage slot i (an index() result) decoded to linear float32. Float32 images pay one predictable branch.
+  Texel texel(size_t i) const {
+    if (format == TexelFormat::Float32) [[likely]] return texels[i];
+    return decode_packed(i);
+  }
+  Texel decode_packed(size_t i) const {
+    if (format == TexelFormat::Half) {
+      uint64_t v;
+      std::memcpy(&v, &packed[2 * i], 8);
+      return decode_half(v);
+    }
+    return decode_srgb8(packed[i], srgb8_tables());
+  }
+  // Where slot i is stored and how many bytes it takes: what counting mode records for a read.
+  const void* address(size_t i) const {
+    if (format == TexelFormat::Float32) [[likely]] return &texels[i];
+    return &packed[format == TexelFormat::Half ? 2 * i : i];
+  }
+  size_t texel_bytes() const { return bytes_per_texel(format); }
 
   // The texel at integer index (x, y) after wrapping each axis; Black outside reads (0, 0, 0, 0).
   Texel fetch(int64_t x, int64_t y, WrapMode wrap) const {
     int64_t xi = wrap_index(x, width, wrap.u);
     int64_t yi = wrap_index(y, height, wrap.v);
     if (xi < 0 || yi < 0) return Texel(0.0f);
+    if (format != TexelFormat::Float32) [[unlikely]] {
+      const size_t i = index(xi, yi);
+      note_read(address(i), texel_bytes());
+      return decode_packed(i);
+    }
     const Texel& t = texels[index(xi, yi)];
     note_read(&t, sizeof(Texel));
     return t;
@@ -54,6 +87,16 @@ struct Image {
 
 // The same texels stored in `layout` (a copy; fetch and at() return the same values for every index).
 Image with_layout(const Image& src, TexelLayout layout);
+
+// The same texels (same layout, same slots) stored in `format`, each rounded through it
+// (texture/texel_format.h); `src` must be float32.
+Image with_format(const Image& src, TexelFormat format);
+
+// A float32 image stored in `layout` and `format`: what pyramids and rip-maps keep of each level.
+inline Image stored_as(const Image& src, TexelLayout layout, TexelFormat format) {
+  Image ordered = with_layout(src, layout);
+  return format == TexelFormat::Float32 ? ordered : with_format(ordered, format);
+}
 
 // Per-channel minimum and maximum over every texel: the range any non-negative-weight filter stays in.
 struct TexelRange {

@@ -49,7 +49,7 @@ int mip_level_count(int w, int h) {
   return int(std::bit_width(m));  // floor(log2(m)) + 1
 }
 
-MipPyramid::MipPyramid(const Image& base, MipFilter filter, WrapMode wrap, TexelLayout layout)
+MipPyramid::MipPyramid(const Image& base, MipFilter filter, WrapMode wrap, TexelLayout layout, TexelFormat format)
     : base_(&base), filter_(filter) {
   const auto start = std::chrono::steady_clock::now();
   const int n = mip_level_count(base.width, base.height);
@@ -59,10 +59,10 @@ MipPyramid::MipPyramid(const Image& base, MipFilter filter, WrapMode wrap, Texel
     coarser_.push_back(downsample(*prev, std::max(1, prev->width / 2), std::max(1, prev->height / 2), filter, wrap));
     prev = &coarser_.back();
   }
-  if (layout != base.layout) {  // built in row-major, then reordered: the values are the same bits
-    base_copy_ = with_layout(base, layout);
+  if (layout != base.layout || format != base.format) {  // built in row-major float32, then reordered
+    base_copy_ = stored_as(base, layout, format);       // (the same bits) and rounded (format)
     base_ = &base_copy_;
-    for (Image& l : coarser_) l = with_layout(l, layout);
+    for (Image& l : coarser_) l = stored_as(l, layout, format);
   }
   build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }

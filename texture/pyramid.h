@@ -36,10 +36,11 @@ int mip_level_count(int w, int h);
 
 class MipPyramid {
  public:
-  // Builds levels 1..n-1; level 0 is `base` itself, which must outlive the pyramid. With a layout other
-  // than `base`'s, every level (level 0 included, as a copy) is stored in `layout`.
+  // Builds levels 1..n-1; level 0 is `base` itself, which must outlive the pyramid. With a layout or a
+  // format other than `base`'s, every level (level 0 included, as a copy) is stored in `layout` and
+  // `format`. Levels are built from the float32 finer level, then rounded through `format` once.
   explicit MipPyramid(const Image& base, MipFilter filter = MipFilter::Box, WrapMode wrap = {},
-                      TexelLayout layout = TexelLayout::RowMajor);
+                      TexelLayout layout = TexelLayout::RowMajor, TexelFormat format = TexelFormat::Float32);
 
   int levels() const { return int(coarser_.size()) + 1; }
   const Image& level(int i) const { return i == 0 ? *base_ : coarser_[size_t(i - 1)]; }
@@ -51,7 +52,7 @@ class MipPyramid {
 
  private:
   const Image* base_;
-  Image base_copy_;  // level 0 in another layout than the texture's
+  Image base_copy_;  // level 0 in another layout or format than the texture's
   MipFilter filter_;
   double build_ms_ = 0.0;
   std::vector<Image> coarser_;

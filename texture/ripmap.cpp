@@ -6,7 +6,7 @@
 
 namespace tt {
 
-RipMap::RipMap(const Image& base, MipFilter filter, WrapMode wrap, TexelLayout layout)
+RipMap::RipMap(const Image& base, MipFilter filter, WrapMode wrap, TexelLayout layout, TexelFormat format)
     : base_(&base), nu_(mip_level_count(base.width, 1)), nv_(mip_level_count(1, base.height)) {
   images_.resize(size_t(nu_) * size_t(nv_));
   for (int j = 0; j < nv_; ++j)
@@ -20,10 +20,10 @@ RipMap::RipMap(const Image& base, MipFilter filter, WrapMode wrap, TexelLayout l
         images_[size_t(j) * size_t(nu_) + size_t(i)] = downsample(up, up.width, std::max(1, up.height / 2), filter, wrap);
       }
     }
-  if (layout != base.layout) {  // built in row-major, then reordered: the values are the same bits
-    base_copy_ = with_layout(base, layout);
+  if (layout != base.layout || format != base.format) {  // as MipPyramid: reordered, then rounded
+    base_copy_ = stored_as(base, layout, format);
     base_ = &base_copy_;
-    for (size_t k = 1; k < images_.size(); ++k) images_[k] = with_layout(images_[k], layout);
+    for (size_t k = 1; k < images_.size(); ++k) images_[k] = stored_as(images_[k], layout, format);
   }
 }
 

@@ -19,9 +19,10 @@ namespace tt {
 class RipMap {
  public:
   // R(0, 0) is `base` itself, which must outlive the rip-map.
-  // With a layout other than `base`'s, every image (R(0, 0) included, as a copy) is stored in `layout`.
+  // With a layout or format other than `base`'s, every image (R(0, 0) included, as a copy) is stored in
+  // `layout` and `format`, each built from float32 neighbours and rounded once (as MipPyramid).
   explicit RipMap(const Image& base, MipFilter filter = MipFilter::Box, WrapMode wrap = {},
-                  TexelLayout layout = TexelLayout::RowMajor);
+                  TexelLayout layout = TexelLayout::RowMajor, TexelFormat format = TexelFormat::Float32);
 
   int levels_u() const { return nu_; }
   int levels_v() const { return nv_; }
@@ -34,7 +35,7 @@ class RipMap {
 
  private:
   const Image* base_;
-  Image base_copy_;  // R(0, 0) in another layout than the texture's
+  Image base_copy_;  // R(0, 0) in another layout or format than the texture's
   int nu_, nv_;
   std::vector<Image> images_;  // j * nu + i; entry 0 unused (it is the base)
 };

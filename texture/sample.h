@@ -4,6 +4,7 @@
 
 #include "texture/filter.h"
 #include "texture/image.h"
+#include "texture/sample_packed.h"
 
 namespace tt {
 
@@ -27,6 +28,7 @@ inline Texel sample_nearest(const Image& img, glm::dvec2 uv, WrapMode wrap) {
   float tx = float(x - fx), ty = float(y - fy);
   const int64_t xs[2] = {wrap_index(x0, img.width, wrap.u), wrap_index(x0 + 1, img.width, wrap.u)};
   const int64_t ys[2] = {wrap_index(y0, img.height, wrap.v), wrap_index(y0 + 1, img.height, wrap.v)};
+  if (img.format != TexelFormat::Float32) [[unlikely]] return sample_bilinear_packed(img, xs, ys, tx, ty);
   const Texel* p[4] = {nullptr, nullptr, nullptr, nullptr};  // a, b, c, d; null: black outside
   for (int j = 0; j < 2; ++j)
     for (int i = 0; i < 2; ++i)

@@ -11,11 +11,15 @@ namespace tt {
 std::vector<StructureInfo> describe_structures(const Texture& tex, const FilterOptions& opt) {
   std::vector<StructureInfo> out;
   const Image& base = tex.base();
-  out.push_back({"base", base.bytes(), base.texel_count(), "float32 x 4", {{base.width, base.height}}});
+  out.push_back({"base", base.bytes(), base.texel_count(), "float32 x 4", {{base.width, base.height}}, 0.0, kBytesPerTexel});
 
-  const MipPyramid& mip = tex.pyramid(opt.mip_filter, opt.wrap, opt.texel_layout);
-  const std::string level_element = opt.texel_layout == TexelLayout::Tiled ? "float32 x 4, 8x8 tiles (Morton inside)" : "float32 x 4";
-  StructureInfo p{"pyramid", mip.bytes(), mip.texel_count(), level_element, {}, mip.build_ms()};
+  const MipPyramid& mip = tex.pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format);
+  const std::string format_element = opt.texel_format == TexelFormat::Half    ? "half x 4"
+                                     : opt.texel_format == TexelFormat::Srgb8 ? "srgb8 x 3 + alpha8"
+                                                                              : "float32 x 4";
+  const std::string level_element = format_element + (opt.texel_layout == TexelLayout::Tiled ? ", 8x8 tiles (Morton inside)" : "");
+  const size_t level_bytes = bytes_per_texel(opt.texel_format);
+  StructureInfo p{"pyramid", mip.bytes(), mip.texel_count(), level_element, {}, mip.build_ms(), level_bytes};
   for (int i = 0; i < mip.levels(); ++i) p.images.emplace_back(mip.level(i).width, mip.level(i).height);
   out.push_back(std::move(p));
 
@@ -24,8 +28,8 @@ std::vector<StructureInfo> describe_structures(const Texture& tex, const FilterO
   auto ms_since = [](auto start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   };
-  const RipMap rip(base, opt.mip_filter, opt.wrap, opt.texel_layout);
-  StructureInfo r{"rip-map", rip.bytes(), rip.texel_count(), level_element, {}, ms_since(t0)};
+  const RipMap rip(base, opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format);
+  StructureInfo r{"rip-map", rip.bytes(), rip.texel_count(), level_element, {}, ms_since(t0), level_bytes};
   for (int i = 0; i < rip.levels_u(); ++i)  // 16x16, 16x8, ..., 16x1, 8x16, ..., 1x1
     for (int j = 0; j < rip.levels_v(); ++j) r.images.emplace_back(rip.image(i, j).width, rip.image(i, j).height);
   out.push_back(std::move(r));

@@ -17,10 +17,12 @@ struct StructureInfo {
   std::string element;                        // storage of one entry, e.g. "float32 x 4"
   std::vector<std::pair<int, int>> images;    // width x height of each image, in order
   double build_ms = 0.0;                      // wall time to build it (0 for the base, which is loaded)
+  size_t entry_bytes = 0;                     // bytes of one entry (a texel in the structure's format)
 };
 
-// Builds (or reuses) every structure of `tex` as the filters would with `opt` (its mip filter and wrap)
-// and describes it.
+// Builds (or reuses) every structure of `tex` as the filters would with `opt` (its mip filter, wrap,
+// texel layout and texel format) and describes it. The texel format applies to the pyramid and the
+// rip-map only: the base is float32 and the tables keep their own entries, whatever `opt` says.
 std::vector<StructureInfo> describe_structures(const Texture& tex, const FilterOptions& opt = {});
 
 }  // namespace tt

@@ -14,11 +14,11 @@
 
 namespace tt {
 
-const MipPyramid& Texture::pyramid(MipFilter filter, WrapMode wrap, TexelLayout layout) const {
+const MipPyramid& Texture::pyramid(MipFilter filter, WrapMode wrap, TexelLayout layout, TexelFormat format) const {
   if (filter == MipFilter::Box) wrap = {};
   std::lock_guard lock(pyramids_mutex_);
-  auto& slot = pyramids_[{filter, wrap.u, wrap.v, layout}];
-  if (!slot) slot = std::make_unique<MipPyramid>(base_, filter, wrap, layout);
+  auto& slot = pyramids_[{filter, wrap.u, wrap.v, layout, format}];
+  if (!slot) slot = std::make_unique<MipPyramid>(base_, filter, wrap, layout, format);
   return *slot;
 }
 

@@ -33,15 +33,17 @@ class Texture {
 
   // The pyramid built with `filter`; taps beyond the edge follow `wrap` (box never leaves the image, so
   // its pyramid is one whatever the wrap). Built on first request, then shared; safe from any thread.
-  // `layout` orders the texels of every level (level 0 included: a tiled pyramid holds its own copy).
+  // `layout` orders the texels of every level and `format` stores them (level 0 included: a tiled or
+  // non-float32 pyramid holds its own copy).
   const MipPyramid& pyramid(MipFilter filter = MipFilter::Box, WrapMode wrap = {},
-                            TexelLayout layout = TexelLayout::RowMajor) const;
+                            TexelLayout layout = TexelLayout::RowMajor,
+                            TexelFormat format = TexelFormat::Float32) const;
 
  private:
   Image base_;
   TextureInfo info_;
   mutable std::mutex pyramids_mutex_;
-  mutable std::map<std::tuple<MipFilter, Wrap, Wrap, TexelLayout>, std::unique_ptr<MipPyramid>> pyramids_;
+  mutable std::map<std::tuple<MipFilter, Wrap, Wrap, TexelLayout, TexelFormat>, std::unique_ptr<MipPyramid>> pyramids_;
 };
 
 using TexturePtr = std::shared_ptr<const Texture>;

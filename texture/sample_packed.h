@@ -1,0 +1,16 @@
+#pragma once
+// Bilinear interpolation in a level stored as half or srgb8 (texture/texel_format.h): the four texels are
+// decoded to linear float32, then interpolated with exactly the arithmetic of sample_bilinear_reduced, so
+// the result has the bits float32 storage of the rounded texels would give. Kept out of line: the float32
+// path pays only the branch that sends other formats here.
+#include <cstdint>
+
+#include "texture/image.h"
+
+namespace tt {
+
+// xs / ys: the wrapped column and row indices of the 2 x 2 neighbourhood (-1: black outside);
+// tx, ty: the fractions towards xs[1], ys[1].
+Texel sample_bilinear_packed(const Image& img, const int64_t xs[2], const int64_t ys[2], float tx, float ty);
+
+}  // namespace tt
