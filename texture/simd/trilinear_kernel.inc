@@ -90,7 +90,7 @@ __m128 bilinear4(const float* texels, const Block& b, int which, int k) {
   return lerp4(top, bottom, _mm_set1_ps(b.ty[which][k]));
 }
 
-#if defined(__AVX512F__)
+#if defined(__AVX512F__)  // (the AVX2 translation unit takes the #else branches)
 // Phase 2, four items a 512-bit vector (each item's 4 channels in one 128-bit quarter): the same float
 // operations as bilinear4 and finish's blend, lane by lane.
 __m512 lerp16(__m512 a, __m512 b, __m512 t) { return _mm512_add_ps(a, _mm512_mul_ps(_mm512_sub_ps(b, a), t)); }
@@ -116,6 +116,27 @@ __m512 bilinear16(const tt::simd::PyramidView& p, const Block& b, int which, int
   const __m512 tx = spread4(&b.tx[which][k]);
   return lerp16(lerp16(a, c1, tx), lerp16(c2, d, tx), spread4(&b.ty[which][k]));
 }
+#else
+// Phase 2, two items a 256-bit vector (each item's 4 channels in one 128-bit half), as above.
+__m256 lerp8(__m256 a, __m256 b, __m256 t) { return _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(b, a), t)); }
+
+__m256 spread2(const float* w) {
+  const __m128 pair = _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(w)));
+  return _mm256_permutevar8x32_ps(_mm256_castps128_ps256(pair), _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1));
+}
+
+__m256 taps2(const float* const* base, const int32_t* idx) {
+  const __m256 r = _mm256_castps128_ps256(_mm_loadu_ps(base[0] + 4 * size_t(uint32_t(idx[0]))));
+  return _mm256_insertf128_ps(r, _mm_loadu_ps(base[1] + 4 * size_t(uint32_t(idx[1]))), 1);
+}
+
+__m256 bilinear8(const tt::simd::PyramidView& p, const Block& b, int which, int k) {
+  const float* base[2] = {p.levels[b.level[which][k]].texels, p.levels[b.level[which][k + 1]].texels};
+  const __m256 a = taps2(base, &b.idx[which][0][k]), c1 = taps2(base, &b.idx[which][1][k]);
+  const __m256 c2 = taps2(base, &b.idx[which][2][k]), d = taps2(base, &b.idx[which][3][k]);
+  const __m256 tx = spread2(&b.tx[which][k]);
+  return lerp8(lerp8(a, c1, tx), lerp8(c2, d, tx), spread2(&b.ty[which][k]));
+}
 #endif
 
 // Phase 2 for the first `count` items of the block.
@@ -131,6 +152,17 @@ void finish(const tt::simd::PyramidView& p, const Block& b, int count, float* ou
     const __m512 blended = lerp16(fine, bilinear16(p, b, 1, k), spread4(&b.t[k]));
     const __mmask16 alone = _mm512_cmp_ps_mask(spread4(&b.blends[k]), _mm512_setzero_ps(), _CMP_EQ_OQ);
     _mm512_storeu_ps(out + 4 * k, _mm512_mask_blend_ps(alone, blended, fine));
+  }
+#else
+  for (; k + 2 <= count; k += 2) {
+    const __m256 fine = bilinear8(p, b, 0, k);
+    if (p.count == 1) {
+      _mm256_storeu_ps(out + 4 * k, fine);
+      continue;
+    }
+    const __m256 blended = lerp8(fine, bilinear8(p, b, 1, k), spread2(&b.t[k]));
+    const __m256 alone = _mm256_cmp_ps(spread2(&b.blends[k]), _mm256_setzero_ps(), _CMP_EQ_OQ);
+    _mm256_storeu_ps(out + 4 * k, _mm256_blendv_ps(blended, fine, alone));
   }
 #endif
   if (p.count == 1) {
