@@ -10,6 +10,11 @@ void TextureCommandOptions::add_filter_options(CLI::App& cmd) {
   cmd.add_option("--max-aniso", max_aniso, "anisotropic filters: largest major/minor ratio honoured")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
+  // alpha sets the pixel part of the Gaussian's variance, J J^T / (2 alpha) (docs/filters.md): 2 is
+  // Greene-Heckbert's and OIIO's choice, 6 gives a box pixel's variance of 1/12.
+  cmd.add_option("--ewa-alpha", ewa_alpha, "ewa: Gaussian falloff exp(-alpha r^2) on the unit ellipse")
+      ->check(CLI::Range(0.25, 64.0))
+      ->capture_default_str();
   add_pyramid_options(cmd);
 }
 
@@ -58,6 +63,7 @@ FilterOptions TextureCommandOptions::filter_options() const {
   FilterOptions o;
   o.wrap = parse_wrap_mode(wrap);
   o.max_aniso = max_aniso;
+  o.ewa_alpha = ewa_alpha;
   auto layout = parse_texel_layout(texel_layout);
   if (!layout) throw Error("--texel-layout: unknown layout '" + texel_layout + "' (valid: row, tiled)");
   o.texel_layout = *layout;

@@ -17,10 +17,11 @@ struct TextureCommandOptions {
   std::string color_space = "auto";
   std::string mip_filter = "box";
   int max_aniso = 16;
+  double ewa_alpha = FilterOptions{}.ewa_alpha;  // EWA Gaussian falloff exp(-alpha r^2)
   std::string texel_layout = "row";   // pyramid and rip-map levels: row, tiled
   double texture_budget_mb = double(kDefaultTextureBudgetBytes >> 20);
 
-  void add_filter_options(CLI::App& cmd);  // --filter, --wrap, --max-aniso, --mip-filter
+  void add_filter_options(CLI::App& cmd);  // --filter, --wrap, --max-aniso, --ewa-alpha, --mip-filter
   void add_pyramid_options(CLI::App& cmd); // --wrap, --mip-filter, --texel-layout (how structures are built)
   void add_color_option(CLI::App& cmd);    // --color-space
   void add_budget_option(CLI::App& cmd);   // --texture-budget MB
