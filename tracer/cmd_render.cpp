@@ -74,8 +74,10 @@ struct RenderArgs {
   std::vector<std::string> outputs;
   std::string filter, res, aov, footprint = "differentials", mip_filter, stats, ref_cache = "out/refs", crop;
   std::string samples = "jittered";
+  std::string pixel_filter;  // empty: the scene's
   bool reference = false, no_cache = false;
   int spp = 0, threads = 0, max_aniso = 0;
+  double ewa_alpha = 0.0;  // 0: the filter's default
   long long seed = -1;
   TextureCommandOptions tex;  // only its --texture-budget
   uint64_t mesh_limit = kDefaultMeshLimit;
@@ -97,6 +99,8 @@ void run_render(const RenderArgs& a) {
   FootprintMethod footprint;
   if (!parse_footprint_method(a.footprint, &footprint))
     throw Error("--footprint: unknown method '" + a.footprint + "' (valid: differentials, cones, cones-aniso)");
+  if (!a.pixel_filter.empty() && !parse_pixel_filter(a.pixel_filter))
+    throw Error("--pixel-filter: unknown filter '" + a.pixel_filter + "' (valid: " + kPixelFilterNames + ")");
   if (a.samples != "jittered" && a.samples != "centred")
     throw Error("--samples: unknown placement '" + a.samples + "' (valid: jittered, centred)");
   const auto mip_filter = a.mip_filter.empty() ? std::optional<MipFilter>{} : parse_mip_filter(a.mip_filter);
@@ -145,6 +149,8 @@ void run_render(const RenderArgs& a) {
   }
   if (a.seed >= 0) opt.seed = uint64_t(a.seed);
   if (a.max_aniso > 0) opt.max_aniso = a.max_aniso;
+  if (a.ewa_alpha > 0.0) opt.ewa_alpha = a.ewa_alpha;
+  if (!a.pixel_filter.empty()) opt.pixel_filter = *parse_pixel_filter(a.pixel_filter);
   opt.threads = a.threads;
   opt.aovs = aovs;
   if (crop && !inside(*crop, opt.width, opt.height))
@@ -218,6 +224,12 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "sample seed (default: the scene's)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-aniso", args->max_aniso, "largest anisotropy honoured by anisotropic filters")
       ->check(CLI::Range(1, 1024));
+  cmd->add_option("--ewa-alpha", args->ewa_alpha,
+                  "ewa: Gaussian falloff exp(-alpha r^2) on the unit ellipse (default 2; 6 matches a box pixel)")
+      ->check(CLI::Range(0.25, 64.0));
+  cmd->add_option("--pixel-filter", args->pixel_filter,
+                  std::string("film pixel filter, overriding the scene's: ") + kPixelFilterNames +
+                      " (gaussian: sigma 0.5 px, radius 1.5 px; samples placed with its density)");
   cmd->add_option("--samples", args->samples,
                   "where samples sit in their pixel strata: jittered, or centred (footprint filters; not the reference)")
       ->capture_default_str();

@@ -4,7 +4,7 @@
 //
 // The key is a 64-bit FNV-1a hash over everything the image depends on: the bytes of the scene file and
 // of every file it reads (image textures, OBJ and glTF models; the decoded texels of images embedded in a
-// model), the resolution, the sample count, the seed,
+// model), the resolution, the sample count, the seed, the pixel filter when it is not the box,
 // and a version of the reference rules (bumped when the renderer's reference changes). A changed input
 // gives a different key, so a stale reference is never reused; old entries are simply left behind.
 #include <optional>

@@ -98,6 +98,7 @@ RenderOptions options_from_scene(const SceneDescription& scene) {
   o.spp = scene.film.spp;
   o.seed = scene.film.seed;
   o.max_aniso = scene.film.max_aniso;
+  o.pixel_filter = scene.film.pixel_filter;
   o.aovs = aov_names();
   return o;
 }
@@ -133,6 +134,7 @@ Renderer::Renderer(const SceneDescription& scene, const RenderOptions& opt)
     SurfaceTextureOptions t;
     t.filter = opt.reference ? "bilinear" : opt.filter;
     t.max_aniso = opt.max_aniso;
+    t.ewa_alpha = opt.ewa_alpha;
     t.mip_filter = scene.textures[m.texture].mip_filter.value_or(opt.mip_filter);
     t.point_sample = opt.reference;
     slot = make_surface_texture(scene.textures[m.texture], t);
@@ -191,7 +193,8 @@ OutputImage Renderer::run(RenderStats* stats) const {
           glm::dvec3 sum(0.0);
           double aov_sum[kAovValues] = {};
           for (int s = 0; s < opt.spp; ++s) {
-            glm::dvec2 p = centred ? sampler.pixel_centre(x, y, s) : sampler.pixel(x, y, s);
+            glm::dvec2 p = warp_to_pixel_filter(
+                opt.pixel_filter, centred ? sampler.pixel_centre(x, y, s) : sampler.pixel(x, y, s));
             glm::dvec2 l = lens ? sampler.lens(x, y, s) : glm::dvec2(0.5);
             RayDifferential ray = camera.generate(x + p.x, y + p.y, l.x, l.y);
             ray.scale_differentials(scale);

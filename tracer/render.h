@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "texture/filter.h"
+#include "tracer/pixel_filter.h"
 #include "texture/mip_filter.h"
 #include "tracer/image_output.h"
 #include "tracer/ray_cone.h"
@@ -52,6 +54,8 @@ struct RenderOptions {
   int width = 0, height = 0, spp = 1;
   uint64_t seed = 0;
   int max_aniso = 16;
+  PixelFilter pixel_filter = PixelFilter::Box;  // where samples land around the pixel (tracer/pixel_filter.h)
+  double ewa_alpha = FilterOptions{}.ewa_alpha;  // ewa's Gaussian falloff (texture/filter.h)
   int threads = 0;                        // 0: TBB's default
   std::vector<std::string> aovs;          // AOV group names (see above), in output order
   // Only this window of the width x height image: the image is the window's size and its pixel (0, 0) is

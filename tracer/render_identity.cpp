@@ -28,6 +28,8 @@ std::vector<std::pair<std::string, std::string>> render_identity(const SceneDesc
           {p + "reference", opt.reference ? "1" : "0"},
           {p + "samples", opt.samples == PixelSamples::Centred && !opt.reference ? "centred" : "jittered"},
           {p + "max_aniso", std::to_string(opt.max_aniso)},
+          {p + "ewa_alpha", std::to_string(opt.ewa_alpha)},
+          {p + "pixel_filter", std::string(to_string(opt.pixel_filter))},
           {p + "mip_filters", mips},
           {p + "max_depth", std::to_string(scene.film.max_depth)},
           {p + "channels", channels}};

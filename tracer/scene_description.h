@@ -14,6 +14,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "tracer/pixel_filter.h"
 #include "texture/color_space.h"
 #include "texture/mip_filter.h"
 #include "texture/wrap.h"
@@ -40,6 +41,7 @@ struct FilmDesc {
   uint64_t seed = 0;
   std::string filter = "trilinear";  // default texture filter (a filter_catalog() name)
   int max_aniso = 16;
+  PixelFilter pixel_filter = PixelFilter::Box;  // tracer/pixel_filter.h
   int max_depth = 8;                 // specular bounces followed
   glm::dvec3 background{0.0};        // radiance of rays that escape
 };
