@@ -19,7 +19,10 @@ struct TexinfoArgs {
   TextureCommandOptions tex;
 };
 
-nlohmann::json to_json(const Texture& t, const std::vector<StructureInfo>& structures) {
+// What --texel-format changes: the storage of pyramid and rip-map levels, nothing else.
+constexpr const char* kFormatScope = "pyramid and rip-map levels; the base and the sat / sat-tent tables keep their own storage";
+
+nlohmann::json to_json(const Texture& t, const std::vector<StructureInfo>& structures, TexelFormat format) {
   const TextureInfo& info = t.info();
   nlohmann::json j = {{"file", info.source},
                       {"width", t.width()},
@@ -27,7 +30,11 @@ nlohmann::json to_json(const Texture& t, const std::vector<StructureInfo>& struc
                       {"channels", info.channels},
                       {"source_type", info.source_type},
                       {"color_space", std::string(to_string(info.color_space))},
-                      {"storage", {{"type", "float32"}, {"channels", 4}, {"bytes_per_texel", kBytesPerTexel}}}};
+                      {"storage", {{"type", "float32"}, {"channels", 4}, {"bytes_per_texel", kBytesPerTexel}}},
+                      {"level_storage", {{"type", std::string(to_string(format))},
+                                         {"channels", 4},
+                                         {"bytes_per_texel", bytes_per_texel(format)},
+                                         {"applies_to", kFormatScope}}}};
   const double base = double(structures.front().bytes);
   for (const StructureInfo& s : structures) {
     nlohmann::json images = nlohmann::json::array();
@@ -36,6 +43,7 @@ nlohmann::json to_json(const Texture& t, const std::vector<StructureInfo>& struc
                                {"bytes", s.bytes},
                                {"entries", s.texels},
                                {"element", s.element},
+                               {"bytes_per_entry", s.entry_bytes ? nlohmann::json(s.entry_bytes) : nlohmann::json(nullptr)},
                                {"ratio", double(s.bytes) / base},
                                {"build_ms", s.build_ms},
                                {"images", images}});
@@ -43,13 +51,15 @@ nlohmann::json to_json(const Texture& t, const std::vector<StructureInfo>& struc
   return j;
 }
 
-void print_text(const Texture& t, const std::vector<StructureInfo>& structures) {
+void print_text(const Texture& t, const std::vector<StructureInfo>& structures, TexelFormat format) {
   const TextureInfo& info = t.info();
   std::printf("texture   %s\n", info.source.c_str());
   std::printf("size      %d x %d, %d channel%s, %s, %s%s\n", t.width(), t.height(), info.channels,
               info.channels == 1 ? "" : "s", info.source_type.c_str(), std::string(to_string(info.color_space)).c_str(),
               info.color_space == ColorSpace::SRGB ? " (decoded to linear on load)" : "");
   std::printf("storage   float32 RGBA, %zu bytes per texel\n", kBytesPerTexel);
+  std::printf("levels    %s RGBA, %zu bytes per texel (--texel-format: %s)\n", std::string(to_string(format)).c_str(),
+              bytes_per_texel(format), kFormatScope);
   const double base = double(structures.front().bytes);
   for (const StructureInfo& s : structures) {
     std::printf("%-9s %12zu bytes  %6.4fx base  %zu entries of %s in %zu image%s", s.name.c_str(), s.bytes,
@@ -82,8 +92,8 @@ void add_texinfo_command(CLI::App& app) {
     const FilterOptions opt = args->tex.filter_options();
     TexturePtr t = load_texture(args->path, args->tex.color_choice(), args->tex.budget_bytes());
     auto structures = describe_structures(*t, opt);
-    if (args->json) std::cout << to_json(*t, structures).dump(2) << "\n";
-    else print_text(*t, structures);
+    if (args->json) std::cout << to_json(*t, structures, opt.texel_format).dump(2) << "\n";
+    else print_text(*t, structures, opt.texel_format);
   });
 }
 

@@ -27,6 +27,10 @@ void TextureCommandOptions::add_pyramid_options(CLI::App& cmd) {
   cmd.add_option("--texel-layout", texel_layout,
                  "texel order of pyramid and rip-map levels: row (row-major), tiled (8x8 tiles, Morton inside)")
       ->capture_default_str();
+  cmd.add_option("--texel-format", texel_format,
+                 "storage of pyramid and rip-map levels: float32 (16 bytes a texel), half (8), srgb8 (4: sRGB "
+                 "colour, linear alpha); filtering stays in linear light. Base, sat and sat-tent stay float32")
+      ->capture_default_str();
 }
 
 void TextureCommandOptions::add_color_option(CLI::App& cmd) {
@@ -67,6 +71,10 @@ FilterOptions TextureCommandOptions::filter_options() const {
   auto layout = parse_texel_layout(texel_layout);
   if (!layout) throw Error("--texel-layout: unknown layout '" + texel_layout + "' (valid: row, tiled)");
   o.texel_layout = *layout;
+  auto format = parse_texel_format(texel_format);
+  if (!format)
+    throw Error("--texel-format: unknown format '" + texel_format + "' (valid: " + std::string(kTexelFormatNames) + ")");
+  o.texel_format = *format;
   auto mf = parse_mip_filter(mip_filter);
   if (!mf) throw Error("--mip-filter: unknown filter '" + mip_filter + "' (valid: " + std::string(kMipFilterNames) + ")");
   o.mip_filter = *mf;

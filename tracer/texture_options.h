@@ -19,14 +19,15 @@ struct TextureCommandOptions {
   int max_aniso = 16;
   double ewa_alpha = FilterOptions{}.ewa_alpha;  // EWA Gaussian falloff exp(-alpha r^2)
   std::string texel_layout = "row";   // pyramid and rip-map levels: row, tiled
+  std::string texel_format = "float32";  // pyramid and rip-map levels: float32, half, srgb8
   double texture_budget_mb = double(kDefaultTextureBudgetBytes >> 20);
 
   void add_filter_options(CLI::App& cmd);  // --filter, --wrap, --max-aniso, --ewa-alpha, --mip-filter
-  void add_pyramid_options(CLI::App& cmd); // --wrap, --mip-filter, --texel-layout (how structures are built)
+  void add_pyramid_options(CLI::App& cmd); // --wrap, --mip-filter, --texel-layout, --texel-format (how structures are built)
   void add_color_option(CLI::App& cmd);    // --color-space
   void add_budget_option(CLI::App& cmd);   // --texture-budget MB
 
-  FilterOptions filter_options() const;    // throws Error for a bad --wrap
+  FilterOptions filter_options() const;    // throws Error for a bad --wrap, --texel-layout, --texel-format, --mip-filter
   ColorSpaceChoice color_choice() const;   // throws Error for a bad --color-space
   size_t budget_bytes() const;             // --texture-budget in bytes
 };

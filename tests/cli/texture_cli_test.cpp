@@ -45,6 +45,33 @@ TEST(TexinfoCli, JsonListsLevelsAndBytes) {
   EXPECT_NEAR(s[1]["ratio"].get<double>(), 87381.0 / 65536.0, 1e-12);
 }
 
+// --texel-format stores pyramid and rip-map levels in 8 (half) or 4 (srgb8) bytes a texel instead of 16:
+// their bytes scale exactly by that ratio (same slots, no padding in row-major); the base and the tables
+// do not change.
+TEST(TexinfoCli, TexelFormatScalesLevelBytesOnly) {
+  std::string out, err;
+  ASSERT_EQ(test::run(tracer("texinfo " + checker_png() + " --json"), &out, &err), 0) << err;
+  const auto f32 = nlohmann::json::parse(out);
+  for (auto [name, bytes] : {std::pair<std::string, int>{"half", 8}, {"srgb8", 4}}) {
+    ASSERT_EQ(test::run(tracer("texinfo " + checker_png() + " --json --texel-format " + name), &out, &err), 0) << err;
+    const auto j = nlohmann::json::parse(out);
+    EXPECT_EQ(j["level_storage"]["type"], name);
+    EXPECT_EQ(j["level_storage"]["bytes_per_texel"], bytes);
+    ASSERT_EQ(j["structures"].size(), f32["structures"].size());
+    for (size_t i = 0; i < j["structures"].size(); ++i) {
+      const auto &s = j["structures"][i], &r = f32["structures"][i];
+      const bool level = s["name"] == "pyramid" || s["name"] == "rip-map";
+      EXPECT_EQ(s["bytes"].get<size_t>(), level ? r["bytes"].get<size_t>() * size_t(bytes) / 16 : r["bytes"].get<size_t>())
+          << name << " " << s["name"];
+      if (level) {
+        EXPECT_EQ(s["bytes_per_entry"], bytes);
+      }
+    }
+  }
+  ASSERT_EQ(test::run(tracer("texinfo " + checker_png() + " --texel-format half"), &out, &err), 0) << err;
+  EXPECT_NE(out.find("levels    half RGBA, 8 bytes per texel"), std::string::npos) << out;
+}
+
 TEST(TexinfoCli, TextNamesSizeAndLevels) {
   std::string out, err;
   ASSERT_EQ(test::run(tracer("texinfo " + checker_png()), &out, &err), 0) << err;
