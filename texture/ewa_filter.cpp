@@ -78,6 +78,7 @@ Texel EwaFilter::at_level(int level, glm::dvec2 uv, const double e0[3], long lon
     const auto i0 = int64_t(std::ceil(ci + (-B * d_o - root) * inv_a));
     const auto i1 = int64_t(std::floor(ci + (-B * d_o + root) * inv_a));
     const int64_t oi = wrap_index(o, n_outer, wrap_outer);  // -1: a black line (its weights still count)
+    const size_t outer_part = by_columns ? img.col_part(oi) : img.row_part(oi);  // index = outer + inner part
     const bool inside = i0 >= 0 && i1 < n_inner;            // no wrapping along this line
     // r^2 at i0 and its forward difference: r^2(di + 1) - r^2(di) = a (2 di + 1) + 2 B d_o.
     const double di0 = double(i0) - ci;
@@ -93,7 +94,7 @@ Texel EwaFilter::at_level(int level, glm::dvec2 uv, const double e0[3], long lon
       if (oi < 0) continue;
       const int64_t ii = inside ? i : wrap_index(i, n_inner, wrap_inner);
       if (ii < 0) continue;
-      const size_t slot = by_columns ? img.index(oi, ii) : img.index(ii, oi);
+      const size_t slot = outer_part + (by_columns ? img.row_part(ii) : img.col_part(ii));
       if (img.format == TexelFormat::Float32) [[likely]] {
         const Texel& t = img.texels[slot];
         note_read(&t, sizeof(Texel));

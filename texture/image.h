@@ -5,7 +5,8 @@
 //
 // Texel order in memory (`layout`, see texture/texel_layout.h): row-major (row 0 first; what loaders,
 // OIIO and the tables expect), or tiled (8 x 8 tiles, Morton order inside, padded to whole tiles) for
-// pyramid and rip-map levels. at() and fetch() hide the order: filters never compute an address.
+// pyramid and rip-map levels. at() and fetch() hide the order: filters compute no address beyond adding a
+// row_part() to a col_part().
 //
 // Texel format (`format`, see texture/texel_format.h): float32 in `texels` (the base texture, always), or
 // half / srgb8 in `packed` for pyramid and rip-map levels. texel() and fetch() decode to linear float32;
@@ -39,11 +40,13 @@ struct Image {
   Image() = default;
   Image(int w, int h, Texel fill = Texel(0.0f)) : width(w), height(h), texels(size_t(w) * size_t(h), fill) {}
 
-  // Where texel (x, y), 0 <= x < width, 0 <= y < height, is stored.
-  size_t index(int64_t x, int64_t y) const {
-    if (layout == TexelLayout::RowMajor) return size_t(y) * size_t(width) + size_t(x);
-    return tiled_index(x, y, tiles_x);
+  // Where texel (x, y), 0 <= x < width, 0 <= y < height, is stored: a row part plus a column part in
+  // either layout (texture/texel_layout.h), so readers of a block compute one of each per row and column.
+  size_t row_part(int64_t y) const {
+    return layout == TexelLayout::RowMajor ? size_t(y) * size_t(width) : tiled_row_part(y, tiles_x);
   }
+  size_t col_part(int64_t x) const { return layout == TexelLayout::RowMajor ? size_t(x) : tiled_col_part(x); }
+  size_t index(int64_t x, int64_t y) const { return row_part(y) + col_part(x); }
   Texel& at(int x, int y) { return texels[index(x, y)]; }
   const Texel& at(int x, int y) const { return texels[index(x, y)]; }
   size_t texel_count() const { return size_t(width) * size_t(height); }  // padding not included

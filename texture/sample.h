@@ -30,9 +30,12 @@ inline Texel sample_nearest(const Image& img, glm::dvec2 uv, WrapMode wrap) {
   const int64_t ys[2] = {wrap_index(y0, img.height, wrap.v), wrap_index(y0 + 1, img.height, wrap.v)};
   if (img.format != TexelFormat::Float32) [[unlikely]] return sample_bilinear_packed(img, xs, ys, tx, ty);
   const Texel* p[4] = {nullptr, nullptr, nullptr, nullptr};  // a, b, c, d; null: black outside
+  // Two column and two row parts instead of four indices (an outside -1 makes a part never used).
+  const size_t cols[2] = {img.col_part(xs[0]), img.col_part(xs[1])};
+  const size_t rows[2] = {img.row_part(ys[0]), img.row_part(ys[1])};
   for (int j = 0; j < 2; ++j)
     for (int i = 0; i < 2; ++i)
-      if (xs[i] >= 0 && ys[j] >= 0) p[2 * j + i] = &img.texels[img.index(xs[i], ys[j])];
+      if (xs[i] >= 0 && ys[j] >= 0) p[2 * j + i] = &img.texels[rows[j] + cols[i]];
   if (detail::active_counter) [[unlikely]] {
     for (const Texel* t : p)
       if (t) note_read(t, sizeof(Texel));

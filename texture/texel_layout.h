@@ -25,11 +25,20 @@ inline constexpr int kTileSide = 1 << kTileShift;
 // Bits of a 3-bit coordinate spread to the even positions: 0bcba -> 0b0c0b0a.
 inline constexpr uint8_t kMortonSpread[8] = {0, 1, 4, 5, 16, 17, 20, 21};
 
-inline size_t tiled_index(int64_t x, int64_t y, int tiles_x) {
-  const size_t tile = size_t(y >> kTileShift) * size_t(tiles_x) + size_t(x >> kTileShift);
-  const size_t inside = size_t(kMortonSpread[x & (kTileSide - 1)]) | size_t(kMortonSpread[y & (kTileSide - 1)]) << 1;
-  return (tile << (2 * kTileShift)) | inside;
+// Separable addressing: in both layouts index(x, y) = row_part(y) + col_part(x), so a filter reading a
+// block of texels computes one part per row and one per column instead of a full index per texel (the
+// Morton index costs about a dozen instructions, four per bilinear read). Tiled: y gives the tile row and
+// the odd Morton bits, x the tile column and the even ones; the low 2 * kTileShift bits of the two parts
+// are disjoint and above them the tile numbers add, so the sum is the tile's start plus the Morton offset.
+inline size_t tiled_row_part(int64_t y, int tiles_x) {
+  return (size_t(y >> kTileShift) * size_t(tiles_x) << (2 * kTileShift)) |
+         size_t(kMortonSpread[y & (kTileSide - 1)]) << 1;
 }
+inline size_t tiled_col_part(int64_t x) {
+  return size_t(x >> kTileShift) << (2 * kTileShift) | size_t(kMortonSpread[x & (kTileSide - 1)]);
+}
+
+inline size_t tiled_index(int64_t x, int64_t y, int tiles_x) { return tiled_row_part(y, tiles_x) + tiled_col_part(x); }
 
 inline int tiles_for(int texels) { return (texels + kTileSide - 1) / kTileSide; }
 

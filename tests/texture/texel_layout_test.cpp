@@ -24,6 +24,21 @@ TEST(TexelLayout, TiledIndexIsABijectionOntoThePaddedTiles) {
   EXPECT_EQ(tiles_for(h), 2);
 }
 
+TEST(TexelLayout, RowPartPlusColumnPartIsTheTileStartPlusTheMortonOffset) {
+  // Image::index adds the two parts; here the index is built independently, bit by bit: tile number
+  // times 64 plus x's bits on the even and y's on the odd positions. Exact integers: equality.
+  const int tiles_x = 3;
+  for (int64_t y = 0; y < 3 * kTileSide; ++y)
+    for (int64_t x = 0; x < tiles_x * kTileSide; ++x) {
+      size_t morton = 0;
+      for (int b = 0; b < kTileShift; ++b) morton |= size_t((x >> b) & 1) << (2 * b) | size_t((y >> b) & 1) << (2 * b + 1);
+      const size_t tile = size_t(y / kTileSide) * tiles_x + size_t(x / kTileSide);
+      ASSERT_EQ(tiled_row_part(y, tiles_x) + tiled_col_part(x), tile * 64 + morton) << x << "," << y;
+    }
+  Image row(5, 4);
+  EXPECT_EQ(row.row_part(3) + row.col_part(2), size_t(3 * 5 + 2));
+}
+
 TEST(TexelLayout, EachCacheLineHoldsOneAlignedTwoByTwoBlock) {
   // Morton order: indices 4k..4k+3 are the block (2i..2i+1) x (2j..2j+1), 64 bytes of float RGBA.
   for (int y = 0; y < 16; ++y)
