@@ -14,6 +14,11 @@
 // (or table node) reads and distinct 64-byte cache lines per lookup, counted once over the whole set in
 // counting mode (texture/counted_lookup.h), outside the timed loop. lookups-tiled/ rows are the same
 // filters on pyramid / rip-map levels in the tiled layout (texture/texel_layout.h).
+//
+// Texel storage formats (docs/cache.md): lookups-format/FILTER/SET/FORMAT rows are trilinear, aniso and
+// ewa with pyramid levels in float32, half and srgb8 (texture/texel_format.h), one thread, side by side.
+// Besides reads and lines they report `bytes` (the pyramid) and the colour error of the format against
+// float32 storage over the whole set: `rmse` and `max_abs` over R, G, B of every lookup (not timed).
 //   filters_bench --workload=FILTER,SET,LAYOUT,FIRST,COUNT
 // (repeatable) is the fixed workload bench/cache_measure.sh runs under valgrind's cache simulator: it builds
 // the filter, counts and prints reads and lines of footprints FIRST..FIRST+COUNT-1 of SET, then, per
@@ -29,6 +34,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -66,13 +72,15 @@ TexturePtr texture() {
 }
 
 // Filters are built once (rip-maps and tables are not part of a lookup's cost).
-const TextureFilter& filter(const std::string& name, TexelLayout layout = TexelLayout::RowMajor) {
-  static std::map<std::pair<std::string, TexelLayout>, std::unique_ptr<TextureFilter>> made;
+const TextureFilter& filter(const std::string& name, TexelLayout layout = TexelLayout::RowMajor,
+                            TexelFormat format = TexelFormat::Float32) {
+  static std::map<std::tuple<std::string, TexelLayout, TexelFormat>, std::unique_ptr<TextureFilter>> made;
   static std::mutex m;
   std::lock_guard<std::mutex> lock(m);
-  auto& f = made[{name, layout}];
+  auto& f = made[{name, layout, format}];
   FilterOptions opt;
   opt.texel_layout = layout;
+  opt.texel_format = format;
   if (!f) f = make_filter(name, texture(), opt);
   return *f;
 }
@@ -136,8 +144,8 @@ void count_lines(benchmark::State& state, const TextureFilter& f, const std::vec
 }
 
 void lookups(benchmark::State& state, const std::string& name, const std::string& set,
-             TexelLayout layout = TexelLayout::RowMajor) {
-  const TextureFilter& f = filter(name, layout);
+             TexelLayout layout = TexelLayout::RowMajor, TexelFormat format = TexelFormat::Float32) {
+  const TextureFilter& f = filter(name, layout, format);
   const std::vector<Footprint>& fps = footprint_set(set);
   count_lines(state, f, fps);
   size_t at = (size_t(state.thread_index()) * fps.size() / 2) % fps.size();
@@ -148,6 +156,33 @@ void lookups(benchmark::State& state, const std::string& name, const std::string
     }
   }
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(kChunk));
+}
+
+// The colour error of `format` storage against float32 storage, every lookup of the set compared channel
+// by channel (R, G, B; alpha is 1 in the texture and exact in every format). Once per row, not timed.
+void format_error(benchmark::State& state, const std::string& name, const std::string& set, TexelFormat format) {
+  if (state.thread_index() != 0) return;
+  static std::map<std::tuple<std::string, std::string, TexelFormat>, std::pair<double, double>> measured;
+  static std::mutex m;
+  std::lock_guard<std::mutex> lock(m);
+  auto [it, fresh] = measured.try_emplace({name, set, format});
+  if (fresh) {
+    const TextureFilter &f = filter(name, TexelLayout::RowMajor, format), &ref = filter(name);
+    double sq = 0.0, worst = 0.0;
+    const std::vector<Footprint>& fps = footprint_set(set);
+    for (const Footprint& fp : fps) {
+      const Texel a = f.lookup(fp, nullptr), b = ref.lookup(fp, nullptr);
+      for (int c = 0; c < 3; ++c) {
+        const double d = double(a[c]) - double(b[c]);
+        sq += d * d;
+        worst = std::max(worst, std::abs(d));
+      }
+    }
+    it->second = {std::sqrt(sq / (3.0 * double(fps.size()))), worst};
+  }
+  state.counters["rmse"] = it->second.first;
+  state.counters["max_abs"] = it->second.second;
+  state.counters["bytes"] = double(filter(name, TexelLayout::RowMajor, format).bytes());
 }
 
 // One square footprint of `side` texels at random uv: cost against size (sat must stay flat).
@@ -183,6 +218,19 @@ void by_size(benchmark::State& state, const std::string& name) {
                                    [n, s](benchmark::State& st) { lookups(st, n, s, TexelLayout::Tiled); })
           ->UseRealTime();
     }
+  // Texel storage formats, one thread: float32 rows registered beside half and srgb8 so that one run
+  // (--benchmark_enable_random_interleaving) measures them side by side.
+  for (const char* name : {"trilinear", "aniso", "ewa"})
+    for (const char* set : {"plane", "shuffled"})
+      for (TexelFormat format : {TexelFormat::Float32, TexelFormat::Half, TexelFormat::Srgb8}) {
+        const std::string n = name, s = set;
+        benchmark::RegisterBenchmark(("lookups-format/" + n + "/" + s + "/" + std::string(to_string(format))).c_str(),
+                                     [n, s, format](benchmark::State& st) {
+                                       format_error(st, n, s, format);
+                                       lookups(st, n, s, TexelLayout::RowMajor, format);
+                                     })
+            ->UseRealTime();
+      }
   // The anisotropy sets of the cache measurement (bench/cache_measure.sh), one thread, both layouts.
   for (const char* name : {"trilinear", "ripmap", "sat", "aniso", "ewa"})
     for (const char* set : {"ratio1", "ratio4", "ratio16"}) {
