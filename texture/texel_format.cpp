@@ -57,14 +57,14 @@ bool cpu_has_f16c() {
   return yes;
 }
 
-[[gnu::target("f16c")]] glm::vec4 decode_half_f16c(uint64_t v) {
-  glm::vec4 t;
-  _mm_storeu_ps(&t.x, _mm_cvtph_ps(_mm_cvtsi64_si128(int64_t(v))));
-  return t;
+[[gnu::target("f16c")]] void decode_half4_f16c(const uint64_t v[4], glm::vec4 out[4]) {
+  for (int k = 0; k < 4; ++k) _mm_storeu_ps(&out[k].x, _mm_cvtph_ps(_mm_cvtsi64_si128(int64_t(v[k]))));
 }
 #else
 bool cpu_has_f16c() { return false; }
-glm::vec4 decode_half_f16c(uint64_t v) { return decode_half(v); }
+void decode_half4_f16c(const uint64_t v[4], glm::vec4 out[4]) {
+  for (int k = 0; k < 4; ++k) out[k] = decode_half(v[k]);
+}
 #endif
 
 double srgb_eotf(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }

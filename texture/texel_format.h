@@ -64,11 +64,11 @@ inline float half_to_float(uint16_t h) {
   return f;
 }
 
-// Four halves (decode_half's packing) at once with the F16C instruction: only where cpu_has_f16c() says
-// the processor has it (the default build targets baseline x86-64, which does not). Same values as
-// decode_half, which is exact; the instruction is just faster.
+// Four texels of four halves each (decode_half's packing) with the F16C instruction: only where
+// cpu_has_f16c() says the processor has it (the default build targets baseline x86-64, which does not).
+// Same values as decode_half, which is exact; the instruction is just faster.
 bool cpu_has_f16c();
-glm::vec4 decode_half_f16c(uint64_t v);
+void decode_half4_f16c(const uint64_t v[4], glm::vec4 out[4]);
 
 // --- srgb8 --------------------------------------------------------------------------------------------
 // The sRGB EOTF (IEC 61966-2-1), encoded value in [0, 1] to linear light, in double.

@@ -51,16 +51,18 @@ TEST(TexelFormat, HalfRoundTripIsExactForEveryFiniteCode) {
 
 TEST(TexelFormat, F16cDecodeMatchesTheScalarDecode) {
   if (!cpu_has_f16c()) GTEST_SKIP() << "no F16C on this CPU";
-  for (uint32_t c = 0; c < 65536; c += 4) {
-    uint64_t v = 0;
-    for (uint32_t k = 0; k < 4; ++k) v |= uint64_t(c + k) << (16 * k);
-    const glm::vec4 a = decode_half(v), b = decode_half_f16c(v);
-    for (int k = 0; k < 4; ++k) {
-      if (std::isnan(a[k])) {  // NaN payloads may be quieted; never stored anyway
-        ASSERT_TRUE(std::isnan(b[k]));
+  for (uint32_t c = 0; c < 65536; c += 16) {  // four texels of four channels: 16 codes a call
+    uint64_t v[4] = {0, 0, 0, 0};
+    for (uint32_t k = 0; k < 16; ++k) v[k / 4] |= uint64_t(c + k) << (16 * (k % 4));
+    glm::vec4 b[4];
+    decode_half4_f16c(v, b);
+    for (uint32_t k = 0; k < 16; ++k) {
+      const float x = decode_half(v[k / 4])[int(k % 4)], y = b[k / 4][int(k % 4)];
+      if (std::isnan(x)) {  // NaN payloads may be quieted; never stored anyway
+        ASSERT_TRUE(std::isnan(y));
         continue;
       }
-      ASSERT_EQ(std::memcmp(&a[k], &b[k], 4), 0) << std::hex << (c + k);
+      ASSERT_EQ(std::memcmp(&x, &y, 4), 0) << std::hex << (c + k);
     }
   }
 }
