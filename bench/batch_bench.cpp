@@ -5,7 +5,8 @@
 //   lookups/FILTER/SET        TextureFilter::lookup per footprint (filters_bench's row, here for the ratio);
 //   batch/FILTER/SET/PATH     lookup_batch on 1024 consecutive footprints a call, PATH scalar (the
 //                             fallback loop), avx2 or avx512 (skipped when the CPU lacks it).
-// items/s is lookups/s; every row walks its set in order from footprint 0 (the batch rows in whole chunks,
+// items/s is lookups per second of this thread's CPU time (every row is one thread, and on a shared
+// machine the wall clock also counts the time other processes had the core); every row walks its set in order from footprint 0 (the batch rows in whole chunks,
 // leaving out the set's last partial chunk).
 #include <memory>
 #include <span>
@@ -70,13 +71,11 @@ void batched(benchmark::State& state, const std::string& name, const std::string
     for (const char* name : {"oiio-trilinear", "bilinear", "trilinear", "aniso", "sat"}) {
       const std::string n = name;
       benchmark::RegisterBenchmark(("lookups/" + n + "/" + s).c_str(),
-                                   [n, s](benchmark::State& st) { single(st, n, s); })
-          ->UseRealTime();
+                                   [n, s](benchmark::State& st) { single(st, n, s); });
       if (n.rfind("oiio", 0) == 0) continue;
       for (SimdPath p : {SimdPath::Scalar, SimdPath::Avx2, SimdPath::Avx512})
         benchmark::RegisterBenchmark(("batch/" + n + "/" + s + "/" + std::string(to_string(p))).c_str(),
-                                     [n, s, p](benchmark::State& st) { batched(st, n, s, p); })
-            ->UseRealTime();
+                                     [n, s, p](benchmark::State& st) { batched(st, n, s, p); });
     }
   }
   return true;

@@ -205,14 +205,13 @@ D log2_normal(D x) {
 // lod.h's lod for the footprint's axes (dx.u, dx.v, dy.u, dy.v): 0 for widths <= 1 texel (level 0
 // alone), the coarsest level for widths beyond it or NaN / infinite, else log2(width) from the squared
 // width (log2(w^2) / 2, which skips the square root and differs from log2(sqrt(w^2)) by rounding only).
-D lod_from_axes(const tt::simd::PyramidView& p, D dxu, D dxv, D dyu, D dyv) {
+// top_w2: (2^(count - 1))^2, the coarsest level's width squared.
+D lod_from_axes(const tt::simd::PyramidView& p, double top_w2, D dxu, D dxv, D dyu, D dyv) {
   const D w = V::set1(double(p.width)), h = V::set1(double(p.height));
   const D a0 = V::mul(dxu, w), a1 = V::mul(dxv, h), b0 = V::mul(dyu, w), b1 = V::mul(dyv, h);
   const D a2 = V::add(V::mul(a0, a0), V::mul(a1, a1)), b2 = V::add(V::mul(b0, b0), V::mul(b1, b1));
   const D w2 = V::max(a2, b2);
   const D top = V::set1(double(p.count - 1));
-  double top_w2 = 1.0;  // (2^(count - 1))^2: the coarsest level's width, squared
-  for (int k = 1; k < p.count; ++k) top_w2 *= 4.0;
   const M low = V::cmp<_CMP_LE_OQ>(w2, V::set1(1.0));
   const M high = V::or_m(V::cmp<_CMP_UNORD_Q>(a2, b2), V::cmp<_CMP_GE_OQ>(w2, V::set1(top_w2)));
   const D lod = V::mul(V::set1(0.5), log2_normal(V::select(V::or_m(low, high), V::set1(2.0), w2)));
@@ -222,6 +221,8 @@ D lod_from_axes(const tt::simd::PyramidView& p, D dxu, D dxv, D dyu, D dyv) {
 void footprints(const tt::simd::PyramidView& p, const double* fps, size_t n, float* out) {
   Block b;
   alignas(64) double soa[6][kBlock];  // the block's footprints field by field (zeros past the end)
+  double top_w2 = 1.0;
+  for (int k = 1; k < p.count; ++k) top_w2 *= 4.0;
   for (size_t i = 0; i < n; i += kBlock) {
     const int m = int(n - i < size_t(kBlock) ? n - i : size_t(kBlock));
     const double* src = fps + 6 * i;
@@ -233,7 +234,7 @@ void footprints(const tt::simd::PyramidView& p, const double* fps, size_t n, flo
         for (int f = 0; f < 6; ++f) soa[f][k] = k < m ? src[6 * k + f] : 0.0;
     }
     for (int o = 0; o < kBlock; o += V::kLanes) {
-      const D lod = lod_from_axes(p, V::load(soa[2] + o), V::load(soa[3] + o), V::load(soa[4] + o), V::load(soa[5] + o));
+      const D lod = lod_from_axes(p, top_w2, V::load(soa[2] + o), V::load(soa[3] + o), V::load(soa[4] + o), V::load(soa[5] + o));
       setup_lanes(p, V::load(soa[0] + o), V::load(soa[1] + o), lod, b, o);
     }
     finish(p, b, m, out + 4 * i);
