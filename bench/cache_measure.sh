@@ -18,7 +18,7 @@
 #
 # usage: bench/cache_measure.sh BUILD_DIR [OUT_DIR] [COUNT]   (default bench/results/cache, 4096)
 # Writes OUT_DIR/misses.csv (one row per filter, set, layout) and OUT_DIR/filters_bench.json (lookups/s of
-# the same rows, one thread, median of 3). Two valgrind processes at once (one per layout).
+# the same rows, one thread, median of 5). Two valgrind processes at once (one per layout).
 set -euo pipefail
 build=${1:?build dir}
 out_dir=${2:-bench/results/cache}
@@ -89,9 +89,12 @@ cat "$out.row" "$out.tiled" >>"$out"
 rm -f "$out.row" "$out.tiled"
 echo "wrote $out ($(($(wc -l <"$out") - 1)) rows, $(($(date +%s) - start_time)) s, load $(cut -d' ' -f1-3 /proc/loadavg))"
 
-# lookups/s of the same rows, one thread, back to back in one run (the load it ran under is in the json).
+# lookups/s of the same rows, one thread, in one run with the repetitions interleaved at random, so a
+# change of load over the run spreads over all rows instead of favouring the first (the json holds the
+# load average it started under).
 start_time=$(date +%s)
 "$exe" --benchmark_filter='^lookups(-tiled)?/(trilinear|ripmap|sat|aniso|ewa)/(plane|shuffled|ratio1|ratio4|ratio16)/real_time(/threads:1)?$' \
-  --benchmark_repetitions=3 --benchmark_min_time=0.2 --benchmark_report_aggregates_only=true \
+  --benchmark_repetitions=5 --benchmark_min_time=0.2 --benchmark_enable_random_interleaving=true \
+  --benchmark_report_aggregates_only=true \
   --benchmark_out="$out_dir/filters_bench.json" --benchmark_out_format=json >/dev/null
 echo "wrote $out_dir/filters_bench.json ($(($(date +%s) - start_time)) s)"

@@ -1,39 +1,48 @@
 #!/usr/bin/env python3
-"""The cache-behaviour section of docs/benchmarks.md (and the table of docs/cache.md).
+"""The cache-behaviour section of docs/benchmarks.md (and the tables of docs/cache.md).
 
-Reads bench/results/cache/: filters_bench.json (Google Benchmark: lookups/s and the counting-mode
-counters reads/lookup, lines/lookup of the lookups/ and lookups-tiled/ rows, one thread) and misses.csv
-(bench/cache_measure.sh: simulated D1 and LL read misses per lookup on a fixed workload). Draws the
-misses against anisotropy plot. Run alone, prints the markdown."""
+Reads bench/results/cache/ as bench/cache_measure.sh writes it: misses.csv (per filter, set and layout:
+texel reads and distinct 64-byte lines per lookup counted on the simulated lookups, valgrind's simulated
+L1D and last-level read misses per lookup of the warm measured pass and of the cold warm-up pass,
+instructions per lookup) and filters_bench.json (lookups/s of the same rows, one thread, medians).
+Draws misses against anisotropy (the ratio1/4/16 sets) into docs/img/bench/cache-misses-anisotropy.png.
+
+bench/report.py appends cache_section() to docs/benchmarks.md on every make bench. Run alone:
+  cache_report.py            prints the section
+  cache_report.py --splice   also rewrites the section in place in docs/benchmarks.md (it is the last one),
+                             for a cache measurement rerun without the whole benchmark."""
 import csv
 import json
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 CACHE = ROOT / "bench" / "results" / "cache"
-TABLE_FILTERS = ["trilinear", "ripmap", "sat", "aniso", "ewa"]
-PLOT_FILTERS = ["trilinear", "ripmap", "sat", "aniso", "ewa"]
+FILTERS = ["trilinear", "ripmap", "sat", "aniso", "ewa"]
+SETS = ["plane", "shuffled", "ratio1", "ratio4", "ratio16"]
+LAYOUTS = ["row", "tiled"]
+HEADING = "## Cache behaviour"
 
 
 def bench_rows():
-    """(filter, set, layout) -> {rate, reads, lines} from the medians (or single runs) of filters_bench."""
+    """((filter, set, layout) -> (lookups/s, lookups per CPU second), medians; load average (1, 5, 15 min))
+    from filters_bench.json."""
     path = CACHE / "filters_bench.json"
     if not path.exists():
-        return {}
+        return {}, None
+    data = json.loads(path.read_text())
     out = {}
-    for b in json.loads(path.read_text()).get("benchmarks", []):
+    for b in data.get("benchmarks", []):
         if b.get("aggregate_name") not in (None, "median"):
             continue
-        name = b.get("run_name", b["name"])
-        if "threads:2" in name:
+        parts = b.get("run_name", b["name"]).split("/")
+        if parts[0] not in ("lookups", "lookups-tiled") or "threads:2" in parts:
             continue
-        parts = name.split("/")
-        if parts[0] not in ("lookups", "lookups-tiled"):
-            continue
-        layout = "tiled" if parts[0] == "lookups-tiled" else "row"
-        out[(parts[1], parts[2], layout)] = {"rate": b.get("items_per_second"), "reads": b.get("reads/lookup"),
-                                             "lines": b.get("lines/lookup")}
-    return out
+        rate = b.get("items_per_second")
+        # Per CPU second too: on a loaded machine real time includes the time other processes held the core.
+        cpu_rate = rate * b["real_time"] / b["cpu_time"] if rate and b.get("cpu_time") else None
+        out[(parts[1], parts[2], "tiled" if parts[0] == "lookups-tiled" else "row")] = (rate, cpu_rate)
+    return out, data.get("context", {}).get("load_avg")
 
 
 def miss_rows():
@@ -41,30 +50,47 @@ def miss_rows():
     if not path.exists():
         return {}
     with open(path) as f:
-        return {(r["filter"], r["set"], r["layout"]): r for r in csv.DictReader(f)}
+        return {(r["filter"], r["set"], r["layout"]): {k: float(v) for k, v in r.items()
+                                                        if k not in ("filter", "set", "layout")}
+                for r in csv.DictReader(f)}
 
 
 def fmt(v, spec):
-    return "–" if v is None else format(float(v), spec)
+    return "–" if v is None else format(v, spec)
 
 
-def table(bench, misses):
-    lines = ["| filter | set | layout | reads/lookup | lines/lookup | D1 misses/lookup | LL misses/lookup | "
-             "instr./lookup | lookups/s |", "|---|---|---|---:|---:|---:|---:|---:|---:|"]
-    for f in TABLE_FILTERS:
-        for s in ("plane", "shuffled"):
-            for layout in ("row", "tiled"):
-                b, m = bench.get((f, s, layout)), misses.get((f, s, layout))
-                if not b and not m:
+def table(rates, misses):
+    lines = ["| filter | set | layout | reads | lines | L1D misses | LL misses | LL misses, cold | instructions "
+             "| lookups/s |", "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for s in SETS:
+        for f in FILTERS:
+            for layout in LAYOUTS:
+                m, rate = misses.get((f, s, layout)), rates.get((f, s, layout), (None, None))[0]
+                if not m:
                     continue
-                b = b or {}
-                m = m or {}
-                rate = b.get("rate")
-                lines.append(f"| {f} | {s} | {layout} | {fmt(b.get('reads'), '.1f')} | {fmt(b.get('lines'), '.2f')} | "
-                             f"{fmt(m.get('d1_read_misses_per_lookup'), '.2f')} | "
-                             f"{fmt(m.get('ll_read_misses_per_lookup'), '.3f')} | "
-                             f"{fmt(m.get('instructions_per_lookup'), '.0f')} | "
+                lines.append(f"| {f} | {s} | {layout} | {m['reads_per_lookup']:.1f} | {m['lines_per_lookup']:.2f} | "
+                             f"{m['d1_read_misses_per_lookup']:.2f} | {m['ll_read_misses_per_lookup']:.3f} | "
+                             f"{m['cold_ll_read_misses_per_lookup']:.3f} | {m['instructions_per_lookup']:.0f} | "
                              f"{'–' if rate is None else f'{rate / 1e6:.2f} M'} |")
+    return lines
+
+
+def tiled_table(rates, misses):
+    """The tiled layout's target, row by row: tiled over row-major."""
+    lines = ["| filter | set | lines tiled / row | L1D misses tiled / row | instructions tiled / row | "
+             "lookups/s tiled / row | per CPU second |", "|---|---|---:|---:|---:|---:|---:|"]
+    for f in FILTERS:
+        for s in SETS:
+            row, tiled = misses.get((f, s, "row")), misses.get((f, s, "tiled"))
+            if not row or not tiled:
+                continue
+            r, t = rates.get((f, s, "row"), (None, None)), rates.get((f, s, "tiled"), (None, None))
+            ratio = lambda key: tiled[key] / row[key] if row[key] else None  # noqa: E731
+            speed = lambda i: t[i] / r[i] if r[i] and t[i] else None  # noqa: E731
+            lines.append(f"| {f} | {s} | {fmt(ratio('lines_per_lookup'), '.2f')} | "
+                         f"{fmt(ratio('d1_read_misses_per_lookup'), '.2f')} | "
+                         f"{fmt(ratio('instructions_per_lookup'), '.2f')} | {fmt(speed(0), '.2f')} | "
+                         f"{fmt(speed(1), '.2f')} |")
     return lines
 
 
@@ -72,42 +98,81 @@ def plot(misses, out_png):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6.5, 4), dpi=100)
-    for i, f in enumerate(PLOT_FILTERS):
-        pts = sorted((int(s[5:]), float(r["d1_read_misses_per_lookup"]))
-                     for (ff, s, layout), r in misses.items() if ff == f and s.startswith("ratio") and layout == "row")
-        if pts:
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", label=f, color=f"C{i}")
-    ax.set_xscale("log", base=2)
-    ax.set_yscale("log")
-    ax.set_xlabel("anisotropy (major / minor; minor axis 2 texels)")
-    ax.set_ylabel("simulated L1D read misses per lookup")
-    ax.set_title("Cache misses against anisotropy (1024² texture, random uv)")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend()
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4), dpi=100)
+    panels = [("d1_read_misses_per_lookup", "simulated L1D read misses per lookup"),
+              ("ll_read_misses_per_lookup", "simulated last-level read misses per lookup")]
+    for ax, (key, ylabel) in zip(axes, panels):
+        for i, f in enumerate(FILTERS):
+            for layout, style in (("row", "-"), ("tiled", "--")):
+                pts = sorted((int(s[5:]), m[key]) for (ff, s, lay), m in misses.items()
+                             if ff == f and lay == layout and s.startswith("ratio"))
+                if pts:
+                    ax.plot([p[0] for p in pts], [p[1] for p in pts], style, marker="o", color=f"C{i}",
+                            label=f"{f} ({layout})")
+        ax.set_xscale("log", base=2)
+        ax.set_xticks([1, 4, 16], ["1", "4", "16"])
+        if key.startswith("ll"):  # log above 0.1, linear down to 0: trilinear's LL misses at 16 are 0
+            ax.set_yscale("symlog", linthresh=0.1)
+            ax.set_ylim(bottom=0)
+        else:
+            ax.set_yscale("log")
+        ax.set_xlabel("anisotropy (major / minor; minor axis 2 texels)")
+        ax.set_ylabel(ylabel)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=7, ncol=2)
+    fig.suptitle("Cache misses against anisotropy (1024² noise, random uv and orientation, warm pass)")
     out_png.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
-    fig.savefig(out_png)
+    fig.savefig(out_png, metadata={"Software": None})
     plt.close(fig)
     return out_png
 
 
 def cache_section(docs_dir):
     """Markdown lines for docs/benchmarks.md, [] when nothing was measured."""
-    bench, misses = bench_rows(), miss_rows()
-    if not bench and not misses:
+    misses = miss_rows()
+    if not misses:
         return []
-    md = ["## Cache behaviour", "",
-          "From `bench/results/cache/` (`bench/cache_measure.sh`; see docs/cache.md for the method). reads and "
-          "lines: texel or table-node reads and distinct 64-byte lines per lookup, counted; misses: valgrind's "
-          "cache simulation of this machine's caches on the lookups_simulated first lookups of the workload "
-          "(misses.csv); lookups/s: one thread.", ""]
-    md += table(bench, misses)
+    rates, load = bench_rows()
+    n = int(next(iter(misses.values()))["lookups_simulated"])
+    md = [HEADING, "",
+          f"From `bench/results/cache/` (`bench/cache_measure.sh`; method and reading in [cache.md](cache.md)). Per lookup "
+          f"of a fixed workload ({n} footprints of each set): reads and lines are texel or table-node reads and "
+          "distinct 64-byte lines, counted; misses are valgrind's simulation of this machine's L1D (32 KiB, "
+          "8-way) and last-level cache (L3, 32 MiB, 16-way) in the measured pass, after the caches were "
+          "emptied and warmed by a pass over the preceding footprints; the cold column is that warm-up pass "
+          "(compulsory misses included). The simulator has no prefetcher: streaming the footprints themselves "
+          "costs about 0.75 L1D misses per lookup in every row. instructions: simulated, per lookup. lookups/s: "
+          "filters_bench, one thread, median of 5 interleaved repetitions"
+          + (f", load average {' '.join(f'{x:.1f}' for x in load)} on 2 cores when it started." if load else "."),
+          "", "Sets: plane and shuffled as in the micro-benchmarks (footprints 8192.. of the receding plane, in "
+          "scan and in random order); ratioK: random uv and orientation, minor axis 2 texels, major 2K texels.",
+          ""]
+    md += table(rates, misses)
+    md += ["", "The tiled layout (texture/texel_layout.h) against row-major, same rows. The counted and "
+           "simulated columns are exact for this build; the speed ratios come from one short run and scatter by "
+           "about ±15 % on a loaded machine (docs/cache.md has an interleaved, repeated comparison).", ""]
+    md += tiled_table(rates, misses)
     if any(s.startswith("ratio") for (_, s, _) in misses):
         png = plot(misses, docs_dir / "img" / "bench" / "cache-misses-anisotropy.png")
-        md += ["", f"![misses against anisotropy]({png.relative_to(docs_dir)})", ""]
+        md += ["", "Misses against anisotropy on the ratio sets (solid row-major, dashed tiled; the left axis "
+               "includes the 0.75 L1D misses per lookup of the footprint stream):", "",
+               f"![misses against anisotropy]({png.relative_to(docs_dir)})"]
     return md
 
 
+def splice(doc, section):
+    """doc's text with its cache section (from HEADING to the next '## ' heading or the end) replaced."""
+    lines = doc.rstrip("\n").split("\n")
+    start = lines.index(HEADING) if HEADING in lines else len(lines)
+    end = next((i for i in range(start + 1, len(lines)) if lines[i].startswith("## ")), len(lines))
+    return "\n".join(lines[:start] + section + lines[end:]) + "\n"
+
+
 if __name__ == "__main__":
-    print("\n".join(cache_section(ROOT / "docs")))
+    docs = ROOT / "docs"
+    section = cache_section(docs)
+    print("\n".join(section))
+    if "--splice" in sys.argv[1:]:
+        path = docs / "benchmarks.md"
+        path.write_text(splice(path.read_text(), section))
