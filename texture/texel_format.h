@@ -46,19 +46,16 @@ inline constexpr float kHalfMax = 65504.0f;
 uint16_t float_to_half(float f);
 
 // Exact (every half is a float). Handles every code, inf and NaN included, though encode never makes them.
+// Written without branches (both candidates computed, one selected) so that a texel's four channels do not
+// cost four mispredictions where normal and subnormal values mix.
 inline float half_to_float(uint16_t h) {
-  const uint32_t sign = uint32_t(h & 0x8000u) << 16;
-  const uint32_t exp = (h >> 10) & 0x1fu, mant = h & 0x3ffu;
-  uint32_t bits;
-  if (exp == 0) {  // zero or subnormal: mant * 2^-24, a normal float (or 0), computed exactly
-    const float v = float(mant) * 0x1p-24f;
-    std::memcpy(&bits, &v, 4);
-    bits |= sign;
-  } else if (exp == 31) {
-    bits = sign | 0x7f800000u | (mant << 13);
-  } else {  // rebias the exponent from 15 to 127
-    bits = sign | ((exp + 112u) << 23) | (mant << 13);
-  }
+  const uint32_t sign = uint32_t(h & 0x8000u) << 16, mag = h & 0x7fffu;
+  uint32_t normal = (mag << 13) + 0x38000000u;  // exponent rebiased from 15 to 127
+  if (mag >= 0x7c00u) normal += 0x38000000u;     // inf / NaN: exponent 31 -> 255
+  const float sub = float(int32_t(mag)) * 0x1p-24f;  // zero and subnormal: mant * 2^-24, exact and normal
+  uint32_t sub_bits;
+  std::memcpy(&sub_bits, &sub, 4);
+  const uint32_t bits = (mag < 0x400u ? sub_bits : normal) | sign;
   float f;
   std::memcpy(&f, &bits, 4);
   return f;
