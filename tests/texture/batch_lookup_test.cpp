@@ -6,6 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "texture/batch_lookup.h"
@@ -21,11 +24,11 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // 67 x 45: odd sizes, so levels round down (67, 33, 16, 8, 4, 2, 1) and wrap at odd widths. `grid` 0:
 // any float (the summed-area table stores double), 255 or 65535: values k / grid (uint32 / uint64 sums).
-TexturePtr noise(int grid = 0) {
+TexturePtr noise(int grid = 0, int w = 67, int h = 45) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   auto value = [&] { return grid ? float(std::round(u(rng) * grid) / grid) : u(rng); };
-  Image img(67, 45);
+  Image img(w, h);
   for (Texel& t : img.texels) t = Texel(value(), value(), value(), value());
   return make_texture(std::move(img), "noise 67x45");
 }
@@ -61,48 +64,69 @@ double worst(const std::vector<Texel>& a, const std::vector<Texel>& b) {
   return w;
 }
 
+// Batches of 0, 1, 7, 17 and all footprints through `path` against lookup, within `tolerance` of
+// max(1, |value|) per channel (0: the same bits).
+void expect_matches(const TextureFilter& filter, const std::vector<Footprint>& fps, SimdPath path, double tolerance) {
+  for (size_t n : {size_t(0), size_t(1), size_t(7), size_t(17), fps.size()}) {
+    const std::span<const Footprint> in(fps.data(), n);
+    std::vector<Texel> batched(n, Texel(-7.0f)), scalar(n);
+    lookup_batch(filter, in, batched, path);
+    for (size_t i = 0; i < n; ++i) scalar[i] = filter.lookup(fps[i], nullptr);
+    EXPECT_LE(worst(batched, scalar), tolerance) << filter.name() << " " << to_string(path) << " n=" << n;
+    if (tolerance == 0.0) {
+      for (size_t i = 0; i < n; ++i) ASSERT_EQ(batched[i], scalar[i]) << filter.name() << " footprint " << i;
+    }
+  }
+}
+
+// Tolerances, from the contract in texture/batch_lookup.h: bilinear and aniso repeat the scalar
+// arithmetic exactly (0); trilinear's polynomial log2 moves the lod by ~1e-15, which can flip the float
+// rounding of the blend weight (one float ulp of t, 2^-24, times |coarse - fine| <= 1) or swap an
+// integer lod k for (k-1, k) at t = 1 (two float roundings of the level's value): a few 2^-24,
+// bounded here by 8 * 2^-24 = 2^-21 relative to max(1, |value|). sat interpolates the table at the
+// corners where the scalar path sums integer boxes: the double means differ by ~1e-16 of the largest
+// entry over the box area (< 1e-12 of a value for 67 x 45), so the float results differ by at most one
+// rounding flip, one ulp (<= 2^-23 for |value| <= 1): 2^-22 leaves a factor 2.
+double tolerance(std::string_view filter) {
+  if (filter == "trilinear") return std::ldexp(1.0, -21);
+  if (filter == "sat") return std::ldexp(1.0, -22);
+  return 0.0;
+}
+
 class BatchLookup : public ::testing::TestWithParam<SimdPath> {};
 
 TEST_P(BatchLookup, MatchesScalarLookup) {
   const SimdPath path = GetParam();
   if (!simd_path_supported(path)) GTEST_SKIP() << to_string(path) << " not available on this CPU";
   const std::vector<Footprint> fps = footprints();
-  // Tolerances, from the contract in texture/batch_lookup.h: bilinear and aniso repeat the scalar
-  // arithmetic exactly (0); trilinear's polynomial log2 moves the lod by ~1e-15, which can flip the float
-  // rounding of the blend weight (one float ulp of t, 2^-24, times |coarse - fine| <= 1) or swap an
-  // integer lod k for (k-1, k) at t = 1 (two float roundings of the level's value): a few 2^-24,
-  // bounded here by 8 * 2^-24 = 2^-21 relative to max(1, |value|). sat interpolates the table at the
-  // corners where the scalar path sums integer boxes: the double means differ by ~1e-16 of the largest
-  // entry over the box area (< 1e-12 of a value for 67 x 45), so the float results differ by at most one
-  // rounding flip, one ulp (<= 2^-23 for |value| <= 1): 2^-22 leaves a factor 2. Each storage of the table.
-  const double sat_tolerance = std::ldexp(1.0, -22);
   const TexturePtr tex = noise();
-  const struct {
-    const char* name;
-    TexturePtr texture;
-    double tolerance;
-  } cases[] = {{"bilinear", tex, 0.0},
-               {"trilinear", tex, std::ldexp(1.0, -21)},
-               {"aniso", tex, 0.0},
-               {"sat", tex, sat_tolerance},
-               {"sat", noise(255), sat_tolerance},
-               {"sat", noise(65535), sat_tolerance}};
-  // The three sat textures cover the table's three storages.
-  EXPECT_EQ(SummedAreaTable::choose_storage(cases[3].texture->base()), SatStorage::Double);
-  EXPECT_EQ(SummedAreaTable::choose_storage(cases[4].texture->base()), SatStorage::Sum32);
-  EXPECT_EQ(SummedAreaTable::choose_storage(cases[5].texture->base()), SatStorage::Sum64);
-  for (const auto& c : cases) {
-    const auto filter = make_filter(c.name, c.texture, FilterOptions{});
-    EXPECT_TRUE(batch_has_kernel(*filter, path)) << c.name;
-    for (size_t n : {size_t(0), size_t(1), size_t(7), size_t(17), fps.size()}) {
-      const std::span<const Footprint> in(fps.data(), n);
-      std::vector<Texel> batched(n, Texel(-7.0f)), scalar(n);
-      lookup_batch(*filter, in, batched, path);
-      for (size_t i = 0; i < n; ++i) scalar[i] = filter->lookup(fps[i], nullptr);
-      EXPECT_LE(worst(batched, scalar), c.tolerance) << c.name << " " << to_string(path) << " n=" << n;
-      if (c.tolerance == 0.0) {
-        for (size_t i = 0; i < n; ++i) ASSERT_EQ(batched[i], scalar[i]) << c.name << " footprint " << i;
-      }
+  for (const char* name : {"bilinear", "trilinear", "aniso", "sat"}) {
+    const auto filter = make_filter(name, tex, FilterOptions{});
+    EXPECT_TRUE(batch_has_kernel(*filter, path)) << name;
+    expect_matches(*filter, fps, path, tolerance(name));
+  }
+  // sat on the table's other two storages (the noise above is Double).
+  for (int grid : {255, 65535}) {
+    const TexturePtr quantised = noise(grid);
+    EXPECT_EQ(SummedAreaTable::choose_storage(quantised->base()), grid == 255 ? SatStorage::Sum32 : SatStorage::Sum64);
+    const auto filter = make_filter("sat", quantised, FilterOptions{});
+    EXPECT_TRUE(batch_has_kernel(*filter, path));
+    expect_matches(*filter, fps, path, tolerance("sat"));
+  }
+}
+
+// One-level and one-texel-wide textures: the pyramid's 1-texel levels, wrap at width 1, a single level.
+TEST_P(BatchLookup, MatchesScalarLookupOnTinyTextures) {
+  const SimdPath path = GetParam();
+  if (!simd_path_supported(path)) GTEST_SKIP() << to_string(path) << " not available on this CPU";
+  const std::vector<Footprint> fps = footprints();
+  for (auto [w, h] : {std::pair{1, 1}, std::pair{1, 9}, std::pair{13, 1}, std::pair{2, 2}}) {
+    const TexturePtr tex = noise(0, w, h);
+    for (const char* name : {"bilinear", "trilinear", "aniso", "sat"}) {
+      SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+      const auto filter = make_filter(name, tex, FilterOptions{});
+      EXPECT_TRUE(batch_has_kernel(*filter, path)) << name;
+      expect_matches(*filter, fps, path, tolerance(name));
     }
   }
 }
