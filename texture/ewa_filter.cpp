@@ -15,6 +15,7 @@ EwaFilter::EwaFilter(TexturePtr tex, const FilterOptions& opt)
       wrap_(opt.wrap),
       max_aniso_(std::max(1, opt.max_aniso)),
       alpha_(opt.ewa_alpha > 0.0 ? opt.ewa_alpha : 2.0),
+      radius2_(opt.ewa_radius > 0.0 ? opt.ewa_radius * opt.ewa_radius : 1.0),
       max_texels_(std::max(16, opt.ewa_max_texels)) {
   const double edge = std::exp(-alpha_);  // weights fall to 0 at r = 1: no pop as a texel enters
   for (int i = 0; i <= kWeightTableSize; ++i)
@@ -127,11 +128,12 @@ Texel EwaFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   }
   const double minor = std::max(ax.minor, ax.major / max_aniso_);
   double lod = lod_from_width(minor);  // -inf for J = 0
-  // The clamped ellipse in level-0 texels: s1^2 u1 u1^T + s2'^2 u2 u2^T.
+  // The clamped ellipse in level-0 texels, scaled by the radius: R^2 (s1^2 u1 u1^T + s2'^2 u2 u2^T).
   const glm::dvec2 u1 = ax.major_dir, u2(-u1.y, u1.x);
   const double a2 = ax.major * ax.major, b2 = minor * minor;
-  const double e0[3] = {a2 * u1.x * u1.x + b2 * u2.x * u2.x, a2 * u1.x * u1.y + b2 * u2.x * u2.y,
-                        a2 * u1.y * u1.y + b2 * u2.y * u2.y};
+  const double e0[3] = {radius2_ * (a2 * u1.x * u1.x + b2 * u2.x * u2.x),
+                        radius2_ * (a2 * u1.x * u1.y + b2 * u2.x * u2.y),
+                        radius2_ * (a2 * u1.y * u1.y + b2 * u2.y * u2.y)};
   LevelBlend b = blend_levels(lod, top + 1);
   // Texel cap: move both levels up until the finer one fits (each level up quarters the count).
   while (b.fine < top && box_texels(b.fine, e0) > max_texels_) {

@@ -12,7 +12,15 @@
 // exp(-alpha r^2) - exp(-alpha), r^2 = x^T E^-1 x, for r < 1: the Gaussian lowered by its value at the
 // cut so that weights reach 0 continuously and a texel entering the ellipse does not pop (a plain cut
 // Gaussian jumps by e^-2 of a weight, ~5 % of the contrast at magnification). Read as a Gaussian,
-// exp(-alpha r^2) has covariance E / (2 alpha); the lowering narrows it slightly.
+// exp(-alpha r^2) has covariance E / (2 alpha); the lowering narrows it (at alpha = 2 the cut Gaussian's
+// variance is 0.55 of the uncut one's).
+//
+// The radius. `ewa_radius` R scales the footprint ellipse: E_fp above is multiplied by R^2, so the
+// weights reach 0 at R pixel steps and the screen-space covariance before the cut is R^2 / (2 alpha) pixel^2
+// per axis. The classic R = 1, alpha = 2 gives a standard deviation of 1/2 pixel cut at 2 sigma (0.37
+// pixel after the cut); R = 1.5, alpha = 4.5 gives 1/2 pixel cut at 3 sigma, the `gaussian` pixel filter
+// (tracer/pixel_filter.h) the renderer then matches. The level does not move with R (lod = log2(s2')), so
+// R > 1 reads about R^2 times the texels.
 //
 // Reconstruction term (the fix of pbrt-v2 issue #25). When J -> 0 the ellipse shrinks below a texel and
 // the average would read no texel centre at all (holes) or one (blocky). We therefore add a texel-sized
@@ -66,6 +74,7 @@ class EwaFilter final : public TextureFilter {
   WrapMode wrap_;
   int max_aniso_;
   double alpha_;
+  double radius2_;  // ewa_radius squared
   double max_texels_;
   std::array<float, kWeightTableSize + 2> weights_;  // one past the end, so r2 = 1 needs no branch
 };

@@ -23,6 +23,7 @@ struct FilterOptions {
   MipFilter mip_filter = MipFilter::Box;  // the low-pass filter the pyramid (and rip-map) is built with
   int max_aniso = 16;         // anisotropic filters: the longest major/minor ratio honoured
   double ewa_alpha = 2.0;     // EWA: Gaussian falloff exp(-alpha * r^2) on the unit ellipse
+  double ewa_radius = 1.0;    // EWA: the unit ellipse's semi-axes, in pixel steps (footprint axes)
   int ewa_max_texels = 4096;  // EWA: most texels one level of one lookup may read (else a coarser level)
   int reference_samples = 1024;  // reference: samples over the footprint's parallelogram
   TexelLayout texel_layout = TexelLayout::RowMajor;  // pyramid and rip-map levels (texture/texel_layout.h)

@@ -77,7 +77,7 @@ struct RenderArgs {
   std::string pixel_filter;  // empty: the scene's
   bool reference = false, no_cache = false;
   int spp = 0, threads = 0, max_aniso = 0;
-  double ewa_alpha = 0.0;  // 0: the filter's default
+  double ewa_alpha = 0.0, ewa_radius = 0.0;  // 0: the kernel matching the pixel filter
   long long seed = -1;
   TextureCommandOptions tex;  // only its --texture-budget
   uint64_t mesh_limit = kDefaultMeshLimit;
@@ -150,6 +150,7 @@ void run_render(const RenderArgs& a) {
   if (a.seed >= 0) opt.seed = uint64_t(a.seed);
   if (a.max_aniso > 0) opt.max_aniso = a.max_aniso;
   if (a.ewa_alpha > 0.0) opt.ewa_alpha = a.ewa_alpha;
+  if (a.ewa_radius > 0.0) opt.ewa_radius = a.ewa_radius;
   if (!a.pixel_filter.empty()) opt.pixel_filter = *parse_pixel_filter(a.pixel_filter);
   opt.threads = a.threads;
   opt.aovs = aovs;
@@ -225,8 +226,13 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--max-aniso", args->max_aniso, "largest anisotropy honoured by anisotropic filters")
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--ewa-alpha", args->ewa_alpha,
-                  "ewa: Gaussian falloff exp(-alpha r^2) on the unit ellipse (default 2; 6 matches a box pixel)")
+                  "ewa: Gaussian falloff exp(-alpha r^2) on its ellipse (default: 2 for the box pixel filter, 4.5 for "
+                  "the gaussian)")
       ->check(CLI::Range(0.25, 64.0));
+  cmd->add_option("--ewa-radius", args->ewa_radius,
+                  "ewa: its ellipse's semi-axes in pixel steps (default: 1 for the box pixel filter, 1.5 for the "
+                  "gaussian)")
+      ->check(CLI::Range(0.25, 8.0));
   cmd->add_option("--pixel-filter", args->pixel_filter,
                   std::string("film pixel filter, overriding the scene's: ") + kPixelFilterNames +
                       " (gaussian: sigma 0.5 px, radius 1.5 px; samples placed with its density)");

@@ -49,6 +49,12 @@ double gaussian_pixel_offset(double u) {
   return std::clamp(s2 * erf_inverse(y), -kGaussianPixelRadius, kGaussianPixelRadius);
 }
 
+EwaKernel ewa_kernel_for(PixelFilter f) {
+  if (f == PixelFilter::Box) return {};
+  const double r = kGaussianPixelRadius;
+  return {r * r / (2.0 * kGaussianPixelSigma * kGaussianPixelSigma), r};
+}
+
 glm::dvec2 warp_to_pixel_filter(PixelFilter f, glm::dvec2 u) {
   if (f == PixelFilter::Box) return u;
   return {0.5 + gaussian_pixel_offset(u.x), 0.5 + gaussian_pixel_offset(u.y)};

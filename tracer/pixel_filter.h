@@ -41,4 +41,14 @@ glm::dvec2 warp_to_pixel_filter(PixelFilter f, glm::dvec2 u);
 // The truncated Gaussian's inverse distribution on one axis: offset from the centre for u in [0, 1].
 double gaussian_pixel_offset(double u);
 
+// The `ewa` kernel (texture/ewa_filter.h) a render uses unless told otherwise: for the box, the classic
+// alpha = 2 on the pixel-step ellipse (no Gaussian is a box; this one is the filter as published); for the
+// Gaussian, the ellipse widened to the filter's 1.5-pixel cut, R = 1.5, with alpha = R^2 / (2 sigma^2) =
+// 4.5, so that ewa's screen-space Gaussian is the pixel filter itself, cut at the same 3 sigma.
+struct EwaKernel {
+  double alpha = 2.0;
+  double radius = 1.0;
+};
+EwaKernel ewa_kernel_for(PixelFilter f);
+
 }  // namespace tt

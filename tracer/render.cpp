@@ -90,6 +90,13 @@ std::vector<std::string> render_channels(const RenderOptions& opt) {
   return channels;
 }
 
+EwaKernel resolved_ewa_kernel(const RenderOptions& opt) {
+  EwaKernel k = ewa_kernel_for(opt.pixel_filter);
+  if (opt.ewa_alpha > 0.0) k.alpha = opt.ewa_alpha;
+  if (opt.ewa_radius > 0.0) k.radius = opt.ewa_radius;
+  return k;
+}
+
 RenderOptions options_from_scene(const SceneDescription& scene) {
   RenderOptions o;
   o.filter = scene.film.filter;
@@ -134,7 +141,9 @@ Renderer::Renderer(const SceneDescription& scene, const RenderOptions& opt)
     SurfaceTextureOptions t;
     t.filter = opt.reference ? "bilinear" : opt.filter;
     t.max_aniso = opt.max_aniso;
-    t.ewa_alpha = opt.ewa_alpha;
+    const EwaKernel ewa = resolved_ewa_kernel(opt);
+    t.ewa_alpha = ewa.alpha;
+    t.ewa_radius = ewa.radius;
     t.mip_filter = scene.textures[m.texture].mip_filter.value_or(opt.mip_filter);
     t.point_sample = opt.reference;
     slot = make_surface_texture(scene.textures[m.texture], t);

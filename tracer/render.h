@@ -55,7 +55,9 @@ struct RenderOptions {
   uint64_t seed = 0;
   int max_aniso = 16;
   PixelFilter pixel_filter = PixelFilter::Box;  // where samples land around the pixel (tracer/pixel_filter.h)
-  double ewa_alpha = FilterOptions{}.ewa_alpha;  // ewa's Gaussian falloff (texture/filter.h)
+  // ewa's kernel (texture/ewa_filter.h); 0: the one matching pixel_filter (ewa_kernel_for).
+  double ewa_alpha = 0.0;
+  double ewa_radius = 0.0;
   int threads = 0;                        // 0: TBB's default
   std::vector<std::string> aovs;          // AOV group names (see above), in output order
   // Only this window of the width x height image: the image is the window's size and its pixel (0, 0) is
@@ -67,6 +69,9 @@ struct RenderOptions {
 
 // The options a scene file asks for (film and filter), with every AOV.
 RenderOptions options_from_scene(const SceneDescription& scene);
+
+// The ewa kernel a render uses: ewa_alpha / ewa_radius where set, else the pixel filter's match.
+EwaKernel resolved_ewa_kernel(const RenderOptions& opt);
 
 // The channels of the image render() makes for these options: R, G, B, then each AOV group's channels.
 std::vector<std::string> render_channels(const RenderOptions& opt);

@@ -8,7 +8,7 @@
 //   scene       FNV-1a of the scene file and every file it reads (input_hash.h; the reference cache's key)
 //   resolution  the full image, "WxH" (the EXR display window says the same; merge checks both)
 //   spp, seed, filter, footprint, reference ("1"/"0"), samples (jittered/centred; the reference's are
-//   always jittered), max_aniso, ewa_alpha, pixel_filter
+//   always jittered), max_aniso, ewa_alpha, ewa_radius (as resolved), pixel_filter
 //   mip_filters each texture's pyramid low-pass filter after --mip-filter, comma-separated in scene order
 //   max_depth   the scene's recursion limit
 //   channels    the channel list in output order, comma-separated

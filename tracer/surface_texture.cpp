@@ -23,6 +23,7 @@ class FilteredImage final : public SurfaceTexture {
     opt.wrap = desc.wrap;
     opt.max_aniso = o.max_aniso;
     opt.ewa_alpha = o.ewa_alpha;
+    opt.ewa_radius = o.ewa_radius;
     opt.mip_filter = o.mip_filter;
     filter_ = make_filter(o.filter, std::move(tex), opt);
   }

@@ -40,6 +40,7 @@ struct SurfaceTextureOptions {
   std::string filter = "trilinear";       // a filter_catalog() name
   int max_aniso = 16;
   double ewa_alpha = FilterOptions{}.ewa_alpha;
+  double ewa_radius = FilterOptions{}.ewa_radius;
   MipFilter mip_filter = MipFilter::Box;
   bool point_sample = false;              // the procedural checker's point value instead of its box filter
 };

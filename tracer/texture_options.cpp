@@ -15,6 +15,9 @@ void TextureCommandOptions::add_filter_options(CLI::App& cmd) {
   cmd.add_option("--ewa-alpha", ewa_alpha, "ewa: Gaussian falloff exp(-alpha r^2) on the unit ellipse")
       ->check(CLI::Range(0.25, 64.0))
       ->capture_default_str();
+  cmd.add_option("--ewa-radius", ewa_radius, "ewa: the ellipse's semi-axes in pixel steps (weights reach 0 there)")
+      ->check(CLI::Range(0.25, 8.0))
+      ->capture_default_str();
   add_pyramid_options(cmd);
 }
 
@@ -68,6 +71,7 @@ FilterOptions TextureCommandOptions::filter_options() const {
   o.wrap = parse_wrap_mode(wrap);
   o.max_aniso = max_aniso;
   o.ewa_alpha = ewa_alpha;
+  o.ewa_radius = ewa_radius;
   auto layout = parse_texel_layout(texel_layout);
   if (!layout) throw Error("--texel-layout: unknown layout '" + texel_layout + "' (valid: row, tiled)");
   o.texel_layout = *layout;

@@ -18,11 +18,12 @@ struct TextureCommandOptions {
   std::string mip_filter = "box";
   int max_aniso = 16;
   double ewa_alpha = FilterOptions{}.ewa_alpha;  // EWA Gaussian falloff exp(-alpha r^2)
+  double ewa_radius = FilterOptions{}.ewa_radius;  // EWA ellipse semi-axes in pixel steps
   std::string texel_layout = "row";   // pyramid and rip-map levels: row, tiled
   std::string texel_format = "float32";  // pyramid and rip-map levels: float32, half, srgb8
   double texture_budget_mb = double(kDefaultTextureBudgetBytes >> 20);
 
-  void add_filter_options(CLI::App& cmd);  // --filter, --wrap, --max-aniso, --ewa-alpha, --mip-filter
+  void add_filter_options(CLI::App& cmd);  // --filter, --wrap, --max-aniso, --ewa-alpha, --ewa-radius, --mip-filter
   void add_pyramid_options(CLI::App& cmd); // --wrap, --mip-filter, --texel-layout, --texel-format (how structures are built)
   void add_color_option(CLI::App& cmd);    // --color-space
   void add_budget_option(CLI::App& cmd);   // --texture-budget MB

@@ -1,5 +1,6 @@
 // EWA: the level of the clamped minor axis, the reconstruction term at magnification, and the caps.
 #include <cmath>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -45,6 +46,49 @@ TEST(Ewa, MagnificationIsContinuousAndHasNoHoles) {
 }
 
 // A footprint far larger than the texture reads at most 2 * ewa_max_texels texels.
+// The kernel's second moment on a texture whose red channel is (x - 32)^2, read at texel 32's centre with
+// a footprint of one texel a pixel step (level 0 alone): the lookup returns sum w dx^2 / sum w, the
+// kernel's variance along x on the texel grid. Expected: the definition of the weights, w = exp(-alpha
+// r^2) - exp(-alpha) with r^2 = d^T E^-1 d and E = (R^2 + alpha / 2) I, summed here over the lattice
+// independently of the filter's table and scan. The table's interpolation error (alpha^2 h^2 / 8 <= 3e-6
+// of a weight at alpha = 6) and float sums of ~30 terms stay below 1e-5 relative; 1e-4 leaves room. The
+// same moments tell the kernels apart: 0.259 texel^2 for the classic (2, 1), 0.431 for the Gaussian
+// pixel's match (4.5, 1.5).
+double lattice_variance(double alpha, double radius) {
+  const double e = radius * radius + 0.5 * alpha;
+  double s = 0.0, sw = 0.0;
+  for (int i = -6; i <= 6; ++i) {
+    for (int j = -6; j <= 6; ++j) {
+      const double r2 = (i * i + j * j) / e;
+      if (r2 > 1.0) continue;
+      const double w = std::exp(-alpha * r2) - std::exp(-alpha);
+      s += w * i * i;
+      sw += w;
+    }
+  }
+  return s / sw;
+}
+
+TEST(Ewa, RadiusAndAlphaSetTheKernelsMoments) {
+  Image img(64, 64, Texel(0.0f));
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) img.at(x, y) = Texel(float((x - 32) * (x - 32)), 0.0f, 0.0f, 1.0f);
+  TexturePtr tex = make_texture(std::move(img));
+  for (auto [alpha, radius] : {std::pair{2.0, 1.0}, {4.5, 1.5}, {6.0, 1.0}, {3.0, 2.0}}) {
+    FilterOptions o;
+    o.ewa_alpha = alpha;
+    o.ewa_radius = radius;
+    EwaFilter f(tex, o);
+    LookupStats st;
+    const double v = f.lookup({{32.5 / 64, 32.5 / 64}, {1.0 / 64, 0.0}, {0.0, 1.0 / 64}}, &st).r;
+    ASSERT_NEAR(st.lod, 0.0, 1e-12);
+    const double expected = lattice_variance(alpha, radius);
+    EXPECT_NEAR(v, expected, 1e-4 * expected) << "alpha " << alpha << " radius " << radius;
+  }
+  EXPECT_NEAR(lattice_variance(2.0, 1.0), 0.259, 1e-3);
+  EXPECT_NEAR(lattice_variance(4.5, 1.5), 0.431, 1e-3);
+}
+
 TEST(Ewa, TexelsReadPerLookupAreCapped) {
   TexturePtr tex = make_texture(test::random_image(256, 256, 8));
   FilterOptions opt;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "tests/tracer/scene_builders.h"
+#include "texture/filter.h"
 #include "tracer/pixel_filter.h"
 #include "tracer/render.h"
 #include "tracer/scene_description.h"
@@ -58,6 +59,19 @@ TEST(PixelFilter, GaussianSamplesHaveTheTruncatedGaussiansVariance) {
   EXPECT_NEAR(sum / n, 0.0, 1e-12);
   EXPECT_NEAR(sum2 / n, var, 1e-6);
   EXPECT_LT(var, 0.25 * 0.99);  // the truncation is visible: the test could tell 3-sigma from no cut
+}
+
+TEST(PixelFilter, EwaMatchesTheGaussianPixelsSigmaAndCut) {
+  // ewa's Gaussian exp(-alpha r^2) on the ellipse of R pixel steps has screen-space variance R^2 / (2 alpha)
+  // before its cut at R: the Gaussian pixel's sigma^2 = 1/4 and cut 1.5 give R = 1.5, alpha = 4.5 (exact in
+  // double); the box keeps the published kernel.
+  const EwaKernel g = ewa_kernel_for(PixelFilter::Gaussian);
+  EXPECT_EQ(g.radius, kGaussianPixelRadius);
+  EXPECT_EQ(g.alpha, 4.5);
+  EXPECT_EQ(g.radius * g.radius / (2.0 * g.alpha), kGaussianPixelSigma * kGaussianPixelSigma);
+  const EwaKernel b = ewa_kernel_for(PixelFilter::Box);
+  EXPECT_EQ(b.alpha, FilterOptions{}.ewa_alpha);
+  EXPECT_EQ(b.radius, FilterOptions{}.ewa_radius);
 }
 
 TEST(PixelFilter, BoxLeavesPositionsAloneAndGaussianReachesTheNeighbours) {
