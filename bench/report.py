@@ -31,6 +31,7 @@ def load_rows():
         for r in rows:
             r.setdefault("mip_filter", "box")
             r.setdefault("samples", "jittered")
+            r["pixel_filter"] = r.get("pixel_filter") or "box"
             for k in ("spp",):
                 r[k] = int(r[k])
             for k in ("render_ms_median", "mrays_per_s", "memory_ratio", "rmse", "psnr_db", "ssim", "flip"):
@@ -132,6 +133,47 @@ def headline_section(scenes):
                      f"{'yes' if e['psnr_db'] > p['psnr_db'] else 'no'} / {'yes' if e['flip'] < p['flip'] else 'no'} | "
                      f"{cell} | {', '.join(beat) or 'none'} |")
     return lines + ["", HEADLINE_READING, ""]
+
+
+def gaussian_headline_section(scenes):
+    """The film's Gaussian pixel filter: ewa with one sample at each pixel centre against 64 point samples,
+    both against the Gaussian reference."""
+    lines = ["## Headline with the Gaussian pixel filter", "",
+             "The same comparison with the film's `gaussian` pixel filter (sigma 0.5 pixel cut at 1.5, "
+             "tracer/pixel_filter.h) for the reference, point sampling and the filters alike. `ewa` then uses "
+             "the kernel that is that filter in screen space (R = 1.5, alpha = 4.5; docs/filters.md) and its one "
+             "sample sits at the pixel centre (`--samples centred`). Target: lower error than point at 64 spp, "
+             "at least 10x faster.", "",
+             "| scene | ewa centred PSNR dB | point 64 PSNR dB | ewa FLIP | point 64 FLIP | ewa ms | point 64 ms | "
+             "speed-up | ewa lower error (PSNR / FLIP) | ewa jittered PSNR dB | 1-spp configurations beating point 64 (PSNR) |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---|---:|---|"]
+    any_rows = False
+    for scene, rows in scenes.items():
+        g = [r for r in rows if r["pixel_filter"] == "gaussian" and r["mip_filter"] == "box"]
+        e = next((r for r in g if r["filter"] == "ewa" and r["spp"] == 1 and r["samples"] == "centred"), None)
+        p = next((r for r in g if r["filter"] == "point" and r["spp"] == 64), None)
+        if not e or not p:
+            continue
+        any_rows = True
+        j = next((r for r in g if r["filter"] == "ewa" and r["spp"] == 1 and r["samples"] == "jittered"), None)
+        jittered = f"{j['psnr_db']:.2f}" if j else "–"
+        beat = [f"{label(r)} ({p['render_ms_median'] / r['render_ms_median']:.0f}x)" for r in g
+                if r["spp"] == 1 and r["psnr_db"] > p["psnr_db"]]
+        lines.append(f"| {scene} | {e['psnr_db']:.2f} | {p['psnr_db']:.2f} | {e['flip']:.4f} | {p['flip']:.4f} | "
+                     f"{e['render_ms_median']:.1f} | {p['render_ms_median']:.1f} | "
+                     f"{p['render_ms_median'] / e['render_ms_median']:.1f}x | "
+                     f"{'yes' if e['psnr_db'] > p['psnr_db'] else 'no'} / {'yes' if e['flip'] < p['flip'] else 'no'} | "
+                     f"{jittered} | {', '.join(beat) or 'none'} |")
+    return (lines + ["", GAUSSIAN_READING, ""]) if any_rows else []
+
+
+GAUSSIAN_READING = (
+    "How to read it. With the box film no Gaussian can win: the box keeps sharp edges a Gaussian of the same "
+    "width removes. With the Gaussian film the reference is the integral `ewa` approximates, and what is left "
+    "is the first-order footprint and the pyramid's levels. A jittered sample still moves the footprint by up "
+    "to the filter's reach (the ewa jittered column), so the filtered render places its sample at the centre, "
+    "as a rasteriser does; geometric edges then alias as in any one-sample render, which no texture filter "
+    "can fix (the spheres, the box, the mirror's outline).")
 
 
 HEADLINE_READING = (
@@ -268,8 +310,9 @@ def main():
           "the sRGB PNGs; PSNR uses peak 1 on linear RGB; memory is the texture structure's bytes over the "
           "base texture's.", ""]
     all_rows = scenes
-    scenes = {s: [r for r in rows if r["mip_filter"] == "box"] for s, rows in scenes.items()}
+    scenes = {s: [r for r in rows if r["mip_filter"] == "box" and r["pixel_filter"] == "box"] for s, rows in scenes.items()}
     md += headline_section(scenes)
+    md += gaussian_headline_section(all_rows)
     for scene, rows in scenes.items():
         md += [f"## {scene}", "", f"Resolution {rows[0]['res']}.", "",
                "| configuration | time ms | Mrays/s | memory | PSNR dB | SSIM | FLIP |",
@@ -290,7 +333,7 @@ def main():
         sheet = contact_sheet(scene, rows)
         md += ["", f"![{scene}: error against time]({pareto_png.relative_to(DOCS)})", "",
                f"![{scene}: crops, reference and each 1-spp filter, heatmaps below]({sheet.relative_to(DOCS)})", ""]
-    md += mip_section(all_rows)
+    md += mip_section({s: [r for r in rows if r["pixel_filter"] == "box"] for s, rows in all_rows.items()})
     md += ratio_section()
     micro = micro_table()
     if micro:

@@ -138,9 +138,11 @@ def tiled_render(client, tracer, scene, res, tiles, outputs, work, options=(), t
     return parts
 
 
-def tiled_reference(client, tracer, scene, res, spp, tiles, outputs, work, threads=1):
-    """The high-sample reference (`render --reference --spp spp`) as `tiles` windows merged into outputs."""
-    return tiled_render(client, tracer, scene, res, tiles, outputs, work, ["--reference", "--spp", str(spp)], threads)
+def tiled_reference(client, tracer, scene, res, spp, tiles, outputs, work, threads=1, extra=()):
+    """The high-sample reference (`render --reference --spp spp`, then `extra` options) as `tiles` windows
+    merged into outputs."""
+    return tiled_render(client, tracer, scene, res, tiles, outputs, work, ["--reference", "--spp", str(spp), *extra],
+                        threads)
 
 
 def main():

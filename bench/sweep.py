@@ -37,6 +37,12 @@ MIP_SCENES = ["zone-plate", "checker-plane"]
 MIP_FILTERS = ["box", "tent", "lanczos3", "kaiser"]
 MIP_TEXTURE_FILTERS = ["trilinear", "ewa"]
 MIP_BUILD_SIZE = 2048  # the noise texture whose structures' build time is measured, per megapixel
+# The film's Gaussian pixel filter (tracer/pixel_filter.h), with its own reference: point supersampling, and
+# the footprint filters with one sample at each pixel centre (ewa then uses the kernel matching the filter).
+GAUSSIAN_CONFIGS = ([("point", s, "box", "jittered", "gaussian") for s in SUPERSAMPLE_SPP] +
+                    [(f, 1, "box", "centred", "gaussian") for f in ("ewa", "aniso", "trilinear", "sat")] +
+                    [("ewa", 1, "box", "jittered", "gaussian")])
+SMOKE_GAUSSIAN_CONFIGS = [("point", 4, "box", "jittered", "gaussian"), ("ewa", 1, "box", "centred", "gaussian")]
 
 
 def run(cmd, **kw):
@@ -117,41 +123,45 @@ class Sweep:
     def key(self, *parts):
         return input_key(self.tracer_key, *parts)
 
-    def measure_key(self, scene_path, filt, spp, mip, samples):
-        return self.key(file_hash(scene_path), filt, spp, mip, samples, self.res, self.runs, self.ref_spp, self.threads)
+    def measure_key(self, scene_path, filt, spp, mip, samples, pixel="box"):
+        parts = (file_hash(scene_path), filt, spp, mip, samples, self.res, self.runs, self.ref_spp, self.threads)
+        return self.key(*parts) if pixel == "box" else self.key(*parts, pixel)
 
-    def reference(self, scene_path):
-        out = self.work / scene_path.stem / f"reference-{self.res}-{self.ref_spp}.exr"
+    def reference(self, scene_path, pixel="box"):
+        suffix = "" if pixel == "box" else f"-{pixel}"
+        out = self.work / scene_path.stem / f"reference-{self.res}-{self.ref_spp}{suffix}.exr"
         out.parent.mkdir(parents=True, exist_ok=True)
         png = out.with_suffix(".png")
         if self.client and (not out.exists() or not png.exists()):
             import scale_out
             scale_out.tiled_reference(self.client, self.tracer, scene_path, self.res, self.ref_spp, self.tiles,
-                                      [out, png], self.work, self.threads)
+                                      [out, png], self.work, self.threads, ["--pixel-filter", pixel])
         elif not out.exists() or not png.exists():
             run([self.tracer, "render", str(scene_path), "--reference", "--spp", str(self.ref_spp), "--res", self.res,
-                 "--threads", str(self.threads), "-o", str(out), "-o", str(png)])
+                 "--pixel-filter", pixel, "--threads", str(self.threads), "-o", str(out), "-o", str(png)])
         return out, png
 
-    def measure(self, scene_path, ref_exr, ref_png, filt, spp, mip="box", samples="jittered"):
-        key = self.measure_key(scene_path, filt, spp, mip, samples)
+    def measure(self, scene_path, ref_exr, ref_png, filt, spp, mip="box", samples="jittered", pixel="box"):
+        key = self.measure_key(scene_path, filt, spp, mip, samples, pixel)
         cached = self.cache / f"{key}.json"
         if cached.exists():
             return json.loads(cached.read_text())
         stem = self.work / scene_path.stem / (f"{filt}-{spp}spp" + ("" if mip == "box" else f"-{mip}") +
-                                              ("" if samples == "jittered" else f"-{samples}"))
+                                              ("" if samples == "jittered" else f"-{samples}") +
+                                              ("" if pixel == "box" else f"-{pixel}"))
         exr, png, stats_file = stem.with_suffix(".exr"), stem.with_suffix(".png"), stem.with_suffix(".stats.json")
         times, stats = [], None
         for _ in range(self.runs):
             run([self.tracer, "render", str(scene_path), "--filter", filt, "--spp", str(spp), "--res", self.res,
-                 "--threads", str(self.threads), "--mip-filter", mip, "--samples", samples, "-o", str(exr), "-o", str(png),
+                 "--threads", str(self.threads), "--mip-filter", mip, "--samples", samples, "--pixel-filter", pixel, "-o", str(exr), "-o", str(png),
                  "--stats", str(stats_file)])
             stats = json.loads(stats_file.read_text())
             times.append(stats["render_ms"])
         heat = stem.parent / f"{stem.name}-heat.png"
         cmp = json.loads(run([self.tracer, "compare", str(exr), str(ref_exr), "--json", "--heatmap", str(heat)]))
         row = {
-            "scene": scene_path.stem, "filter": filt, "spp": spp, "mip_filter": mip, "samples": samples, "res": self.res,
+            "scene": scene_path.stem, "filter": filt, "spp": spp, "mip_filter": mip, "samples": samples, "pixel_filter": pixel,
+            "res": self.res,
             "render_ms_median": statistics.median(times), "render_ms_runs": ";".join(f"{t:.3f}" for t in times),
             "mrays_per_s": stats["rays"] / (statistics.median(times) * 1e3),
             "texture_bytes": stats["texture_bytes"], "texture_base_bytes": stats["texture_base_bytes"],
@@ -173,21 +183,22 @@ class Sweep:
         if not scene_path.exists():
             print(f"sweep: skipping {name}: {scene_path} does not exist", file=sys.stderr)
             return []
-        ref_exr, ref_png = self.reference(scene_path)
-        configs = [(f, 1, "box", "jittered") for f in filters]
-        configs += [(f, s, "box", "jittered") for f in SUPERSAMPLED for s in SUPERSAMPLE_SPP if s > 1]
-        configs += [(f, 1, "box", "centred") for f in CENTRED_FILTERS if f in filters]
+        configs = [(f, 1, "box", "jittered", "box") for f in filters]
+        configs += [(f, s, "box", "jittered", "box") for f in SUPERSAMPLED for s in SUPERSAMPLE_SPP if s > 1]
+        configs += [(f, 1, "box", "centred", "box") for f in CENTRED_FILTERS if f in filters]
         if name in MIP_SCENES and not self.smoke:
-            configs += [(f, 1, m, "jittered") for f in MIP_TEXTURE_FILTERS for m in MIP_FILTERS if m != "box"]
+            configs += [(f, 1, m, "jittered", "box") for f in MIP_TEXTURE_FILTERS for m in MIP_FILTERS if m != "box"]
+        configs += SMOKE_GAUSSIAN_CONFIGS if self.smoke else GAUSSIAN_CONFIGS
+        refs = {pixel: self.reference(scene_path, pixel) for pixel in sorted({c[4] for c in configs})}
         rows = []
         if self.client:
             import scale_out
             measured = scale_out.gather(self.client, [
-                (f"measure-{self.measure_key(scene_path, *c)}", self.measure, (scene_path, ref_exr, ref_png, *c))
+                (f"measure-{self.measure_key(scene_path, *c)}", self.measure, (scene_path, *refs[c[4]], *c))
                 for c in configs], name)
-        for i, (filt, spp, mip, samples) in enumerate(configs):
-            row = measured[i] if self.client else self.measure(scene_path, ref_exr, ref_png, filt, spp, mip, samples)
-            print(f"  {name:14s} {filt:15s} {spp:3d} spp {mip:8s} {samples:8s} {row['render_ms_median']:9.2f} ms  "
+        for i, (filt, spp, mip, samples, pixel) in enumerate(configs):
+            row = measured[i] if self.client else self.measure(scene_path, *refs[pixel], filt, spp, mip, samples, pixel)
+            print(f"  {name:14s} {filt:15s} {spp:3d} spp {mip:8s} {samples:8s} {pixel:8s} {row['render_ms_median']:9.2f} ms  "
                   f"PSNR {row['psnr_db']:6.2f} dB  SSIM {row['ssim']:.4f}  FLIP {row['flip']:.4f}", flush=True)
             rows.append(row)
         return rows
