@@ -49,7 +49,7 @@ double EwaFilter::box_texels(int level, const double e0[3]) const {
   return (2.0 * std::sqrt(e.xx) + 1.0) * (2.0 * std::sqrt(e.yy) + 1.0);
 }
 
-Texel EwaFilter::at_level(int level, glm::dvec2 uv, const double e0[3], long long* texels) const {
+EwaFilter::Scan EwaFilter::scan(int level, glm::dvec2 uv, const double e0[3]) const {
   const Image& img = pyramid_->level(level);
   const LevelForm e = level_form(e0, double(img.width) / tex_->width(), double(img.height) / tex_->height(), alpha_);
   // Inverse of E: the coefficients of r^2 = A x^2 + 2 B x y + C y^2. det >= (alpha/2)^2 > 0.
@@ -60,17 +60,55 @@ Texel EwaFilter::at_level(int level, glm::dvec2 uv, const double e0[3], long lon
   // Scan lines run along the ellipse's wider extent, so that a tall thin ellipse (the receding plane's)
   // costs a few long lines rather than many lines of one or two texels, each with its own square root.
   // The "outer" axis indexes the lines, the "inner" one runs along them.
-  const bool by_columns = e.yy > e.xx;
-  const double a = by_columns ? C : A, c = by_columns ? A : C;       // r^2 = a i^2 + 2 B i o + c o^2
-  const double ci = by_columns ? cy : cx, co = by_columns ? cx : cy;  // centre (inner, outer)
-  const int64_t n_inner = by_columns ? img.height : img.width, n_outer = by_columns ? img.width : img.height;
-  const Wrap wrap_inner = by_columns ? wrap_.v : wrap_.u, wrap_outer = by_columns ? wrap_.u : wrap_.v;
-  const double half_outer = std::sqrt(by_columns ? e.xx : e.yy), inv_a = 1.0 / a;
-  const auto o0 = int64_t(std::ceil(co - half_outer)), o1 = int64_t(std::floor(co + half_outer));
+  Scan s;
+  s.img = &img;
+  s.uv = uv;
+  s.by_columns = e.yy > e.xx;
+  s.a = s.by_columns ? C : A;
+  s.B = B;
+  s.c = s.by_columns ? A : C;
+  s.ci = s.by_columns ? cy : cx;
+  s.co = s.by_columns ? cx : cy;
+  s.n_inner = s.by_columns ? img.height : img.width;
+  s.n_outer = s.by_columns ? img.width : img.height;
+  s.wrap_inner = s.by_columns ? wrap_.v : wrap_.u;
+  s.wrap_outer = s.by_columns ? wrap_.u : wrap_.v;
+  const double half_outer = std::sqrt(s.by_columns ? e.xx : e.yy);
+  s.o0 = int64_t(std::ceil(s.co - half_outer));
+  s.o1 = int64_t(std::floor(s.co + half_outer));
+  return s;
+}
+
+void EwaFilter::prefetch(const Scan& s) const {
+  // Scattered lookups wait on memory: asking for each line's middle before any weight is computed puts the
+  // misses of every line (of both levels) in flight together, instead of each line's after the previous
+  // line's sums. Two texels either side of the centre: the lines of 16-byte texels hold four.
+  const Image& img = *s.img;
+  const int64_t mid = int64_t(s.ci);
+  for (int64_t o = s.o0; o <= s.o1; ++o) {
+    const int64_t oi = wrap_index(o, s.n_outer, s.wrap_outer);
+    if (oi < 0) continue;
+    const size_t outer_part = s.by_columns ? img.col_part(oi) : img.row_part(oi);
+    for (int64_t i : {mid - 2, mid + 2}) {
+      const int64_t ii = wrap_index(i, s.n_inner, s.wrap_inner);
+      if (ii >= 0) __builtin_prefetch(img.address(outer_part + (s.by_columns ? img.row_part(ii) : img.col_part(ii))));
+    }
+  }
+}
+
+Texel EwaFilter::average(const Scan& s, long long* texels) const {
+  const Image& img = *s.img;
+  const double a = s.a, B = s.B, c = s.c, ci = s.ci, co = s.co, inv_a = 1.0 / a;
+  const int64_t n_inner = s.n_inner, n_outer = s.n_outer;
+  const Wrap wrap_inner = s.wrap_inner, wrap_outer = s.wrap_outer;
+  const bool by_columns = s.by_columns;
+  // Float32 storage, or null for half / srgb8 levels. Held in a register: note_read may write memory, so
+  // img.format and img.texels would otherwise be loaded again for every texel.
+  const Texel* const f32 = img.format == TexelFormat::Float32 ? img.texels.data() : nullptr;
   glm::vec4 sum(0.0f);
   float wsum = 0.0f;
   long long read = 0;
-  for (int64_t o = o0; o <= o1; ++o) {
+  for (int64_t o = s.o0; o <= s.o1; ++o) {
     const double d_o = double(o) - co;
     // The line's span: a di^2 + 2 B d_o di + c d_o^2 <= 1, a quadratic in di.
     const double disc = B * B * d_o * d_o - a * (c * d_o * d_o - 1.0);
@@ -96,8 +134,8 @@ Texel EwaFilter::at_level(int level, glm::dvec2 uv, const double e0[3], long lon
       const int64_t ii = inside ? i : wrap_index(i, n_inner, wrap_inner);
       if (ii < 0) continue;
       const size_t slot = outer_part + (by_columns ? img.row_part(ii) : img.col_part(ii));
-      if (img.format == TexelFormat::Float32) [[likely]] {
-        const Texel& t = img.texels[slot];
+      if (f32) [[likely]] {
+        const Texel& t = f32[slot];
         note_read(&t, sizeof(Texel));
         sum += w * t;
       } else {  // half / srgb8 levels: decoded to linear, then weighted as float32 would be
@@ -109,7 +147,7 @@ Texel EwaFilter::at_level(int level, glm::dvec2 uv, const double e0[3], long lon
   if (texels) *texels += read;
   if (!(wsum > 0.0)) {
     if (texels) *texels += 4;
-    return sample_bilinear(img, uv, wrap_);
+    return sample_bilinear(img, s.uv, wrap_);
   }
   return sum / wsum;
 }
@@ -148,10 +186,17 @@ Texel EwaFilter::lookup(const Footprint& fp, LookupStats* stats) const {
     }
     return sample_bilinear(pyramid_->level(top), fp.uv, wrap_);
   }
-  Texel fine = at_level(b.fine, fp.uv, e0, &texels);
+  const Scan fine_scan = scan(b.fine, fp.uv, e0);
+  prefetch(fine_scan);
+  Scan coarse_scan;
+  if (b.t > 0.0) {
+    coarse_scan = scan(b.coarse, fp.uv, e0);
+    prefetch(coarse_scan);
+  }
+  Texel fine = average(fine_scan, &texels);
   Texel out = fine;
   if (b.t > 0.0) {
-    Texel coarse = at_level(b.coarse, fp.uv, e0, &texels);
+    Texel coarse = average(coarse_scan, &texels);
     out = fine + (coarse - fine) * float(b.t);
   }
   if (stats) {

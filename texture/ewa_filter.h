@@ -60,9 +60,22 @@ class EwaFilter final : public TextureFilter {
   size_t bytes() const override { return pyramid_->bytes(); }
 
  private:
-  // The Gaussian-weighted average at one level for the level-0 quadratic form e0 (symmetric 2x2: xx, xy,
-  // yy). Adds the texels read to *texels.
-  Texel at_level(int level, glm::dvec2 uv, const double e0[3], long long* texels) const;
+  // One level's ellipse as scan lines: r^2 = a i^2 + 2 B i o + c o^2 about the centre (ci, co) in texel
+  // indices, lines o0..o1 along the outer axis (columns when by_columns, else rows).
+  struct Scan {
+    const Image* img = nullptr;
+    glm::dvec2 uv{0.0};
+    double a = 0.0, B = 0.0, c = 0.0, ci = 0.0, co = 0.0;
+    int64_t n_inner = 0, n_outer = 0, o0 = 0, o1 = -1;
+    Wrap wrap_inner = Wrap::Repeat, wrap_outer = Wrap::Repeat;
+    bool by_columns = false;
+  };
+  // The scan of `level` for the level-0 quadratic form e0 (symmetric 2x2: xx, xy, yy).
+  Scan scan(int level, glm::dvec2 uv, const double e0[3]) const;
+  // Asks the memory system for the scan's lines (no effect on the result).
+  void prefetch(const Scan& s) const;
+  // The Gaussian-weighted average over the scan. Adds the texels read to *texels.
+  Texel average(const Scan& s, long long* texels) const;
   // Texels in the bounding box of the level's ellipse (with the reconstruction term).
   double box_texels(int level, const double e0[3]) const;
 
