@@ -74,8 +74,8 @@ SimdPath detect() {
 
 // What the kernels read (texture/simd/kernels.h): float32 RGBA, row-major, no padding, < 2^31 texels.
 bool kernel_storage(const Image& img) {
-  return img.layout == TexelLayout::RowMajor && img.width > 0 && img.height > 0 &&
-         img.texels.size() == img.texel_count() && img.texel_count() < (size_t(1) << 31);
+  return img.format == TexelFormat::Float32 && img.layout == TexelLayout::RowMajor && img.width > 0 &&
+         img.height > 0 && img.texels.size() == img.texel_count() && img.texel_count() < (size_t(1) << 31);
 }
 
 bool repeat(WrapMode w) { return w.u == Wrap::Repeat && w.v == Wrap::Repeat; }

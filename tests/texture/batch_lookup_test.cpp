@@ -140,8 +140,10 @@ TEST_P(BatchLookup, FallsBackForOtherLayoutsAndWraps) {
   tiled.texel_layout = TexelLayout::Tiled;
   FilterOptions clamp;
   clamp.wrap = {Wrap::Clamp, Wrap::Repeat};
+  FilterOptions half;
+  half.texel_format = TexelFormat::Half;
   const TexturePtr tex = noise();
-  for (const FilterOptions& opt : {tiled, clamp})
+  for (const FilterOptions& opt : {tiled, clamp, half})
     for (const char* name : {"trilinear", "aniso"}) {
       const auto filter = make_filter(name, tex, opt);
       EXPECT_FALSE(batch_has_kernel(*filter, path)) << name;
