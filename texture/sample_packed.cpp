@@ -4,7 +4,8 @@
 
 namespace tt {
 
-Texel sample_bilinear_packed(const Image& img, const int64_t xs[2], const int64_t ys[2], float tx, float ty) {
+Texel sample_bilinear_packed(const Image& img, int64_t x0, int64_t x1, int64_t y0, int64_t y1, float tx, float ty) {
+  const int64_t xs[2] = {x0, x1}, ys[2] = {y0, y1};
   // a, b, c, d. A texel outside (black) reads code 0, which decodes to +0 in both formats: no branch later.
   size_t slot[4];
   bool inside[4];

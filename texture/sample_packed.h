@@ -9,8 +9,8 @@
 
 namespace tt {
 
-// xs / ys: the wrapped column and row indices of the 2 x 2 neighbourhood (-1: black outside);
-// tx, ty: the fractions towards xs[1], ys[1].
-Texel sample_bilinear_packed(const Image& img, const int64_t xs[2], const int64_t ys[2], float tx, float ty);
+// x0, x1 / y0, y1: the wrapped column and row indices of the 2 x 2 neighbourhood (-1: black outside);
+// tx, ty: the fractions towards x1, y1. By value, so the float32 caller keeps its indices in registers.
+Texel sample_bilinear_packed(const Image& img, int64_t x0, int64_t x1, int64_t y0, int64_t y1, float tx, float ty);
 
 }  // namespace tt
