@@ -38,12 +38,52 @@ Texel MipNearestFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   return sample_bilinear(pyramid_->level(level), fp.uv, wrap_);
 }
 
+namespace {
+
+// Bilinear at reduced uv on a float32, row-major level under repeat wrap: sample_bilinear_reduced's
+// operations in its order (the same bits; tests/texture/texel_layout_test.cpp compares against the tiled
+// levels, which take the general path), without what other storages, layouts and wrap modes need. uv in
+// [0, 1] puts x0 in [-1, W - 1], so each axis wraps by one compare.
+inline Texel bilinear_row_major_repeat(const Image& img, glm::dvec2 reduced) {
+  const double x = reduced.x * img.width - 0.5, y = reduced.y * img.height - 0.5;
+  const double fx = std::floor(x), fy = std::floor(y);
+  const auto x0 = int64_t(fx), y0 = int64_t(fy);
+  const float tx = float(x - fx), ty = float(y - fy);
+  const int64_t w = img.width, h = img.height;
+  const int64_t xa = x0 < 0 ? w - 1 : x0, xb = x0 + 1 == w ? 0 : x0 + 1;
+  const int64_t ya = y0 < 0 ? h - 1 : y0, yb = y0 + 1 == h ? 0 : y0 + 1;
+  const Texel* row_a = img.texels.data() + size_t(ya) * size_t(w);
+  const Texel* row_b = img.texels.data() + size_t(yb) * size_t(w);
+  const Texel &a = row_a[xa], &b = row_a[xb], &c = row_b[xa], &d = row_b[xb];
+  Texel top = a + (b - a) * tx, bottom = c + (d - c) * tx;
+  return top + (bottom - top) * ty;
+}
+
+bool fast_path_applies(const MipPyramid& p, WrapMode wrap) {
+  if (wrap.u != Wrap::Repeat || wrap.v != Wrap::Repeat) return false;
+  for (int i = 0; i < p.levels(); ++i) {
+    const Image& img = p.level(i);
+    if (img.format != TexelFormat::Float32 || img.layout != TexelLayout::RowMajor) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
-    : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)), wrap_(opt.wrap) {}
+    : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)),
+      wrap_(opt.wrap), row_major_repeat_(fast_path_applies(*pyramid_, wrap_)) {}
 
 Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const {
   const LevelBlend b = blend_levels(lod, pyramid_->levels());
   const glm::dvec2 reduced = reduce_uv(uv, wrap_);
+  // The counting mode needs every read through note_read, and statistics the general path's bookkeeping.
+  if (row_major_repeat_ && !stats && !detail::active_counter) [[likely]] {
+    const Texel fine = bilinear_row_major_repeat(pyramid_->level(b.fine), reduced);
+    if (b.t == 0.0) return fine;
+    const Texel coarse = bilinear_row_major_repeat(pyramid_->level(b.coarse), reduced);
+    return fine + (coarse - fine) * float(b.t);
+  }
   Texel fine = sample_bilinear_reduced(pyramid_->level(b.fine), reduced, wrap_);
   if (b.t == 0.0) {
     if (stats) {
@@ -62,7 +102,7 @@ Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) con
 }
 
 Texel TrilinearFilter::lookup(const Footprint& fp, LookupStats* stats) const {
-  const double lod = lod_from_width(footprint_width_texels(fp, tex_->width(), tex_->height()));
+  const double lod = footprint_lod(fp, tex_->width(), tex_->height());
   if (stats) stats->lod = lod;
   return at_lod(fp.uv, lod, stats);
 }

@@ -67,6 +67,7 @@ class TrilinearFilter final : public TextureFilter {
   TexturePtr tex_;
   const MipPyramid* pyramid_;
   WrapMode wrap_;
+  bool row_major_repeat_;  // every level float32 and row-major, repeat on both axes: the fast path
 };
 
 }  // namespace tt

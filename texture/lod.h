@@ -34,6 +34,17 @@ inline double lod_from_width(double width_texels) {
   return std::log2(width_texels);  // log2(0) = -inf, log2(inf) = inf
 }
 
+// lod_from_width(footprint_width_texels(fp, w, h)) from the squared width: log2(|a|^2) / 2 skips both
+// square roots and differs from log2(|a|) by rounding alone (~1e-16). Zero, NaN and infinite widths give
+// what lod_from_width gives; squared widths that overflow (widths > 1e154) or underflow (< 1e-154) give
+// +-inf, which select the same levels as the huge and tiny lods they replace.
+inline double footprint_lod(const Footprint& fp, int w, int h) {
+  const glm::dvec2 a = fp.dx * glm::dvec2(w, h), b = fp.dy * glm::dvec2(w, h);
+  const double a2 = glm::dot(a, a), b2 = glm::dot(b, b);
+  if (std::isnan(a2) || std::isnan(b2)) return std::numeric_limits<double>::infinity();
+  return 0.5 * std::log2(a2 > b2 ? a2 : b2);
+}
+
 // Two neighbouring levels and the weight of the coarser one, for a continuous lod and n levels.
 // lod <= 0 gives level 0 alone; lod >= n - 1 gives the coarsest alone; in between the blend is linear in
 // lod, continuous at every integer including 0 -> 1.

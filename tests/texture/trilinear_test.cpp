@@ -1,6 +1,8 @@
 // Level selection and blending: the seed's 40-pixel example, continuity at every level boundary, and the
 // degenerate footprints (zero, enormous, NaN, inf).
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -39,6 +41,25 @@ TEST(Lod, WidthIsTheLongerAxisInTexelsOfEachDimension) {
   Footprint fp{{0.5, 0.5}, {1.0 / 512, 0.0}, {0.0, 4.0 / 128}};
   EXPECT_DOUBLE_EQ(footprint_width_texels(fp, 512, 128), 4.0);
   EXPECT_DOUBLE_EQ(lod_from_width(4.0), 2.0);
+}
+
+TEST(Lod, FromTheSquaredWidthIsLog2OfTheWidth) {
+  // log2(w^2) / 2 against log2(sqrt(w^2)): each side rounds a few times (dot, sqrt, log2), so they agree to
+  // a few ulp of the lod's magnitude; 1e-14 absolute for |lod| <= 40 is ~50 ulp. Degenerate widths must
+  // select the same level: 0 -> -inf, NaN -> +inf, infinite -> +inf.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> e(-20.0, 20.0), angle(0.0, 6.283185307179586);
+  for (int i = 0; i < 2000; ++i) {
+    const double la = std::exp2(e(rng)), lb = std::exp2(e(rng)), ta = angle(rng), tb = angle(rng);
+    Footprint fp{{0.3, 0.7}, {la * std::cos(ta) / 256, la * std::sin(ta) / 64},
+                 {lb * std::cos(tb) / 256, lb * std::sin(tb) / 64}};
+    EXPECT_NEAR(footprint_lod(fp, 256, 64), lod_from_width(footprint_width_texels(fp, 256, 64)), 1e-14);
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(footprint_lod({{0, 0}, {0, 0}, {0, 0}}, 64, 64), -inf);
+  EXPECT_EQ(footprint_lod({{0, 0}, {nan, 0}, {0, 0}}, 64, 64), inf);
+  EXPECT_EQ(footprint_lod({{0, 0}, {0, 0}, {0, inf}}, 64, 64), inf);
+  EXPECT_EQ(footprint_lod({{0.5, 0.5}, {1.0 / 512, 0.0}, {0.0, 4.0 / 128}}, 512, 128), 2.0);
 }
 
 TEST(Trilinear, BlendsBetweenLevelZeroAndOne) {
