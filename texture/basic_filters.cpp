@@ -40,11 +40,12 @@ Texel MipNearestFilter::lookup(const Footprint& fp, LookupStats* stats) const {
 
 namespace {
 
-// Bilinear at reduced uv on a float32, row-major level under repeat wrap: sample_bilinear_reduced's
-// operations in its order (the same bits; tests/texture/texel_layout_test.cpp compares against the tiled
-// levels, which take the general path), without what other storages, layouts and wrap modes need. uv in
-// [0, 1] puts x0 in [-1, W - 1], so each axis wraps by one compare.
-inline Texel bilinear_row_major_repeat(const Image& img, glm::dvec2 reduced) {
+// Bilinear at reduced uv on a float32 level of layout L under repeat wrap: sample_bilinear_reduced's
+// operations in its order (the same bits; tests/texture/texel_layout_test.cpp compares the two layouts and
+// texel_format_test float32 with the general path of the other formats), without the branches other
+// storages and wrap modes need. uv in [0, 1] puts x0 in [-1, W - 1], so each axis wraps by one compare.
+template <TexelLayout L>
+inline Texel bilinear_float32_repeat(const Image& img, glm::dvec2 reduced) {
   const double x = reduced.x * img.width - 0.5, y = reduced.y * img.height - 0.5;
   const double fx = std::floor(x), fy = std::floor(y);
   const auto x0 = int64_t(fx), y0 = int64_t(fy);
@@ -52,37 +53,48 @@ inline Texel bilinear_row_major_repeat(const Image& img, glm::dvec2 reduced) {
   const int64_t w = img.width, h = img.height;
   const int64_t xa = x0 < 0 ? w - 1 : x0, xb = x0 + 1 == w ? 0 : x0 + 1;
   const int64_t ya = y0 < 0 ? h - 1 : y0, yb = y0 + 1 == h ? 0 : y0 + 1;
-  const Texel* row_a = img.texels.data() + size_t(ya) * size_t(w);
-  const Texel* row_b = img.texels.data() + size_t(yb) * size_t(w);
-  const Texel &a = row_a[xa], &b = row_a[xb], &c = row_b[xa], &d = row_b[xb];
+  const auto row = [&](int64_t y) { return L == TexelLayout::RowMajor ? size_t(y) * size_t(w) : tiled_row_part(y, img.tiles_x); };
+  const auto col = [&](int64_t x) { return L == TexelLayout::RowMajor ? size_t(x) : tiled_col_part(x); };
+  const Texel* row_a = img.texels.data() + row(ya);
+  const Texel* row_b = img.texels.data() + row(yb);
+  const size_t ca = col(xa), cb = col(xb);
+  const Texel &a = row_a[ca], &b = row_a[cb], &c = row_b[ca], &d = row_b[cb];
   Texel top = a + (b - a) * tx, bottom = c + (d - c) * tx;
   return top + (bottom - top) * ty;
 }
 
-bool fast_path_applies(const MipPyramid& p, WrapMode wrap) {
-  if (wrap.u != Wrap::Repeat || wrap.v != Wrap::Repeat) return false;
+// The layout of the fast path, or none: every level float32 in one layout, repeat on both axes.
+std::optional<TexelLayout> fast_path_layout(const MipPyramid& p, WrapMode wrap) {
+  if (wrap.u != Wrap::Repeat || wrap.v != Wrap::Repeat) return std::nullopt;
+  const TexelLayout layout = p.level(0).layout;
   for (int i = 0; i < p.levels(); ++i) {
     const Image& img = p.level(i);
-    if (img.format != TexelFormat::Float32 || img.layout != TexelLayout::RowMajor) return false;
+    if (img.format != TexelFormat::Float32 || img.layout != layout) return std::nullopt;
   }
-  return true;
+  return layout;
+}
+
+template <TexelLayout L>
+Texel trilinear_float32_repeat(const MipPyramid& p, const LevelBlend& b, glm::dvec2 reduced) {
+  const Texel fine = bilinear_float32_repeat<L>(p.level(b.fine), reduced);
+  if (b.t == 0.0) return fine;
+  const Texel coarse = bilinear_float32_repeat<L>(p.level(b.coarse), reduced);
+  return fine + (coarse - fine) * float(b.t);
 }
 
 }  // namespace
 
 TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
     : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)),
-      wrap_(opt.wrap), row_major_repeat_(fast_path_applies(*pyramid_, wrap_)) {}
+      wrap_(opt.wrap), fast_layout_(fast_path_layout(*pyramid_, wrap_)) {}
 
 Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const {
   const LevelBlend b = blend_levels(lod, pyramid_->levels());
   const glm::dvec2 reduced = reduce_uv(uv, wrap_);
   // The counting mode needs every read through note_read, and statistics the general path's bookkeeping.
-  if (row_major_repeat_ && !stats && !detail::active_counter) [[likely]] {
-    const Texel fine = bilinear_row_major_repeat(pyramid_->level(b.fine), reduced);
-    if (b.t == 0.0) return fine;
-    const Texel coarse = bilinear_row_major_repeat(pyramid_->level(b.coarse), reduced);
-    return fine + (coarse - fine) * float(b.t);
+  if (fast_layout_ && !stats && !detail::active_counter) [[likely]] {
+    return *fast_layout_ == TexelLayout::RowMajor ? trilinear_float32_repeat<TexelLayout::RowMajor>(*pyramid_, b, reduced)
+                                                  : trilinear_float32_repeat<TexelLayout::Tiled>(*pyramid_, b, reduced);
   }
   Texel fine = sample_bilinear_reduced(pyramid_->level(b.fine), reduced, wrap_);
   if (b.t == 0.0) {

@@ -7,6 +7,8 @@
 //   trilinear    bilinear in the two levels around lod, blended linearly in lod (Williams 1983).
 //                Blending is continuous at every level boundary, 0 -> 1 included (pbrt-v4 returns level
 //                0 unblended for lod < 1).
+#include <optional>
+
 #include "texture/filter.h"
 #include "texture/texture.h"
 
@@ -67,7 +69,7 @@ class TrilinearFilter final : public TextureFilter {
   TexturePtr tex_;
   const MipPyramid* pyramid_;
   WrapMode wrap_;
-  bool row_major_repeat_;  // every level float32 and row-major, repeat on both axes: the fast path
+  std::optional<TexelLayout> fast_layout_;  // every level float32 in this layout, repeat wrap: the fast path
 };
 
 }  // namespace tt
