@@ -32,7 +32,8 @@ void TextureCommandOptions::add_pyramid_options(CLI::App& cmd) {
       ->capture_default_str();
   cmd.add_option("--texel-format", texel_format,
                  "storage of pyramid and rip-map levels: float32 (16 bytes a texel), half (8), srgb8 (4: sRGB "
-                 "colour, linear alpha); filtering stays in linear light. Base, sat and sat-tent stay float32")
+                 "colour, linear alpha); filtering stays in linear light. Applies to mip-nearest, trilinear, "
+                 "aniso, ewa, ripmap; point, bilinear, reference, sat, sat-tent and oiio-* read their own storage")
       ->capture_default_str();
 }
 
