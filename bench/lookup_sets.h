@@ -18,14 +18,17 @@ namespace tt::bench {
 
 inline constexpr int kSetTexture = 1024;
 
+// size^2 texels of white noise in [0, 1) (RGB; alpha 1), the same texels for the same size and seed.
+inline TexturePtr make_white_noise(int size, unsigned seed = 42) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  Image img(size, size);
+  for (Texel& t : img.texels) t = Texel(u(rng), u(rng), u(rng), 1.0f);
+  return make_texture(std::move(img), "white noise " + std::to_string(size) + "^2");
+}
+
 inline TexturePtr white_noise_texture() {
-  static const TexturePtr tex = [] {
-    std::mt19937 rng(42);
-    std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    Image img(kSetTexture, kSetTexture);
-    for (Texel& t : img.texels) t = Texel(u(rng), u(rng), u(rng), 1.0f);
-    return make_texture(std::move(img), "white noise 1024^2");
-  }();
+  static const TexturePtr tex = make_white_noise(kSetTexture);
   return tex;
 }
 

@@ -1,0 +1,82 @@
+// Row-major against tiled levels where the layout should matter most: scattered lookups on a texture far
+// larger than the caches. filters_bench's sets use a 1024^2 texture, whose pyramid (21 MiB) sits in this
+// machine's 32 MiB L3, so a scattered lookup there waits on L3 and the tiled layout saves little. Here the
+// texture is 4096^2 (a 341 MiB pyramid, ten times the L3) and every footprint is 1 to 2 texels wide, so
+// trilinear and ewa read levels 0 and 1 at random places: each lookup waits on DRAM and on the TLB, and
+// what a layout saves in lines (2 x 2 blocks a line) and pages (a bilinear read's two rows in one 1 KiB
+// tile instead of two rows 64 KiB apart) shows.
+//   layout_bench --benchmark_filter=...   rows scattered/{trilinear,ewa}/{row,tiled}, one thread, items/s
+#include <cmath>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "bench/lookup_sets.h"
+#include "texture/filter_registry.h"
+
+namespace tt {
+namespace {
+
+constexpr int kTex = 4096;
+constexpr size_t kChunk = 1024;
+
+TexturePtr big_noise() {
+  static const TexturePtr tex = bench::make_white_noise(kTex);
+  return tex;
+}
+
+// Random uv, random orientation, axes 1 to 2 texels of level 0: lod in [0, 1].
+const std::vector<Footprint>& scattered() {
+  static const std::vector<Footprint> s = [] {
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<Footprint> out(1 << 16);
+    for (Footprint& fp : out) {
+      const double a = 6.283185307179586 * u(rng), w = (1.0 + u(rng)) / kTex;
+      fp = {{u(rng), u(rng)}, {w * std::cos(a), w * std::sin(a)}, {-w * std::sin(a), w * std::cos(a)}};
+    }
+    return out;
+  }();
+  return s;
+}
+
+const TextureFilter& filter(const std::string& name, TexelLayout layout) {
+  static std::map<std::pair<std::string, TexelLayout>, std::unique_ptr<TextureFilter>> made;
+  auto& f = made[{name, layout}];
+  FilterOptions opt;
+  opt.texel_layout = layout;
+  if (!f) f = make_filter(name, big_noise(), opt);
+  return *f;
+}
+
+void lookups(benchmark::State& state, const std::string& name, TexelLayout layout) {
+  const TextureFilter& f = filter(name, layout);
+  const std::vector<Footprint>& fps = scattered();
+  size_t at = 0;
+  for (auto _ : state) {
+    float sum = 0.0f;
+    for (size_t k = 0; k < kChunk; ++k) sum += f.lookup(fps[(at + k) % fps.size()]).r;
+    at += kChunk;
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(kChunk));
+}
+
+const bool registered = [] {
+  for (const char* name : {"trilinear", "ewa"}) {
+    for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled}) {
+      const std::string row = std::string("scattered/") + name + "/" + std::string(to_string(layout));
+      benchmark::RegisterBenchmark(row.c_str(), [=](benchmark::State& s) { lookups(s, name, layout); });
+    }
+  }
+  return true;
+}();
+
+}  // namespace
+}  // namespace tt
+
+BENCHMARK_MAIN();
