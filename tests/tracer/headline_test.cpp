@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_paths.h"
+#include "tests/tracer/scene_builders.h"
 #include "tracer/image_metrics.h"
 #include "tracer/render.h"
 #include "tracer/scene_file.h"
@@ -17,13 +18,8 @@ namespace {
 
 OutputImage render(const SceneDescription& s, const std::string& filter, int spp, PixelSamples samples,
                    double ewa_alpha = 0.0, double ewa_radius = 0.0, bool reference = false) {
-  RenderOptions o = options_from_scene(s);
-  o.width = o.height = 128;
-  o.aovs.clear();
+  RenderOptions o = test::film_options(s, 128, spp, samples, PixelFilter::Gaussian);
   o.filter = filter;
-  o.spp = spp;
-  o.samples = samples;
-  o.pixel_filter = PixelFilter::Gaussian;
   o.ewa_alpha = ewa_alpha;
   o.ewa_radius = ewa_radius;
   o.reference = reference;

@@ -105,12 +105,7 @@ SceneDescription checker_floor() {
 }
 
 OutputImage render(const SceneDescription& s, PixelFilter filter, PixelSamples samples, int spp, int threads) {
-  RenderOptions o = options_from_scene(s);
-  o.width = o.height = 24;
-  o.aovs.clear();
-  o.pixel_filter = filter;
-  o.samples = samples;
-  o.spp = spp;
+  RenderOptions o = test::film_options(s, 24, spp, samples, filter);
   o.threads = threads;
   return Renderer(s, o).run();
 }

@@ -2,6 +2,7 @@
 // Small SceneDescription builders for the renderer's tests (scenes written in C++, no files).
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "tracer/render.h"
 #include "tracer/scene_description.h"
 
 namespace tt::test {
@@ -60,6 +61,18 @@ inline CameraDesc pinhole(glm::dvec3 eye, glm::dvec3 look_at, double fov_deg) {
   c.look_at = look_at;
   c.fov_deg = fov_deg;
   return c;
+}
+
+// The scene's options for a size x size image without AOVs, with the given samples and pixel filter.
+inline RenderOptions film_options(const SceneDescription& s, int size, int spp, PixelSamples samples,
+                                  PixelFilter pixel_filter) {
+  RenderOptions o = options_from_scene(s);
+  o.width = o.height = size;
+  o.aovs.clear();
+  o.spp = spp;
+  o.samples = samples;
+  o.pixel_filter = pixel_filter;
+  return o;
 }
 
 }  // namespace tt::test
