@@ -4,13 +4,15 @@
 // texture is 4096^2 (a 341 MiB pyramid, ten times the L3) and every footprint is 1 to 2 texels wide, so
 // trilinear and ewa read levels 0 and 1 at random places: each lookup waits on DRAM and on the TLB, and
 // what a layout saves in lines (2 x 2 blocks a line) and pages (a bilinear read's two rows in one 1 KiB
-// tile instead of two rows 64 KiB apart) shows.
-//   layout_bench --benchmark_filter=...   rows scattered/{trilinear,ewa}/{row,tiled}, one thread, items/s
+// tile instead of two rows 64 KiB apart) shows, and what the smaller texel storages save in bytes.
+//   layout_bench --benchmark_filter=...   rows scattered/{trilinear,ewa}/{row,tiled}/{float32,half,srgb8},
+//                                         one thread, items/s
 #include <cmath>
 #include <map>
 #include <memory>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -44,17 +46,19 @@ const std::vector<Footprint>& scattered() {
   return s;
 }
 
-const TextureFilter& filter(const std::string& name, TexelLayout layout) {
-  static std::map<std::pair<std::string, TexelLayout>, std::unique_ptr<TextureFilter>> made;
-  auto& f = made[{name, layout}];
+// Built on first use and kept: each pyramid copy of the 4096^2 texture is 341 MiB in float32.
+const TextureFilter& filter(const std::string& name, TexelLayout layout, TexelFormat format) {
+  static std::map<std::tuple<std::string, TexelLayout, TexelFormat>, std::unique_ptr<TextureFilter>> made;
+  auto& f = made[{name, layout, format}];
   FilterOptions opt;
   opt.texel_layout = layout;
+  opt.texel_format = format;
   if (!f) f = make_filter(name, big_noise(), opt);
   return *f;
 }
 
-void lookups(benchmark::State& state, const std::string& name, TexelLayout layout) {
-  const TextureFilter& f = filter(name, layout);
+void lookups(benchmark::State& state, const std::string& name, TexelLayout layout, TexelFormat format) {
+  const TextureFilter& f = filter(name, layout, format);
   const std::vector<Footprint>& fps = scattered();
   size_t at = 0;
   for (auto _ : state) {
@@ -69,8 +73,11 @@ void lookups(benchmark::State& state, const std::string& name, TexelLayout layou
 const bool registered = [] {
   for (const char* name : {"trilinear", "ewa"}) {
     for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled}) {
-      const std::string row = std::string("scattered/") + name + "/" + std::string(to_string(layout));
-      benchmark::RegisterBenchmark(row.c_str(), [=](benchmark::State& s) { lookups(s, name, layout); });
+      for (TexelFormat format : {TexelFormat::Float32, TexelFormat::Half, TexelFormat::Srgb8}) {
+        const std::string row = std::string("scattered/") + name + "/" + std::string(to_string(layout)) + "/" +
+                                std::string(to_string(format));
+        benchmark::RegisterBenchmark(row.c_str(), [=](benchmark::State& s) { lookups(s, name, layout, format); });
+      }
     }
   }
   return true;
