@@ -1,5 +1,7 @@
 #include "texture/basic_filters.h"
 
+#include <xmmintrin.h>
+
 #include "texture/lod.h"
 #include "texture/sample.h"
 
@@ -40,12 +42,18 @@ Texel MipNearestFilter::lookup(const Footprint& fp, LookupStats* stats) const {
 
 namespace {
 
+// A texel's four channels in one SSE register (baseline x86-64). glm's vec4 arithmetic compiles to four
+// scalar operations a line here; the packed ones round each lane exactly as those do (IEEE single, no
+// fused multiply-add in the baseline instruction set), so the results are the same bits.
+inline __m128 load(const Texel& t) { return _mm_loadu_ps(&t.x); }
+inline __m128 lerp(__m128 a, __m128 b, __m128 t) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), t)); }
+
 // Bilinear at reduced uv on a float32 level of layout L under repeat wrap: sample_bilinear_reduced's
 // operations in its order (the same bits; tests/texture/texel_layout_test.cpp compares the two layouts and
 // texel_format_test float32 with the general path of the other formats), without the branches other
 // storages and wrap modes need. uv in [0, 1] puts x0 in [-1, W - 1], so each axis wraps by one compare.
 template <TexelLayout L>
-inline Texel bilinear_float32_repeat(const Image& img, glm::dvec2 reduced) {
+inline __m128 bilinear_float32_repeat(const Image& img, glm::dvec2 reduced) {
   const double x = reduced.x * img.width - 0.5, y = reduced.y * img.height - 0.5;
   const double fx = std::floor(x), fy = std::floor(y);
   const auto x0 = int64_t(fx), y0 = int64_t(fy);
@@ -58,9 +66,9 @@ inline Texel bilinear_float32_repeat(const Image& img, glm::dvec2 reduced) {
   const Texel* row_a = img.texels.data() + row(ya);
   const Texel* row_b = img.texels.data() + row(yb);
   const size_t ca = col(xa), cb = col(xb);
-  const Texel &a = row_a[ca], &b = row_a[cb], &c = row_b[ca], &d = row_b[cb];
-  Texel top = a + (b - a) * tx, bottom = c + (d - c) * tx;
-  return top + (bottom - top) * ty;
+  const __m128 vx = _mm_set1_ps(tx);
+  const __m128 top = lerp(load(row_a[ca]), load(row_a[cb]), vx), bottom = lerp(load(row_b[ca]), load(row_b[cb]), vx);
+  return lerp(top, bottom, _mm_set1_ps(ty));
 }
 
 // The layout of the fast path, or none: every level float32 in one layout, repeat on both axes.
@@ -76,10 +84,11 @@ std::optional<TexelLayout> fast_path_layout(const MipPyramid& p, WrapMode wrap) 
 
 template <TexelLayout L>
 Texel trilinear_float32_repeat(const MipPyramid& p, const LevelBlend& b, glm::dvec2 reduced) {
-  const Texel fine = bilinear_float32_repeat<L>(p.level(b.fine), reduced);
-  if (b.t == 0.0) return fine;
-  const Texel coarse = bilinear_float32_repeat<L>(p.level(b.coarse), reduced);
-  return fine + (coarse - fine) * float(b.t);
+  __m128 v = bilinear_float32_repeat<L>(p.level(b.fine), reduced);
+  if (b.t != 0.0) v = lerp(v, bilinear_float32_repeat<L>(p.level(b.coarse), reduced), _mm_set1_ps(float(b.t)));
+  Texel out;
+  _mm_storeu_ps(&out.x, v);
+  return out;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Level selection and blending: the seed's 40-pixel example, continuity at every level boundary, and the
 // degenerate footprints (zero, enormous, NaN, inf).
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 
@@ -9,6 +10,7 @@
 #include "tests/support/random_image.h"
 #include "texture/basic_filters.h"
 #include "texture/lod.h"
+#include "texture/texel_layout.h"
 #include "texture/sample.h"
 
 namespace tt {
@@ -60,6 +62,27 @@ TEST(Lod, FromTheSquaredWidthIsLog2OfTheWidth) {
   EXPECT_EQ(footprint_lod({{0, 0}, {nan, 0}, {0, 0}}, 64, 64), inf);
   EXPECT_EQ(footprint_lod({{0, 0}, {0, 0}, {0, inf}}, 64, 64), inf);
   EXPECT_EQ(footprint_lod({{0.5, 0.5}, {1.0 / 512, 0.0}, {0.0, 4.0 / 128}}, 512, 128), 2.0);
+}
+
+TEST(Trilinear, FastPathGivesTheGeneralPathsBits) {
+  // Float32 levels under repeat wrap take a path of their own unless statistics are asked for; both must
+  // give the same bits (the same operations in the same order), in both layouts, including footprints of
+  // zero, huge and NaN width and uv far outside [0, 1].
+  TexturePtr tex = make_texture(test::random_image(67, 45, 11));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uv(-3.0, 3.0), e(-12.0, 4.0);
+  for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled}) {
+    FilterOptions o;
+    o.texel_layout = layout;
+    TrilinearFilter f(tex, o);
+    for (int i = 0; i < 3000; ++i) {
+      const double w = i % 100 == 0 ? 0.0 : i % 100 == 1 ? 1e300 : i % 100 == 2 ? std::nan("") : std::exp2(e(rng));
+      const Footprint fp{{uv(rng), uv(rng)}, {w, 0.3 * w}, {-0.2 * w, 0.7 * w}};
+      LookupStats st;
+      const Texel general = f.lookup(fp, &st), fast = f.lookup(fp, nullptr);
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(std::memcmp(&general[c], &fast[c], sizeof(float)), 0) << i << " " << c;
+    }
+  }
 }
 
 TEST(Trilinear, BlendsBetweenLevelZeroAndOne) {
