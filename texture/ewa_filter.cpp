@@ -31,6 +31,18 @@ float EwaFilter::weight(float r2) const {
 
 namespace {
 
+// floor and ceil to an integer for finite |x| < 2^63 (texel coordinates here), the same values as
+// int64_t(std::floor(x)) and int64_t(std::ceil(x)): without SSE4.1 (the baseline build) those are calls
+// into libm, two a scan line and two a level (1.7 % of the isotropic set's profile).
+inline int64_t floor_to_int(double x) {
+  const auto i = int64_t(x);  // truncates towards zero
+  return x < double(i) ? i - 1 : i;
+}
+inline int64_t ceil_to_int(double x) {
+  const auto i = int64_t(x);
+  return x > double(i) ? i + 1 : i;
+}
+
 // The level's quadratic form E = S e0 S + (alpha / 2) I, with S = diag(sx, sy).
 struct LevelForm {
   double xx, xy, yy;
@@ -74,8 +86,8 @@ EwaFilter::Scan EwaFilter::scan(int level, glm::dvec2 uv, const double e0[3]) co
   s.wrap_inner = s.by_columns ? wrap_.v : wrap_.u;
   s.wrap_outer = s.by_columns ? wrap_.u : wrap_.v;
   const double half_outer = std::sqrt(s.by_columns ? e.xx : e.yy);
-  s.o0 = int64_t(std::ceil(s.co - half_outer));
-  s.o1 = int64_t(std::floor(s.co + half_outer));
+  s.o0 = ceil_to_int(s.co - half_outer);
+  s.o1 = floor_to_int(s.co + half_outer);
   return s;
 }
 
@@ -114,8 +126,8 @@ Texel EwaFilter::average(const Scan& s, long long* texels) const {
     const double disc = B * B * d_o * d_o - a * (c * d_o * d_o - 1.0);
     if (disc < 0.0) continue;
     const double root = std::sqrt(disc);
-    const auto i0 = int64_t(std::ceil(ci + (-B * d_o - root) * inv_a));
-    const auto i1 = int64_t(std::floor(ci + (-B * d_o + root) * inv_a));
+    const int64_t i0 = ceil_to_int(ci + (-B * d_o - root) * inv_a);
+    const int64_t i1 = floor_to_int(ci + (-B * d_o + root) * inv_a);
     const int64_t oi = wrap_index(o, n_outer, wrap_outer);  // -1: a black line (its weights still count)
     const size_t outer_part = by_columns ? img.col_part(oi) : img.row_part(oi);  // index = outer + inner part
     const bool inside = i0 >= 0 && i1 < n_inner;            // no wrapping along this line
