@@ -5,8 +5,10 @@
 // trilinear and ewa read levels 0 and 1 at random places: each lookup waits on DRAM and on the TLB, and
 // what a layout saves in lines (2 x 2 blocks a line) and pages (a bilinear read's two rows in one 1 KiB
 // tile instead of two rows 64 KiB apart) shows, and what the smaller texel storages save in bytes.
-//   layout_bench --benchmark_filter=...   rows scattered/{trilinear,ewa}/{row,tiled}/{float32,half,srgb8},
-//                                         one thread, items/s
+// A second set, `shuffled`, is filters_bench's shuffled set with its footprints scaled to the same size in
+// texels as there (see shuffled_plane).
+//   layout_bench --benchmark_filter=...   rows {scattered,shuffled}/{trilinear,ewa}/{row,tiled}/
+//                                         {float32,half,srgb8}, one thread, items/s
 #include <cmath>
 #include <map>
 #include <memory>
@@ -47,6 +49,22 @@ const std::vector<Footprint>& scattered() {
 }
 
 // Built on first use and kept: each pyramid copy of the 4096^2 texture is 341 MiB in float32.
+// filters_bench's shuffled set (the receding plane's footprints in random order) with every Jacobian scaled
+// by 1024 / 4096: each footprint covers the texels it covers on the 1024^2 texture, so the lookups read
+// the levels of the same size in texels but now four times wider and taller than filters_bench's.
+const std::vector<Footprint>& shuffled_plane() {
+  static const std::vector<Footprint> s = [] {
+    std::vector<Footprint> out = bench::lookup_set("shuffled");
+    const double k = double(bench::kSetTexture) / kTex;
+    for (Footprint& fp : out) {
+      fp.dx *= k;
+      fp.dy *= k;
+    }
+    return out;
+  }();
+  return s;
+}
+
 const TextureFilter& filter(const std::string& name, TexelLayout layout, TexelFormat format) {
   static std::map<std::tuple<std::string, TexelLayout, TexelFormat>, std::unique_ptr<TextureFilter>> made;
   auto& f = made[{name, layout, format}];
@@ -57,9 +75,10 @@ const TextureFilter& filter(const std::string& name, TexelLayout layout, TexelFo
   return *f;
 }
 
-void lookups(benchmark::State& state, const std::string& name, TexelLayout layout, TexelFormat format) {
+void lookups(benchmark::State& state, const std::string& set, const std::string& name, TexelLayout layout,
+             TexelFormat format) {
   const TextureFilter& f = filter(name, layout, format);
-  const std::vector<Footprint>& fps = scattered();
+  const std::vector<Footprint>& fps = set == "scattered" ? scattered() : shuffled_plane();
   size_t at = 0;
   for (auto _ : state) {
     float sum = 0.0f;
@@ -71,12 +90,15 @@ void lookups(benchmark::State& state, const std::string& name, TexelLayout layou
 }
 
 const bool registered = [] {
-  for (const char* name : {"trilinear", "ewa"}) {
-    for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled}) {
-      for (TexelFormat format : {TexelFormat::Float32, TexelFormat::Half, TexelFormat::Srgb8}) {
-        const std::string row = std::string("scattered/") + name + "/" + std::string(to_string(layout)) + "/" +
-                                std::string(to_string(format));
-        benchmark::RegisterBenchmark(row.c_str(), [=](benchmark::State& s) { lookups(s, name, layout, format); });
+  for (const std::string set : {"scattered", "shuffled"}) {
+    for (const char* name : {"trilinear", "ewa"}) {
+      for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled}) {
+        for (TexelFormat format : {TexelFormat::Float32, TexelFormat::Half, TexelFormat::Srgb8}) {
+          const std::string row = set + "/" + name + "/" + std::string(to_string(layout)) + "/" +
+                                  std::string(to_string(format));
+          benchmark::RegisterBenchmark(row.c_str(),
+                                       [=](benchmark::State& s) { lookups(s, set, name, layout, format); });
+        }
       }
     }
   }
