@@ -186,8 +186,9 @@ HEADLINE_READING = (
     "filters that integrate it as a box (`aniso`, `sat`) pass 64 point samples where the picture is texture "
     "alone (the checker plane, the zone plate; the last two columns); where it has geometric edges (the spheres, "
     "the box, the mirror's outline) one sample per pixel also aliases them, which no texture filter can fix. "
-    "`ewa` gains too but keeps its Gaussian's difference. Time is the other half of the "
-    "target: every 1-spp configuration is 20x to 90x faster than point at 64 spp.")
+    "`ewa` gains too but keeps its Gaussian's difference (the next section removes it). Time is the other "
+    "half of the target: every 1-spp configuration is tens of times faster than point at 64 spp (the "
+    "speed-up column).")
 
 
 def mip_section(scenes):
