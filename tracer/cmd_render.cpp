@@ -75,7 +75,7 @@ struct RenderArgs {
   std::string filter, res, aov, footprint = "differentials", mip_filter, stats, ref_cache = "out/refs", crop;
   std::string samples = "jittered";
   std::string pixel_filter;  // empty: the scene's
-  bool reference = false, no_cache = false;
+  bool reference = false, no_cache = false, no_packets = false;
   int spp = 0, threads = 0, max_aniso = 0;
   double ewa_alpha = 0.0, ewa_radius = 0.0;  // 0: the kernel matching the pixel filter
   long long seed = -1;
@@ -153,6 +153,7 @@ void run_render(const RenderArgs& a) {
   if (a.ewa_radius > 0.0) opt.ewa_radius = a.ewa_radius;
   if (!a.pixel_filter.empty()) opt.pixel_filter = *parse_pixel_filter(a.pixel_filter);
   opt.threads = a.threads;
+  opt.packets = !a.no_packets;
   opt.aovs = aovs;
   if (crop && !inside(*crop, opt.width, opt.height))
     throw Error("--crop: window " + to_string(*crop) + " is not inside the " + std::to_string(opt.width) + "x" +
@@ -249,6 +250,8 @@ void add_render_command(CLI::App& app) {
                     std::to_string(kDefaultReferenceSpp) + " spp unless --spp; cached");
   cmd->add_option("--ref-cache", args->ref_cache, "folder of cached references")->capture_default_str();
   cmd->add_flag("--no-cache", args->no_cache, "render the reference even if it is cached, and do not store it");
+  cmd->add_flag("--no-packets", args->no_packets,
+                "trace camera rays one at a time instead of in 4x4 packets (the same image; for measuring)");
   cmd->add_option("--crop", args->crop,
                   "render only the window x0,y0,x1,y1 (x1, y1 exclusive) of the image, the same bits as the full "
                   "render's; writes an EXR part for `tracer merge` (references: not cached)");

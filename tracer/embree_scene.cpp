@@ -126,6 +126,10 @@ EmbreeScene::EmbreeScene(const SceneDescription& scene) {
   if (!device_) throw Error("Embree: cannot create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
   scene_ = rtcNewScene(device_);
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+  // Robust (watertight) traversal and intersection: without it a ray through a shared edge can pass
+  // between the two triangles, and the single-ray and packet kernels (intersect_packet) disagree on which
+  // rays do; with it neither leaks, and what remains of their differences is caught per lane.
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
   glm::dvec3 lo(1e300), hi(-1e300);
   for (int i = 0; i < int(scene.shapes.size()); ++i) {
     const ShapeDesc& s = scene.shapes[i];
@@ -315,8 +319,9 @@ void EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, const TriangleBas
   hit.dndv = tb.b1v * dndb1 + tb.b2v * dndb2;
 }
 
-bool EmbreeScene::refine(const Ray& ray, unsigned geom, unsigned prim, SurfaceHit& hit) const {
+bool EmbreeScene::refine(const Ray& ray, unsigned geom, unsigned prim, SurfaceHit& hit, double* edge) const {
   const Geometry& g = geometries_[geom];
+  if (edge) *edge = 1.0;
   if (g.analytic >= 0) {
     const AnalyticShape& s = *analytic_[g.analytic];
     auto t = s.intersect(ray.o, ray.d, ray.tmin, ray.tmax);
@@ -330,6 +335,7 @@ bool EmbreeScene::refine(const Ray& ray, unsigned geom, unsigned prim, SurfaceHi
   double t, b1, b2;
   if (!triangle_hit(ray.o, ray.d, m.positions[m.indices[3 * prim]], tb.e1, tb.e2, t, b1, b2)) return false;
   if (!(t > ray.tmin && t < ray.tmax)) return false;
+  if (edge) *edge = std::min({1.0 - b1 - b2, b1, b2});
   triangle_frame(m, prim, tb, t, b1, b2, ray, hit);
   return true;
 }
@@ -354,6 +360,63 @@ bool EmbreeScene::intersect(const Ray& ray, SurfaceHit& hit) const {
     tnear = std::nextafter(rh.ray.tfar, std::numeric_limits<float>::infinity());
   }
   return false;
+}
+
+void EmbreeScene::intersect_packet(const Ray* rays, int n, SurfaceHit* hits, bool* found) const {
+  // Barycentrics closer than this to an edge send the lane through intersect(). Embree's float
+  // barycentrics are off by a few float ulps of the coordinates over the triangle's size (~1e-6 for the
+  // scenes here, more at grazing angles), so a shared-edge tie needs both triangles' values within that
+  // of 0; 1e-4 leaves a wide margin and sends about 1e-4 of a triangle's hits (a strip along each edge)
+  // down the single path.
+  constexpr double kEdgeMargin = 1e-4;
+  for (int base = 0; base < n; base += kPacket) {
+    const int lanes = std::min(kPacket, n - base);
+    alignas(64) int valid[kPacket];
+    alignas(64) RTCRayHit16 rh;
+    for (int i = 0; i < kPacket; ++i) {
+      valid[i] = i < lanes ? -1 : 0;
+      // Masked lanes still get a well-formed ray (Embree does not read them, but nothing undefined is
+      // left in the packet either).
+      const Ray& r = rays[base + std::min(i, lanes - 1)];
+      const RTCRayHit one = make_rayhit(r, float(std::max(r.tmin, 0.0)));  // intersect()'s first attempt
+      rh.ray.org_x[i] = one.ray.org_x;
+      rh.ray.org_y[i] = one.ray.org_y;
+      rh.ray.org_z[i] = one.ray.org_z;
+      rh.ray.dir_x[i] = one.ray.dir_x;
+      rh.ray.dir_y[i] = one.ray.dir_y;
+      rh.ray.dir_z[i] = one.ray.dir_z;
+      rh.ray.tnear[i] = one.ray.tnear;
+      rh.ray.tfar[i] = one.ray.tfar;
+      rh.ray.time[i] = one.ray.time;
+      rh.ray.mask[i] = one.ray.mask;
+      rh.ray.id[i] = unsigned(i);
+      rh.ray.flags[i] = one.ray.flags;
+      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcIntersect16(valid, scene_, &ctx, &rh);
+    for (int i = 0; i < lanes; ++i) {
+      const Ray& r = rays[base + i];
+      SurfaceHit& hit = hits[base + i];
+      if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
+        found[base + i] = intersect(r, hit);
+        continue;
+      }
+      double edge = 1.0;
+      if (refine(r, rh.hit.geomID[i], rh.hit.primID[i], hit, &edge) && edge > kEdgeMargin) {
+        found[base + i] = true;
+        continue;
+      }
+      // A rejected float hit (the retry loop) or a possible edge tie: the single path decides. It writes
+      // every field when it finds a hit, so what refine left in `hit` does not show. (Misses above too:
+      // near an edge the single kernel may hit where the packet's did not.)
+      found[base + i] = intersect(r, hit);
+    }
+  }
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {

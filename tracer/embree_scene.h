@@ -40,6 +40,25 @@ class EmbreeScene {
   // The same, written into `hit` (every field) when there is one: the renderer's per-ray form, which
   // keeps the frame in the caller's storage instead of copying it out through the optional.
   bool intersect(const Ray& ray, SurfaceHit& hit) const;
+  // Up to kPacket rays at once, for coherent rays (the camera's): found[i] and hits[i] are what
+  // intersect(rays[i], hits[i]) gives, bit for bit (hits[i] unspecified where found[i] is false). The
+  // rays go through one rtcIntersect16 with the coherent flag (lanes past n masked off) and each lane's
+  // Embree hit is refined as intersect() refines its first attempt: that refinement depends only on the
+  // ray and the two ids. Embree's packet kernels do not repeat the single-ray kernel's float arithmetic,
+  // so the two can disagree for rays within float precision of a triangle edge; a lane therefore goes
+  // through intersect() itself when
+  //   - the packet reports a miss (the single ray may hit through what the packet saw as a crack),
+  //   - the refinement rejects the float hit (the single path's retry loop), or
+  //   - its double-precision barycentrics lie within 1e-4 of an edge (either triangle sharing the edge
+  //     may be reported, the tie going to whichever the traversal meets first).
+  // The case these tests cannot see is a packet lane that passes one surface near an edge and hits a
+  // farther one. The scene's robust flag (watertight traversal and intersection in both kernels; see the
+  // constructor) closes it at shared edges; at a boundary edge (no neighbouring triangle) with a surface
+  // behind it, it stays possible in principle. tests/tracer/packet_intersect_test.cpp aims thousands of
+  // rays at edges of every shipped scene and finds no difference. n may exceed kPacket (taken kPacket at a
+  // time).
+  static constexpr int kPacket = 16;
+  void intersect_packet(const Ray* rays, int n, SurfaceHit* hits, bool* found) const;
   // True when anything lies on the ray within (tmin, tmax).
   bool occluded(const Ray& ray) const;
 
@@ -78,7 +97,8 @@ class EmbreeScene {
 
   void add_mesh(Mesh mesh);
   void add_analytic(const ShapeDesc& desc, int index);
-  bool refine(const Ray& ray, unsigned geom, unsigned prim, SurfaceHit& hit) const;
+  // `edge`, when given, receives min(b0, b1, b2) of a triangle hit (1 for analytic shapes).
+  bool refine(const Ray& ray, unsigned geom, unsigned prim, SurfaceHit& hit, double* edge = nullptr) const;
   void triangle_frame(const Mesh& m, unsigned prim, const TriangleBasis& basis, double t, double b1, double b2,
                       const Ray& ray, SurfaceHit& hit) const;
 

@@ -13,6 +13,12 @@ namespace {
 
 double max_component(const glm::dvec3& v) { return std::max({v.x, v.y, v.z}); }
 
+// A last guard on a path's radiance; every step is written to stay finite.
+glm::dvec3 finite_or_black(const glm::dvec3& L) {
+  if (!(std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z))) return glm::dvec3(0.0);
+  return L;
+}
+
 }  // namespace
 
 Integrator::Integrator(const SceneDescription& scene, const EmbreeScene& geometry,
@@ -29,10 +35,14 @@ Footprint Integrator::footprint_at(const RayDifferential& ray, const RayCone& co
 
 glm::dvec3 Integrator::radiance(const RayDifferential& ray, const RayCone& cone, FirstHit* first,
                                 uint64_t& rays) const {
-  glm::dvec3 L = trace(ray, cone, 0, 1.0, first, rays);
-  // A last guard; every step above is written to stay finite.
-  if (!(std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z))) return glm::dvec3(0.0);
-  return L;
+  return finite_or_black(trace(ray, cone, 0, 1.0, first, rays));
+}
+
+glm::dvec3 Integrator::radiance_from(const RayDifferential& ray, const RayCone& cone, const SurfaceHit* hit,
+                                     FirstHit* first, uint64_t& rays) const {
+  ++rays;
+  if (!hit) return finite_or_black(scene_.film.background);
+  return finite_or_black(shade(ray, cone, *hit, 0, 1.0, first, rays));
 }
 
 glm::dvec3 Integrator::direct(const SurfaceHit& hit, const glm::dvec3& n, const glm::dvec3& ng,
@@ -76,6 +86,11 @@ glm::dvec3 Integrator::trace(const RayDifferential& ray, const RayCone& cone, in
   ++rays;
   SurfaceHit found;
   if (!geometry_.intersect(ray.ray, found)) return scene_.film.background;
+  return shade(ray, cone, found, depth, weight, first, rays);
+}
+
+glm::dvec3 Integrator::shade(const RayDifferential& ray, const RayCone& cone, const SurfaceHit& found, int depth,
+                             double weight, FirstHit* first, uint64_t& rays) const {
   const SurfaceHit* hit = &found;
   HitDifferentials diff = compute_differentials(ray, *hit);
   const MaterialDesc& m = scene_.materials[hit->material];

@@ -61,6 +61,11 @@ class Integrator {
   glm::dvec3 radiance(const RayDifferential& ray, FirstHit* first, uint64_t& rays) const {
     return radiance(ray, RayCone{}, first, rays);
   }
+  // The same for a ray whose first intersection was found beforehand (`hit`, null for a miss), as
+  // EmbreeScene::intersect_packet finds a packet's: given the hit intersect() finds for ray.ray, the
+  // same bits as radiance(ray, cone, first, rays), which traces it itself. Counts that ray in `rays`.
+  glm::dvec3 radiance_from(const RayDifferential& ray, const RayCone& cone, const SurfaceHit* hit, FirstHit* first,
+                           uint64_t& rays) const;
 
   // The footprint the chosen method gives at `hit` for a ray arriving with `ray` and `cone`.
   Footprint footprint_at(const RayDifferential& ray, const RayCone& cone, const SurfaceHit& hit,
@@ -69,6 +74,9 @@ class Integrator {
  private:
   glm::dvec3 trace(const RayDifferential& ray, const RayCone& cone, int depth, double weight, FirstHit* first,
                    uint64_t& rays) const;
+  // What trace() returns once the ray's hit is known (the ray itself already counted).
+  glm::dvec3 shade(const RayDifferential& ray, const RayCone& cone, const SurfaceHit& hit, int depth, double weight,
+                   FirstHit* first, uint64_t& rays) const;
   bool uses_cones() const { return !reference_ && method_ != FootprintMethod::Differentials; }
   glm::dvec3 direct(const SurfaceHit& hit, const glm::dvec3& n, const glm::dvec3& ng, const glm::dvec3& albedo,
                     uint64_t& rays) const;

@@ -21,6 +21,9 @@ namespace tt {
 namespace {
 
 constexpr int kTile = 16;
+// The packet path's blocks: kBlock^2 = EmbreeScene::kPacket camera rays, square for the tightest packet.
+constexpr int kBlock = 4;
+static_assert(kBlock * kBlock <= EmbreeScene::kPacket);
 
 struct AovGroup {
   std::string name;
@@ -50,6 +53,12 @@ void aov_values(const FirstHit& f, double inv_scale, double* v) {
                                   f.dy.y * inv_scale, f.lod, f.aniso, f.depth, f.n.x, f.n.y, f.n.z};
   std::copy(all, all + kAovValues, v);
 }
+
+// What a pixel sums over its samples: radiance and the kAovValues.
+struct PixelSum {
+  glm::dvec3 L{0.0};
+  double aov[kAovValues] = {};
+};
 
 // Index of each aov_groups() channel in the full kAovValues list.
 int value_offset(const std::string& group) {
@@ -191,51 +200,87 @@ OutputImage Renderer::run(RenderStats* stats) const {
   std::atomic<uint64_t> total_rays{0};
   std::atomic<long> nonfinite{0};
 
+  const EmbreeScene& geometry = *built_->geometry;
   tt::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& range) {
     uint64_t rays = 0;
     long bad = 0;
+    auto camera_ray = [&](int x, int y, int s) {
+      glm::dvec2 p = warp_to_pixel_filter(opt.pixel_filter,
+                                          centred ? sampler.pixel_centre(x, y, s) : sampler.pixel(x, y, s));
+      glm::dvec2 l = lens ? sampler.lens(x, y, s) : glm::dvec2(0.5);
+      RayDifferential ray = camera.generate(x + p.x, y + p.y, l.x, l.y);
+      ray.scale_differentials(scale);
+      return ray;
+    };
+    // One sample's radiance and first hit into its pixel's sums. Without AOVs the first hit is not
+    // recorded (saves the footprint statistics per sample) and its values, all 0, are not summed.
+    auto add = [&](PixelSum& sum, const glm::dvec3& L, const FirstHit& first) {
+      if (aovs) {
+        double v[kAovValues];
+        aov_values(first, inv_scale, v);
+        for (int i = 0; i < kAovValues; ++i) {
+          if (std::isfinite(v[i])) {
+            sum.aov[i] += v[i];
+          } else {
+            ++bad;
+          }
+        }
+      }
+      sum.L += L;
+    };
+    auto store = [&](int x, int y, const PixelSum& sum) {
+      float* px = img.pixel(x - win.x0, y - win.y0);
+      px[0] = float(sum.L.x * inv_spp);
+      px[1] = float(sum.L.y * inv_spp);
+      px[2] = float(sum.L.z * inv_spp);
+      for (size_t c = 0; c < offsets.size(); ++c) px[3 + c] = float(sum.aov[offsets[c]] * inv_spp);
+      for (size_t c = 0; c < channels.size(); ++c) {
+        if (!std::isfinite(px[c])) {
+          px[c] = 0.0f;  // e.g. a float overflow of a huge depth; counted, never written
+          ++bad;
+        }
+      }
+    };
     for (int tile = range.begin(); tile != range.end(); ++tile) {
       const int x0 = win.x0 + (tile % tiles_x) * kTile, y0 = win.y0 + (tile / tiles_x) * kTile;
       const int x1 = std::min(x0 + kTile, win.x1), y1 = std::min(y0 + kTile, win.y1);
-      for (int y = y0; y < y1; ++y) {
-        for (int x = x0; x < x1; ++x) {
-          glm::dvec3 sum(0.0);
-          double aov_sum[kAovValues] = {};
-          for (int s = 0; s < opt.spp; ++s) {
-            glm::dvec2 p = warp_to_pixel_filter(
-                opt.pixel_filter, centred ? sampler.pixel_centre(x, y, s) : sampler.pixel(x, y, s));
-            glm::dvec2 l = lens ? sampler.lens(x, y, s) : glm::dvec2(0.5);
-            RayDifferential ray = camera.generate(x + p.x, y + p.y, l.x, l.y);
-            ray.scale_differentials(scale);
-            // Without AOVs the first hit is not recorded (saves the footprint statistics per sample) and
-            // its values, all 0, are not summed.
-            if (!aovs) {
-              sum += integrator.radiance(ray, cone, nullptr, rays);
-              continue;
+      if (!opt.packets) {
+        for (int y = y0; y < y1; ++y) {
+          for (int x = x0; x < x1; ++x) {
+            PixelSum sum;
+            for (int s = 0; s < opt.spp; ++s) {
+              FirstHit first;
+              add(sum, integrator.radiance(camera_ray(x, y, s), cone, aovs ? &first : nullptr, rays), first);
             }
-            FirstHit first;
-            glm::dvec3 L = integrator.radiance(ray, cone, &first, rays);
-            double v[kAovValues];
-            aov_values(first, inv_scale, v);
-            for (int i = 0; i < kAovValues; ++i) {
-              if (std::isfinite(v[i])) {
-                aov_sum[i] += v[i];
-              } else {
-                ++bad;
+            store(x, y, sum);
+          }
+        }
+      } else {
+        // Blocks of kBlock x kBlock pixels (fewer at the window's edge), each sample index's camera rays
+        // traced as one packet, each lane then shaded by the scalar code. A pixel still sums its samples
+        // in sample order, so the image is the single-ray path's bits.
+        for (int by = y0; by < y1; by += kBlock) {
+          for (int bx = x0; bx < x1; bx += kBlock) {
+            const int w = std::min(kBlock, x1 - bx), h = std::min(kBlock, y1 - by), n = w * h;
+            PixelSum sums[kBlock * kBlock];
+            RayDifferential ray[kBlock * kBlock];
+            Ray primary[kBlock * kBlock];
+            SurfaceHit hit[kBlock * kBlock];
+            bool found[kBlock * kBlock];
+            for (int s = 0; s < opt.spp; ++s) {
+              for (int i = 0; i < n; ++i) {
+                ray[i] = camera_ray(bx + i % w, by + i / w, s);
+                primary[i] = ray[i].ray;
+              }
+              geometry.intersect_packet(primary, n, hit, found);
+              for (int i = 0; i < n; ++i) {
+                FirstHit first;
+                add(sums[i],
+                    integrator.radiance_from(ray[i], cone, found[i] ? &hit[i] : nullptr, aovs ? &first : nullptr, rays),
+                    first);
               }
             }
-            sum += L;
-          }
-          float* px = img.pixel(x - win.x0, y - win.y0);
-          px[0] = float(sum.x * inv_spp);
-          px[1] = float(sum.y * inv_spp);
-          px[2] = float(sum.z * inv_spp);
-          for (size_t c = 0; c < offsets.size(); ++c) px[3 + c] = float(aov_sum[offsets[c]] * inv_spp);
-          for (size_t c = 0; c < channels.size(); ++c) {
-            if (!std::isfinite(px[c])) {
-              px[c] = 0.0f;  // e.g. a float overflow of a huge depth; counted, never written
-              ++bad;
-            }
+            for (int i = 0; i < n; ++i) store(bx + i % w, by + i / w, sums[i]);
           }
         }
       }

@@ -1,0 +1,70 @@
+// The packet render path (RenderOptions::packets: camera rays in 4 x 4 packets, then shaded one by one)
+// makes the single-ray path's image bit for bit: every channel (colour and all AOVs) of several shipped
+// scenes, on 1 and 2 threads. The sizes are not multiples of the 4-pixel block or the 16-pixel tile (so
+// partial packets occur at the right and bottom edges), and 2 spp exercises the per-pixel sample order.
+// Exact equality is the contract: a pixel sums the same samples' same values in the same order.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+
+#include "tests/support/test_paths.h"
+#include "tracer/render.h"
+#include "tracer/scene_file.h"
+
+namespace tt {
+namespace {
+
+namespace fs = std::filesystem;
+
+RenderOptions small(const SceneDescription& s, int threads) {
+  RenderOptions o = options_from_scene(s);  // every AOV
+  o.width = 30;
+  o.height = 22;
+  o.spp = 2;
+  o.threads = threads;
+  return o;
+}
+
+TEST(PacketRender, SameBitsAsTheSingleRayPathOnShippedScenes) {
+  const char* scenes[] = {"default.json", "mirror-sphere.json", "tunnel.json", "glass-slab.json",
+                          "gltf-box-textured.json", "checker-plane.json"};
+  for (const char* name : scenes) {
+    const SceneDescription s = load_scene_file((fs::path(test::source_dir()) / "scenes" / name).string());
+    for (int threads : {1, 2}) {
+      RenderOptions o = small(s, threads);
+      RenderStats single_stats, packet_stats;
+      o.packets = false;
+      const OutputImage single = render(s, o, &single_stats);
+      o.packets = true;
+      const OutputImage packet = render(s, o, &packet_stats);
+      ASSERT_EQ(single.channels, packet.channels) << name;
+      ASSERT_EQ(single.data.size(), packet.data.size()) << name;
+      long differing = 0;
+      for (size_t i = 0; i < single.data.size(); ++i) differing += single.data[i] != packet.data[i];
+      EXPECT_EQ(differing, 0) << name << " on " << threads << " threads";
+      EXPECT_EQ(single_stats.rays, packet_stats.rays) << name;
+      EXPECT_EQ(single_stats.nonfinite, packet_stats.nonfinite) << name;
+    }
+  }
+}
+
+// The footprint by ray cones and a crop window that starts off the block grid: the packet path takes the
+// window's own blocks, and the cone the camera starts is the same for every lane.
+TEST(PacketRender, SameBitsWithConesAndAnOddCrop) {
+  const SceneDescription s = load_scene_file((fs::path(test::source_dir()) / "scenes" / "default.json").string());
+  RenderOptions o = small(s, 2);
+  o.width = 40;
+  o.height = 30;
+  o.footprint = FootprintMethod::ConesAniso;
+  o.crop = PixelWindow{3, 5, 26, 24};
+  o.packets = false;
+  const OutputImage single = render(s, o);
+  o.packets = true;
+  const OutputImage packet = render(s, o);
+  EXPECT_EQ(single.data, packet.data);
+}
+
+}  // namespace
+}  // namespace tt
