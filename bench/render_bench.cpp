@@ -1,13 +1,18 @@
 // The renderer's throughput next to raw Embree on the same camera rays, 1 and 2 threads.
 //
-//   BM_Render/threads:T      a 1-spp trilinear render of a textured plane filling the view (ambient light
-//                            only, so every ray is a camera ray), scene and texture built beforehand
+//   BM_Render/threads:T/packets:P  a 1-spp trilinear render of a textured plane filling the view (ambient
+//                            light only, so every ray is a camera ray), scene and texture built beforehand;
+//                            P = 1: camera rays in 4x4 packets (RenderOptions::packets), 0: one at a time
 //   BM_RawIntersect/threads:T rtcIntersect1 on exactly those camera rays (the same pixel-sample positions),
 //                            tiled over TBB the same way, doing nothing with the hits
-// Both report rays/s. Targets: BM_Render >= 50% of BM_RawIntersect on one thread, and BM_Render on two
-// threads >= 1.8x one thread.
+//   BM_RawIntersect16/threads:T the same rays through rtcIntersect16 (coherent flag) in the render's 4x4
+//                            blocks, doing nothing with the hits
+// All report rays/s; the ratio BM_Render / BM_RawIntersect is worked out from the medians (docs/simd.md,
+// "Packets"). Targets: BM_Render >= 50% of BM_RawIntersect on one thread (>= 1.5x with packets, the
+// issue's aim), and BM_Render on two threads >= 1.8x one thread.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -64,7 +69,9 @@ RenderOptions bench_options(const SceneDescription& s) {
 void BM_Render(benchmark::State& state) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(state.range(0)));
   SceneDescription s = plane_scene();
-  Renderer renderer(s, bench_options(s));
+  RenderOptions o = bench_options(s);
+  o.packets = state.range(1) != 0;
+  Renderer renderer(s, o);
   uint64_t rays = 0;
   for (auto _ : state) {
     RenderStats stats;
@@ -74,10 +81,8 @@ void BM_Render(benchmark::State& state) {
   state.counters["rays/s"] = benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
 }
 
-void BM_RawIntersect(benchmark::State& state) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(state.range(0)));
-  SceneDescription s = plane_scene();
-  EmbreeScene scene(s);
+// The render's camera rays (1 spp, the same sample positions) as Embree rays, row by row.
+std::vector<RTCRay> camera_rays(const SceneDescription& s) {
   Camera cam(s.camera, kW, kH);
   RenderOptions o = bench_options(s);
   std::vector<RTCRay> rays(size_t(kW) * kH);
@@ -90,33 +95,88 @@ void BM_RawIntersect(benchmark::State& state) {
                  0.0f, 1e30f, ~0u, 0u, 0u};
     }
   }
-  constexpr int kTile = 16;
+  return rays;
+}
+
+constexpr int kTile = 16;  // the render's tiles
+constexpr int kBlock = 4;  // and its packets' blocks
+
+// Runs trace_tile(ctx, x0, y0) over the render's tiles on TBB, timing whole passes over the image.
+template <typename TraceTile>
+void raw_bench(benchmark::State& state, RTCIntersectContextFlags flags, TraceTile trace_tile) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(state.range(0)));
   const int tiles_x = kW / kTile, tiles = tiles_x * (kH / kTile);
   uint64_t traced = 0;
   for (auto _ : state) {
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& range) {
       RTCIntersectContext ctx;
       rtcInitIntersectContext(&ctx);
-      for (int tile = range.begin(); tile != range.end(); ++tile) {
-        const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
-        for (int y = y0; y < y0 + kTile; ++y) {
-          for (int x = x0; x < x0 + kTile; ++x) {
-            RTCRayHit rh;
-            rh.ray = rays[size_t(y) * kW + x];
-            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-            rtcIntersect1(scene.handle(), &ctx, &rh);
-            benchmark::DoNotOptimize(rh.hit.geomID);
-          }
-        }
-      }
+      ctx.flags = flags;
+      for (int tile = range.begin(); tile != range.end(); ++tile)
+        trace_tile(ctx, (tile % tiles_x) * kTile, (tile / tiles_x) * kTile);
     });
-    traced += rays.size();
+    traced += uint64_t(kW) * kH;
   }
   state.counters["rays/s"] = benchmark::Counter(double(traced), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BM_Render)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+void BM_RawIntersect(benchmark::State& state) {
+  SceneDescription s = plane_scene();
+  EmbreeScene scene(s);
+  const std::vector<RTCRay> rays = camera_rays(s);
+  raw_bench(state, RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT, [&](RTCIntersectContext& ctx, int x0, int y0) {
+    for (int y = y0; y < y0 + kTile; ++y) {
+      for (int x = x0; x < x0 + kTile; ++x) {
+        RTCRayHit rh;
+        rh.ray = rays[size_t(y) * kW + x];
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(scene.handle(), &ctx, &rh);
+        benchmark::DoNotOptimize(rh.hit.geomID);
+      }
+    }
+  });
+}
+
+void BM_RawIntersect16(benchmark::State& state) {
+  SceneDescription s = plane_scene();
+  EmbreeScene scene(s);
+  const std::vector<RTCRay> rays = camera_rays(s);
+  alignas(64) int valid[16];
+  std::fill(valid, valid + 16, -1);
+  raw_bench(state, RTC_INTERSECT_CONTEXT_FLAG_COHERENT, [&](RTCIntersectContext& ctx, int x0, int y0) {
+    for (int by = y0; by < y0 + kTile; by += kBlock) {
+      for (int bx = x0; bx < x0 + kTile; bx += kBlock) {
+        alignas(64) RTCRayHit16 rh;
+        for (int i = 0; i < 16; ++i) {
+          const RTCRay& r = rays[size_t(by + i / kBlock) * kW + bx + i % kBlock];
+          rh.ray.org_x[i] = r.org_x;
+          rh.ray.org_y[i] = r.org_y;
+          rh.ray.org_z[i] = r.org_z;
+          rh.ray.tnear[i] = r.tnear;
+          rh.ray.dir_x[i] = r.dir_x;
+          rh.ray.dir_y[i] = r.dir_y;
+          rh.ray.dir_z[i] = r.dir_z;
+          rh.ray.time[i] = r.time;
+          rh.ray.tfar[i] = r.tfar;
+          rh.ray.mask[i] = r.mask;
+          rh.ray.id[i] = r.id;
+          rh.ray.flags[i] = r.flags;
+          rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect16(valid, scene.handle(), &ctx, &rh);
+        benchmark::DoNotOptimize(rh.hit.geomID[0]);
+      }
+    }
+  });
+}
+
+BENCHMARK(BM_Render)
+    ->ArgNames({"threads", "packets"})
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RawIntersect)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RawIntersect16)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace tt
