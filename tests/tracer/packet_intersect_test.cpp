@@ -44,7 +44,7 @@ struct Counts {
 // Traces `rays` through intersect_packet in packets of random sizes and compares each lane with
 // intersect(); returns the single path's hits (for the secondary rays) through `hits_out`.
 void compare(const EmbreeScene& geom, const std::vector<Ray>& rays, std::mt19937& rng, Counts& c,
-             const std::string& where, std::vector<SurfaceHit>* hits_out = nullptr) {
+             const std::string& scene, const char* kind, std::vector<SurfaceHit>* hits_out = nullptr) {
   std::uniform_int_distribution<int> size(1, 37);
   for (size_t base = 0; base < rays.size();) {
     const int n = int(std::min<size_t>(size_t(size(rng)), rays.size() - base));
@@ -57,7 +57,7 @@ void compare(const EmbreeScene& geom, const std::vector<Ray>& rays, std::mt19937
       ++c.lanes;
       hit ? ++c.hits : ++c.misses;
       if (found[i] != hit || (hit && !same(single, packet[i]))) {
-        if (++c.mismatches <= 5) ADD_FAILURE() << where << ": ray " << base + i << " (lane " << i << " of " << n << "): single "
+        if (++c.mismatches <= 5) ADD_FAILURE() << scene << " " << kind << ": ray " << base + i << " (lane " << i << " of " << n << "): single "
                       << (hit ? "hit" : "miss") << " t=" << single.t << ", packet " << (found[i] ? "hit" : "miss")
                       << " t=" << packet[i].t;
       }
@@ -116,18 +116,16 @@ TEST(PacketIntersect, EveryLaneIsTheSingleRayResultOnEveryShippedScene) {
     // triangles can both report the hit.
     std::vector<Ray> edges;
     for (const ShapeDesc& shape : s.shapes) {
-      std::vector<glm::dvec3> p;
-      std::vector<uint32_t> idx;
-      if (shape.kind == ShapeDesc::Kind::Quad) {
-        const double hx = 0.5 * shape.size.x, hz = 0.5 * shape.size.y;
-        p = {{-hx, 0, -hz}, {hx, 0, hz}};  // the diagonal both triangles share
-        idx = {0, 1, 1};
-      } else if (shape.kind == ShapeDesc::Kind::Mesh) {
-        p = shape.mesh.positions;
-        idx = shape.mesh.indices;
-      }
-      if (idx.empty()) continue;
-      std::uniform_int_distribution<size_t> tri(0, idx.size() / 3 - 1);
+      const bool quad = shape.kind == ShapeDesc::Kind::Quad;
+      if (!quad && shape.kind != ShapeDesc::Kind::Mesh) continue;
+      const double hx = 0.5 * shape.size.x, hz = 0.5 * shape.size.y;
+      const glm::dvec3 diagonal[2] = {{-hx, 0, -hz}, {hx, 0, hz}};  // the edge the quad's triangles share
+      const uint32_t diagonal_idx[3] = {0, 1, 1};
+      const glm::dvec3* p = quad ? diagonal : shape.mesh.positions.data();
+      const uint32_t* idx = quad ? diagonal_idx : shape.mesh.indices.data();
+      const size_t triangles = quad ? 1 : shape.mesh.indices.size() / 3;
+      if (triangles == 0) continue;
+      std::uniform_int_distribution<size_t> tri(0, triangles - 1);
       std::uniform_int_distribution<int> corner(0, 2);
       std::uniform_real_distribution<double> along(0.0, 1.0);
       for (int i = 0; i < 3000; ++i) {
@@ -145,10 +143,10 @@ TEST(PacketIntersect, EveryLaneIsTheSingleRayResultOnEveryShippedScene) {
     Counts c;
     const std::string name = entry.path().filename().string();
     std::vector<SurfaceHit> first;
-    compare(geom, camera, rng, c, name + " camera", &first);
-    compare(geom, anywhere, rng, c, name + " anywhere");
-    compare(geom, inside, rng, c, name + " inside");
-    compare(geom, edges, rng, c, name + " edges");
+    compare(geom, camera, rng, c, name, "camera", &first);
+    compare(geom, anywhere, rng, c, name, "anywhere");
+    compare(geom, inside, rng, c, name, "inside");
+    compare(geom, edges, rng, c, name, "edges");
     for (const SurfaceHit& h : first) {
       Ray r;
       r.o = h.p;
@@ -158,7 +156,7 @@ TEST(PacketIntersect, EveryLaneIsTheSingleRayResultOnEveryShippedScene) {
       r.d = secondary.size() % 2 == 0 ? (glm::dot(d, h.ng) < 0.0 ? -d : d) : (glm::dot(d, h.ng) > 0.0 ? -d : d);
       secondary.push_back(r);
     }
-    compare(geom, secondary, rng, c, name + " secondary");
+    compare(geom, secondary, rng, c, name, "secondary");
     EXPECT_EQ(c.mismatches, 0) << name;
     // Not vacuous: both outcomes were compared (every scene has geometry the camera sees and space around).
     EXPECT_GT(c.hits, 500) << name;
