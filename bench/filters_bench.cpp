@@ -40,7 +40,7 @@
 #include <benchmark/benchmark.h>
 #include <cstdio>
 
-#include "bench/oblique_plane.h"
+#include "bench/lookup_sets.h"
 #include "texture/counted_lookup.h"
 #include "texture/error.h"
 #include "texture/filter_registry.h"
@@ -57,32 +57,12 @@
 namespace tt {
 namespace {
 
-constexpr int kTex = 1024;
+constexpr int kTex = bench::kSetTexture;
 constexpr size_t kChunk = 1024;
 
-TexturePtr texture() {
-  static const TexturePtr tex = [] {
-    std::mt19937 rng(42);
-    std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    Image img(kTex, kTex);
-    for (Texel& t : img.texels) t = Texel(u(rng), u(rng), u(rng), 1.0f);
-    return make_texture(std::move(img), "white noise 1024^2");
-  }();
-  return tex;
-}
-
-// Filters are built once (rip-maps and tables are not part of a lookup's cost).
 const TextureFilter& filter(const std::string& name, TexelLayout layout = TexelLayout::RowMajor,
                             TexelFormat format = TexelFormat::Float32) {
-  static std::map<std::tuple<std::string, TexelLayout, TexelFormat>, std::unique_ptr<TextureFilter>> made;
-  static std::mutex m;
-  std::lock_guard<std::mutex> lock(m);
-  auto& f = made[{name, layout, format}];
-  FilterOptions opt;
-  opt.texel_layout = layout;
-  opt.texel_format = format;
-  if (!f) f = make_filter(name, texture(), opt);
-  return *f;
+  return bench::cached_filter(bench::white_noise_texture(), name, layout, format);
 }
 
 // "ratioK" (cache measurement only): random uv, random orientation, minor axis 2 texels, major 2K texels.
@@ -101,24 +81,8 @@ const std::vector<Footprint>& ratio_set(int ratio) {
 }
 
 const std::vector<Footprint>& footprint_set(const std::string& set) {
-  static const std::vector<Footprint> plane = bench::ObliqueView{}.scan();
-  static const std::vector<Footprint> shuffled = [] {
-    std::vector<Footprint> s = plane;
-    std::shuffle(s.begin(), s.end(), std::mt19937(9));
-    return s;
-  }();
-  static const std::vector<Footprint> isotropic = [] {
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    std::vector<Footprint> s(plane.size());
-    for (Footprint& fp : s) {
-      const double w = 0.5 * std::pow(64.0, u(rng)) / kTex;
-      fp = {{u(rng), u(rng)}, {w, 0.0}, {0.0, w}};
-    }
-    return s;
-  }();
   if (set.rfind("ratio", 0) == 0) return ratio_set(std::stoi(set.substr(5)));
-  return set == "plane" ? plane : set == "shuffled" ? shuffled : isotropic;
+  return bench::lookup_set(set);
 }
 
 // Reads and distinct cache lines per lookup over the whole set (counting mode; not timed). Counted once per

@@ -10,11 +10,8 @@
 //   layout_bench --benchmark_filter=...   rows {scattered,shuffled}/{trilinear,ewa}/{row,tiled}/
 //                                         {float32,half,srgb8}, one thread, items/s
 #include <cmath>
-#include <map>
-#include <memory>
 #include <random>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -48,7 +45,6 @@ const std::vector<Footprint>& scattered() {
   return s;
 }
 
-// Built on first use and kept: each pyramid copy of the 4096^2 texture is 341 MiB in float32.
 // filters_bench's shuffled set (the receding plane's footprints in random order) with every Jacobian scaled
 // by 1024 / 4096: each footprint covers the texels it covers on the 1024^2 texture, so the lookups read
 // the levels of the same size in texels but now four times wider and taller than filters_bench's.
@@ -65,19 +61,10 @@ const std::vector<Footprint>& shuffled_plane() {
   return s;
 }
 
-const TextureFilter& filter(const std::string& name, TexelLayout layout, TexelFormat format) {
-  static std::map<std::tuple<std::string, TexelLayout, TexelFormat>, std::unique_ptr<TextureFilter>> made;
-  auto& f = made[{name, layout, format}];
-  FilterOptions opt;
-  opt.texel_layout = layout;
-  opt.texel_format = format;
-  if (!f) f = make_filter(name, big_noise(), opt);
-  return *f;
-}
-
 void lookups(benchmark::State& state, const std::string& set, const std::string& name, TexelLayout layout,
              TexelFormat format) {
-  const TextureFilter& f = filter(name, layout, format);
+  // Built on first use and kept: each pyramid copy of the 4096^2 texture is 341 MiB in float32.
+  const TextureFilter& f = bench::cached_filter(big_noise(), name, layout, format);
   const std::vector<Footprint>& fps = set == "scattered" ? scattered() : shuffled_plane();
   size_t at = 0;
   for (auto _ : state) {

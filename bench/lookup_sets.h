@@ -7,11 +7,16 @@
 // Same seeds as filters_bench, so a row here and a row there measure the same lookups.
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "bench/oblique_plane.h"
+#include "texture/filter_registry.h"
 #include "texture/texture.h"
 
 namespace tt::bench {
@@ -25,6 +30,23 @@ inline TexturePtr make_white_noise(int size, unsigned seed = 42) {
   Image img(size, size);
   for (Texel& t : img.texels) t = Texel(u(rng), u(rng), u(rng), 1.0f);
   return make_texture(std::move(img), "white noise " + std::to_string(size) + "^2");
+}
+
+// The filter `name` on `tex` with a layout and storage, built on first use and kept (pyramids, rip-maps and
+// tables are not part of a lookup's cost); safe to call from benchmark threads.
+inline const TextureFilter& cached_filter(const TexturePtr& tex, const std::string& name, TexelLayout layout,
+                                          TexelFormat format) {
+  static std::map<std::tuple<const Texture*, std::string, TexelLayout, TexelFormat>, std::unique_ptr<TextureFilter>> made;
+  static std::mutex m;
+  std::lock_guard<std::mutex> lock(m);
+  auto& f = made[{tex.get(), name, layout, format}];
+  if (!f) {
+    FilterOptions opt;
+    opt.texel_layout = layout;
+    opt.texel_format = format;
+    f = make_filter(name, tex, opt);
+  }
+  return *f;
 }
 
 inline TexturePtr white_noise_texture() {
