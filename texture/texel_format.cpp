@@ -4,6 +4,7 @@
 #include <cmath>
 
 #if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
 #include <immintrin.h>
 #define TT_HAVE_F16C_PATH 1
 #endif
@@ -51,8 +52,13 @@ uint16_t float_to_half(float f) {
 #ifdef TT_HAVE_F16C_PATH
 bool cpu_has_f16c() {
   static const bool yes = [] {
+    // F16C is a VEX instruction, so it needs the OS to save the AVX state too; __builtin_cpu_supports("avx")
+    // checks that (XGETBV). The F16C bit itself is read with CPUID leaf 1 (ECX bit 29): clang 14's
+    // __builtin_cpu_supports does not know the name "f16c".
     __builtin_cpu_init();  // may run before the runtime's own constructors
-    return __builtin_cpu_supports("f16c") != 0;
+    unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+    if (!__get_cpuid(1, &eax, &ebx, &ecx, &edx)) return false;
+    return __builtin_cpu_supports("avx") != 0 && (ecx & bit_F16C) != 0;
   }();
   return yes;
 }
