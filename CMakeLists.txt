@@ -12,6 +12,9 @@ endif()
 option(TT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TT_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang; see scripts/fuzz.sh)" OFF)
 option(TT_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+# The sanitizer builds turn this off: the benchmarks are not tests, and the benchmark layer's Python tests
+# exercise the same tracer that the Release build's `make test` already runs them against.
+option(TT_BENCH "Build the benchmarks (bench/) and test the benchmark layer (tests/bench)" ON)
 
 add_compile_options(-Wall -Wextra)
 if(TT_SANITIZE)
@@ -60,4 +63,6 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
-add_subdirectory(bench)
+if(TT_BENCH)
+  add_subdirectory(bench)
+endif()

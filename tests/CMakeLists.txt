@@ -23,4 +23,6 @@ if(TARGET cli_tests)
 endif()
 
 # The scale-out layer's Python tests (bench venv).
-add_subdirectory(bench)
+if(TT_BENCH)
+  add_subdirectory(bench)
+endif()
