@@ -12,7 +12,9 @@ jobs=${JOBS:-$(nproc)}
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_scene fuzz_image fuzz_lookup)
 
-CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTT_FUZZ=ON >/dev/null
+# -O1 -g1 as the Makefile's other sanitizer builds: faster to build, and stack traces keep their lines.
+CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DTT_FUZZ=ON >/dev/null
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 
 # OIIO 2.4's TextureSystem::destroy (at exit, oiio filter) trips new_delete_type_mismatch inside the library,
