@@ -88,6 +88,9 @@ EwaFilter::Scan EwaFilter::scan(int level, glm::dvec2 uv, const double e0[3]) co
   const double half_outer = std::sqrt(s.by_columns ? e.xx : e.yy);
   s.o0 = ceil_to_int(s.co - half_outer);
   s.o1 = floor_to_int(s.co + half_outer);
+  const double half_inner = std::sqrt(s.by_columns ? e.yy : e.xx);
+  s.i0 = ceil_to_int(s.ci - half_inner);
+  s.i1 = floor_to_int(s.ci + half_inner);
   return s;
 }
 
@@ -120,7 +123,39 @@ Texel EwaFilter::average(const Scan& s, long long* texels) const {
   glm::vec4 sum(0.0f);
   float wsum = 0.0f;
   long long read = 0;
-  for (int64_t o = s.o0; o <= s.o1; ++o) {
+  // A small ellipse away from the edges: the texels of its bounding box, each tested against r^2 <= 1,
+  // with no per-line span (see the header). Chosen by geometry alone, so every layout, storage and
+  // counting mode sums the same texels in the same order.
+  const bool block = s.o0 >= 0 && s.o1 < n_outer && s.i0 >= 0 && s.i1 < n_inner && s.i1 - s.i0 < kBlockSide;
+  if (block) {
+    const bool fast = f32 && detail::active_counter == nullptr && img.layout == TexelLayout::RowMajor;
+    const ptrdiff_t stride = by_columns ? ptrdiff_t(img.width) : 1;
+    const float step2 = float(2.0 * a);
+    for (int64_t o = s.o0; o <= s.o1; ++o) {
+      const double d_o = double(o) - co;
+      const size_t outer_part = by_columns ? img.col_part(o) : img.row_part(o);
+      const Texel* t = fast ? f32 + outer_part + s.i0 * stride : nullptr;
+      const double di0 = double(s.i0) - ci;
+      float r2 = float(a * di0 * di0 + 2.0 * B * di0 * d_o + c * d_o * d_o);
+      float step = float(a * (2.0 * di0 + 1.0) + 2.0 * B * d_o);
+      for (int64_t i = s.i0; i <= s.i1; ++i, r2 += step, step += step2) {
+        const Texel* here = t;
+        if (fast) t += stride;
+        if (!(r2 <= 1.0f)) continue;  // outside the ellipse: not read, as in the line scan
+        const float w = weight(std::max(r2, 0.0f));
+        ++read;
+        wsum += w;
+        if (fast) {
+          sum += w * *here;
+        } else {
+          const size_t slot = outer_part + (by_columns ? img.row_part(i) : img.col_part(i));
+          note_read(img.address(slot), img.texel_bytes());
+          sum += w * img.texel(slot);
+        }
+      }
+    }
+  }
+  for (int64_t o = s.o0; o <= s.o1 && !block; ++o) {
     const double d_o = double(o) - co;
     // The line's span: a di^2 + 2 B d_o di + c d_o^2 <= 1, a quadratic in di.
     const double disc = B * B * d_o * d_o - a * (c * d_o * d_o - 1.0);

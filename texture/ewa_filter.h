@@ -44,7 +44,12 @@
 // scanned in lines along its wider extent (rows or columns), r^2 is updated along each line by forward
 // differences (r^2(i + 1) - r^2(i) is linear in i), the line's wrapped index is found once per line, and
 // sums are kept in float like the texels (at most 2 * ewa_max_texels terms, so
-// the rounding is < 1e-4 relative in the worst case and ~1e-6 typically).
+// the rounding is < 1e-4 relative in the worst case and ~1e-6 typically). A small ellipse (bounding box
+// at most kBlockSide texels along its lines) away from the level's edges skips the per-line span: every
+// texel of the box is tested against r^2 <= 1 on the same forward differences. Isotropic footprints have
+// ~16 lines of 0-3 texels a lookup, and the span's square root, rounding and loop exit cost more than
+// testing the few box corners outside. The choice depends on geometry only, so layouts, storages and
+// counting mode still sum the same texels in the same order (tests/texture/texel_layout_test.cpp).
 #include <array>
 
 #include "texture/filter.h"
@@ -67,6 +72,7 @@ class EwaFilter final : public TextureFilter {
     glm::dvec2 uv{0.0};
     double a = 0.0, B = 0.0, c = 0.0, ci = 0.0, co = 0.0;
     int64_t n_inner = 0, n_outer = 0, o0 = 0, o1 = -1;
+    int64_t i0 = 0, i1 = -1;  // the ellipse's bounding box along the lines
     Wrap wrap_inner = Wrap::Repeat, wrap_outer = Wrap::Repeat;
     bool by_columns = false;
   };
@@ -80,6 +86,7 @@ class EwaFilter final : public TextureFilter {
   double box_texels(int level, const double e0[3]) const;
 
   static constexpr int kWeightTableSize = 256;
+  static constexpr int64_t kBlockSide = 6;  // ellipses whose box is at most this wide along the lines
   float weight(float r2) const;  // exp(-alpha r2) - exp(-alpha) for r2 in [0, 1], from the table
 
   TexturePtr tex_;
