@@ -23,6 +23,7 @@
 
 #include "tracer/camera.h"
 #include "tracer/embree_scene.h"
+#include "tracer/ray_packet.h"
 #include "tracer/render.h"
 #include "tracer/sampling.h"
 
@@ -148,19 +149,7 @@ void BM_RawIntersect16(benchmark::State& state) {
       for (int bx = x0; bx < x0 + kTile; bx += kBlock) {
         alignas(64) RTCRayHit16 rh;
         for (int i = 0; i < 16; ++i) {
-          const RTCRay& r = rays[size_t(by + i / kBlock) * kW + bx + i % kBlock];
-          rh.ray.org_x[i] = r.org_x;
-          rh.ray.org_y[i] = r.org_y;
-          rh.ray.org_z[i] = r.org_z;
-          rh.ray.tnear[i] = r.tnear;
-          rh.ray.dir_x[i] = r.dir_x;
-          rh.ray.dir_y[i] = r.dir_y;
-          rh.ray.dir_z[i] = r.dir_z;
-          rh.ray.time[i] = r.time;
-          rh.ray.tfar[i] = r.tfar;
-          rh.ray.mask[i] = r.mask;
-          rh.ray.id[i] = r.id;
-          rh.ray.flags[i] = r.flags;
+          set_packet_lane(rh.ray, i, rays[size_t(by + i / kBlock) * kW + bx + i % kBlock]);
           rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
         }
         rtcIntersect16(valid, scene.handle(), &ctx, &rh);

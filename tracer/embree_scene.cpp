@@ -10,6 +10,7 @@
 
 #include "texture/error.h"
 #include "texture/parallel.h"
+#include "tracer/ray_packet.h"
 
 namespace tt {
 namespace {
@@ -379,18 +380,8 @@ void EmbreeScene::intersect_packet(const Ray* rays, int n, SurfaceHit* hits, boo
       // left in the packet either).
       const Ray& r = rays[base + std::min(i, lanes - 1)];
       const RTCRayHit one = make_rayhit(r, float(std::max(r.tmin, 0.0)));  // intersect()'s first attempt
-      rh.ray.org_x[i] = one.ray.org_x;
-      rh.ray.org_y[i] = one.ray.org_y;
-      rh.ray.org_z[i] = one.ray.org_z;
-      rh.ray.dir_x[i] = one.ray.dir_x;
-      rh.ray.dir_y[i] = one.ray.dir_y;
-      rh.ray.dir_z[i] = one.ray.dir_z;
-      rh.ray.tnear[i] = one.ray.tnear;
-      rh.ray.tfar[i] = one.ray.tfar;
-      rh.ray.time[i] = one.ray.time;
-      rh.ray.mask[i] = one.ray.mask;
+      set_packet_lane(rh.ray, i, one.ray);
       rh.ray.id[i] = unsigned(i);
-      rh.ray.flags[i] = one.ray.flags;
       rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
       rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
       rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
