@@ -8,7 +8,8 @@ target_link_libraries(texture PUBLIC glm::glm TBB::tbb PRIVATE OpenImageIO::Open
 # its own flags, the rest of the library stays baseline x86-64 and picks a kernel at run time.
 # -ffp-contract=off: the kernels must round like the scalar path (no fused multiply-add).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set(tt_simd_avx2 ${CMAKE_CURRENT_SOURCE_DIR}/simd/trilinear_avx2.cpp ${CMAKE_CURRENT_SOURCE_DIR}/simd/sat_avx2.cpp)
+  set(tt_simd_avx2 ${CMAKE_CURRENT_SOURCE_DIR}/simd/trilinear_avx2.cpp ${CMAKE_CURRENT_SOURCE_DIR}/simd/sat_avx2.cpp
+                    ${CMAKE_CURRENT_SOURCE_DIR}/simd/ewa_block_avx2.cpp)
   set(tt_simd_avx512 ${CMAKE_CURRENT_SOURCE_DIR}/simd/trilinear_avx512.cpp)
   target_sources(texture PRIVATE ${tt_simd_avx2} ${tt_simd_avx512})
   set_source_files_properties(${tt_simd_avx2} PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
@@ -16,3 +17,5 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
                               "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mavx2;-mfma;-ffp-contract=off")
   target_compile_definitions(texture PRIVATE TT_X86_KERNELS=1)
 endif()
+# EWA's scalar block kernel is the specification its AVX2 one matches bit for bit: no contraction either.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/ewa_block.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

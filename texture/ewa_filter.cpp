@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
+#include "texture/batch_lookup.h"
 #include "texture/footprint_axes.h"
 #include "texture/lod.h"
 #include "texture/sample.h"
@@ -16,11 +18,17 @@ EwaFilter::EwaFilter(TexturePtr tex, const FilterOptions& opt)
       max_aniso_(std::max(1, opt.max_aniso)),
       alpha_(opt.ewa_alpha > 0.0 ? opt.ewa_alpha : 2.0),
       radius2_(opt.ewa_radius > 0.0 ? opt.ewa_radius * opt.ewa_radius : 1.0),
-      max_texels_(std::max(16, opt.ewa_max_texels)) {
+      max_texels_(std::max(16, opt.ewa_max_texels)),
+      exp2_scale_(float(-alpha_ * 1.4426950408889634)),  // log2(e)
+      edge_(ewa_block_edge(exp2_scale_)),
+      block_kernel_(ewa_block_kernel(active_simd_path())) {
   const double edge = std::exp(-alpha_);  // weights fall to 0 at r = 1: no pop as a texel enters
   for (int i = 0; i <= kWeightTableSize; ++i)
     weights_[i] = float(std::exp(-alpha_ * double(i) / kWeightTableSize) - edge);
   weights_[kWeightTableSize + 1] = 0.0f;
+  for (int k = 0; k < pyramid_->levels(); ++k)
+    level_scale_.emplace_back(double(pyramid_->level(k).width) / tex_->width(),
+                              double(pyramid_->level(k).height) / tex_->height());
 }
 
 float EwaFilter::weight(float r2) const {
@@ -54,25 +62,19 @@ LevelForm level_form(const double e0[3], double sx, double sy, double alpha) {
 
 }  // namespace
 
-double EwaFilter::box_texels(int level, const double e0[3]) const {
+EwaFilter::Scan EwaFilter::scan(int level, glm::dvec2 uv, glm::dvec2 reduced, const double e0[3]) const {
   const Image& img = pyramid_->level(level);
-  const LevelForm e = level_form(e0, double(img.width) / tex_->width(), double(img.height) / tex_->height(), alpha_);
-  // The ellipse x^T E^-1 x <= 1 spans +-sqrt(E_xx) in x and +-sqrt(E_yy) in y.
-  return (2.0 * std::sqrt(e.xx) + 1.0) * (2.0 * std::sqrt(e.yy) + 1.0);
-}
-
-EwaFilter::Scan EwaFilter::scan(int level, glm::dvec2 uv, const double e0[3]) const {
-  const Image& img = pyramid_->level(level);
-  const LevelForm e = level_form(e0, double(img.width) / tex_->width(), double(img.height) / tex_->height(), alpha_);
+  const LevelForm e = level_form(e0, level_scale_[size_t(level)].x, level_scale_[size_t(level)].y, alpha_);
   // Inverse of E: the coefficients of r^2 = A x^2 + 2 B x y + C y^2. det >= (alpha/2)^2 > 0.
   const double det = e.xx * e.yy - e.xy * e.xy;
-  const double A = e.yy / det, B = -e.xy / det, C = e.xx / det;
-  const double cx = reduce_coordinate(uv.x, wrap_.u) * img.width - 0.5;  // centre in texel-index units
-  const double cy = reduce_coordinate(uv.y, wrap_.v) * img.height - 0.5;
+  const double inv_det = 1.0 / det;
+  const double A = e.yy * inv_det, B = -e.xy * inv_det, C = e.xx * inv_det;
+  const double cx = reduced.x * img.width - 0.5;  // centre in texel-index units
+  const double cy = reduced.y * img.height - 0.5;
   // Scan lines run along the ellipse's wider extent, so that a tall thin ellipse (the receding plane's)
   // costs a few long lines rather than many lines of one or two texels, each with its own square root.
   // The "outer" axis indexes the lines, the "inner" one runs along them.
-  Scan s;
+  Scan s;  // every member set below
   s.img = &img;
   s.uv = uv;
   s.by_columns = e.yy > e.xx;
@@ -91,6 +93,7 @@ EwaFilter::Scan EwaFilter::scan(int level, glm::dvec2 uv, const double e0[3]) co
   const double half_inner = std::sqrt(s.by_columns ? e.yy : e.xx);
   s.i0 = ceil_to_int(s.ci - half_inner);
   s.i1 = floor_to_int(s.ci + half_inner);
+  s.box_texels = (2.0 * half_inner + 1.0) * (2.0 * half_outer + 1.0);
   return s;
 }
 
@@ -99,6 +102,21 @@ void EwaFilter::prefetch(const Scan& s) const {
   // misses of every line (of both levels) in flight together, instead of each line's after the previous
   // line's sums. Two texels either side of the centre: the lines of 16-byte texels hold four.
   const Image& img = *s.img;
+  if (is_block(s)) {
+    // A box inside the level: every 64-byte line it covers, row by row (rows are what memory holds
+    // together; a column scan's lines are columns, each texel of them in a row-major line of its own).
+    // Row-major lines hold 64 / texel_bytes texels of a row; tiled ones at least 2 x 2.
+    const bool tiled = img.layout == TexelLayout::Tiled;
+    const int64_t x0 = s.by_columns ? s.o0 : s.i0, x1 = s.by_columns ? s.o1 : s.i1;
+    const int64_t y0 = s.by_columns ? s.i0 : s.o0, y1 = s.by_columns ? s.i1 : s.o1;
+    const int64_t step_x = tiled ? 2 : int64_t(64 / img.texel_bytes()), step_y = tiled ? 2 : 1;
+    for (int64_t y = y0; y <= y1 + step_y - 1; y += step_y) {
+      const size_t row = img.row_part(std::min(y, y1));
+      for (int64_t x = x0; x < x1; x += step_x) __builtin_prefetch(img.address(row + img.col_part(x)));
+      __builtin_prefetch(img.address(row + img.col_part(x1)));
+    }
+    return;
+  }
   const int64_t mid = int64_t(s.ci);
   for (int64_t o = s.o0; o <= s.o1; ++o) {
     const int64_t oi = wrap_index(o, s.n_outer, s.wrap_outer);
@@ -111,7 +129,54 @@ void EwaFilter::prefetch(const Scan& s) const {
   }
 }
 
-Texel EwaFilter::average(const Scan& s, long long* texels) const {
+void EwaFilter::block_sum(const Scan& s, simd::EwaBlockSum& r) const {
+  const Image& img = *s.img;
+  const bool by_columns = s.by_columns;
+  const int n_inner = int(s.i1 - s.i0 + 1), n_outer = int(s.o1 - s.o0 + 1);
+  const auto outer_part = [&](int64_t o) { return by_columns ? img.col_part(o) : img.row_part(o); };
+  const auto inner_part = [&](int64_t i) { return by_columns ? img.row_part(i) : img.col_part(i); };
+  simd::EwaBlockView v;
+  v.n_inner = n_inner;
+  v.n_outer = n_outer;
+  v.a = float(s.a);
+  v.b = float(2.0 * s.B);
+  v.c = float(s.c);
+  v.d0 = float(double(s.i0) - s.ci);
+  v.e0 = float(double(s.o0) - s.co);
+  v.exp2_scale = exp2_scale_;
+  v.edge = edge_;
+  alignas(32) float box[simd::kEwaBlockMax * simd::kEwaBlockMax * 4];
+  if (img.format == TexelFormat::Float32 && img.layout == TexelLayout::RowMajor) {  // read in place
+    const ptrdiff_t row = 4 * ptrdiff_t(img.width);
+    v.texels = &img.texels[outer_part(s.o0) + inner_part(s.i0)].x;
+    v.inner_stride = by_columns ? row : 4;
+    v.outer_stride = by_columns ? 4 : row;
+  } else {  // copied (and decoded) into the box first: the same values, so the same sums
+    for (int o = 0; o < n_outer; ++o) {
+      const size_t line = outer_part(s.o0 + o);
+      for (int k = 0; k < n_inner; ++k) {
+        const Texel t = img.texel(line + inner_part(s.i0 + k));
+        std::memcpy(box + (o * simd::kEwaBlockMax + k) * 4, &t, sizeof t);
+      }
+    }
+    v.texels = box;
+    v.inner_stride = 4;
+    v.outer_stride = 4 * simd::kEwaBlockMax;
+  }
+  block_kernel_(v, r);
+  if (detail::active_counter == nullptr) [[likely]]
+    return;
+  for (int o = 0; o < n_outer; ++o)  // counting mode: the texels inside the ellipse, as the line scan notes them
+    for (int k = 0; k < n_inner; ++k)
+      if (r.inside[o] >> k & 1) note_read(img.address(outer_part(s.o0 + o) + inner_part(s.i0 + k)), img.texel_bytes());
+}
+
+bool EwaFilter::is_block(const Scan& s) {
+  return s.o0 >= 0 && s.o1 < s.n_outer && s.i0 >= 0 && s.i1 < s.n_inner && s.i1 - s.i0 < kBlockSide &&
+         s.o1 - s.o0 < simd::kEwaBlockMax;
+}
+
+void EwaFilter::line_sum(const Scan& s, glm::vec4& sum, float& wsum, long long& read) const {
   const Image& img = *s.img;
   const double a = s.a, B = s.B, c = s.c, ci = s.ci, co = s.co, inv_a = 1.0 / a;
   const int64_t n_inner = s.n_inner, n_outer = s.n_outer;
@@ -120,42 +185,7 @@ Texel EwaFilter::average(const Scan& s, long long* texels) const {
   // Float32 storage, or null for half / srgb8 levels. Held in a register: note_read may write memory, so
   // img.format and img.texels would otherwise be loaded again for every texel.
   const Texel* const f32 = img.format == TexelFormat::Float32 ? img.texels.data() : nullptr;
-  glm::vec4 sum(0.0f);
-  float wsum = 0.0f;
-  long long read = 0;
-  // A small ellipse away from the edges: the texels of its bounding box, each tested against r^2 <= 1,
-  // with no per-line span (see the header). Chosen by geometry alone, so every layout, storage and
-  // counting mode sums the same texels in the same order.
-  const bool block = s.o0 >= 0 && s.o1 < n_outer && s.i0 >= 0 && s.i1 < n_inner && s.i1 - s.i0 < kBlockSide;
-  if (block) {
-    const bool fast = f32 && detail::active_counter == nullptr && img.layout == TexelLayout::RowMajor;
-    const ptrdiff_t stride = by_columns ? ptrdiff_t(img.width) : 1;
-    const float step2 = float(2.0 * a);
-    for (int64_t o = s.o0; o <= s.o1; ++o) {
-      const double d_o = double(o) - co;
-      const size_t outer_part = by_columns ? img.col_part(o) : img.row_part(o);
-      const Texel* t = fast ? f32 + outer_part + s.i0 * stride : nullptr;
-      const double di0 = double(s.i0) - ci;
-      float r2 = float(a * di0 * di0 + 2.0 * B * di0 * d_o + c * d_o * d_o);
-      float step = float(a * (2.0 * di0 + 1.0) + 2.0 * B * d_o);
-      for (int64_t i = s.i0; i <= s.i1; ++i, r2 += step, step += step2) {
-        const Texel* here = t;
-        if (fast) t += stride;
-        if (!(r2 <= 1.0f)) continue;  // outside the ellipse: not read, as in the line scan
-        const float w = weight(std::max(r2, 0.0f));
-        ++read;
-        wsum += w;
-        if (fast) {
-          sum += w * *here;
-        } else {
-          const size_t slot = outer_part + (by_columns ? img.row_part(i) : img.col_part(i));
-          note_read(img.address(slot), img.texel_bytes());
-          sum += w * img.texel(slot);
-        }
-      }
-    }
-  }
-  for (int64_t o = s.o0; o <= s.o1 && !block; ++o) {
+  for (int64_t o = s.o0; o <= s.o1; ++o) {
     const double d_o = double(o) - co;
     // The line's span: a di^2 + 2 B d_o di + c d_o^2 <= 1, a quadratic in di.
     const double disc = B * B * d_o * d_o - a * (c * d_o * d_o - 1.0);
@@ -191,16 +221,36 @@ Texel EwaFilter::average(const Scan& s, long long* texels) const {
       }
     }
   }
+}
+
+Texel EwaFilter::average(const Scan& s, long long* texels) const {
+  glm::vec4 sum(0.0f);
+  float wsum = 0.0f;
+  long long read = 0;
+  // A small ellipse away from the edges: the texels of its bounding box in one vector pass (see the
+  // header). Chosen by geometry alone, so every layout, storage and counting mode sums the same texels in
+  // the same order.
+  if (is_block(s)) {
+    simd::EwaBlockSum r;
+    block_sum(s, r);
+    sum = glm::vec4(r.sum[0], r.sum[1], r.sum[2], r.sum[3]);
+    wsum = r.wsum;
+    read = r.count;
+  } else {
+    line_sum(s, sum, wsum, read);
+  }
   if (texels) *texels += read;
   if (!(wsum > 0.0)) {
     if (texels) *texels += 4;
-    return sample_bilinear(img, s.uv, wrap_);
+    return sample_bilinear(*s.img, s.uv, wrap_);
   }
   return sum / wsum;
 }
 
 Texel EwaFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   const int top = pyramid_->levels() - 1;
+  // The centre in [0, 1)^2 (or the clamp range), shared by both levels.
+  const glm::dvec2 reduced(reduce_coordinate(fp.uv.x, wrap_.u), reduce_coordinate(fp.uv.y, wrap_.v));
   const FootprintAxes ax = footprint_axes(fp, tex_->width(), tex_->height());
   long long texels = 0;
   if (!ax.finite()) {
@@ -221,23 +271,24 @@ Texel EwaFilter::lookup(const Footprint& fp, LookupStats* stats) const {
                         radius2_ * (a2 * u1.y * u1.y + b2 * u2.y * u2.y)};
   LevelBlend b = blend_levels(lod, top + 1);
   // Texel cap: move both levels up until the finer one fits (each level up quarters the count).
-  while (b.fine < top && box_texels(b.fine, e0) > max_texels_) {
+  Scan fine_scan = scan(b.fine, fp.uv, reduced, e0);
+  while (fine_scan.box_texels > max_texels_ && b.fine < top) {
     lod = std::max(lod, double(b.fine)) + 1.0;
     b = blend_levels(lod, top + 1);
+    fine_scan = scan(b.fine, fp.uv, reduced, e0);
   }
   if (stats) stats->lod = lod;
-  if (box_texels(b.fine, e0) > max_texels_) {  // only at the coarsest level: its bilinear read
+  if (fine_scan.box_texels > max_texels_) {  // only at the coarsest level: its bilinear read
     if (stats) {
       stats->add_level(top, 1.0);
       stats->texels += 4;
     }
     return sample_bilinear(pyramid_->level(top), fp.uv, wrap_);
   }
-  const Scan fine_scan = scan(b.fine, fp.uv, e0);
   prefetch(fine_scan);
   Scan coarse_scan;
   if (b.t > 0.0) {
-    coarse_scan = scan(b.coarse, fp.uv, e0);
+    coarse_scan = scan(b.coarse, fp.uv, reduced, e0);
     prefetch(coarse_scan);
   }
   Texel fine = average(fine_scan, &texels);

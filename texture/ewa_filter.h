@@ -44,14 +44,22 @@
 // scanned in lines along its wider extent (rows or columns), r^2 is updated along each line by forward
 // differences (r^2(i + 1) - r^2(i) is linear in i), the line's wrapped index is found once per line, and
 // sums are kept in float like the texels (at most 2 * ewa_max_texels terms, so
-// the rounding is < 1e-4 relative in the worst case and ~1e-6 typically). A small ellipse (bounding box
-// at most kBlockSide texels along its lines) away from the level's edges skips the per-line span: every
-// texel of the box is tested against r^2 <= 1 on the same forward differences. Isotropic footprints have
-// ~16 lines of 0-3 texels a lookup, and the span's square root, rounding and loop exit cost more than
-// testing the few box corners outside. The choice depends on geometry only, so layouts, storages and
-// counting mode still sum the same texels in the same order (tests/texture/texel_layout_test.cpp).
+// the rounding is < 1e-4 relative in the worst case and ~1e-6 typically).
+//
+// Small ellipses. A level whose box is at most kBlockSide (8) texels along its lines and 8 lines, inside
+// the level, goes through the block kernel instead (texture/ewa_block.h): all 8 positions of a line at
+// once in one vector, r^2 evaluated directly, the weight from a polynomial exp (2.2e-7 relative, no
+// table), texels outside the ellipse masked, no per-line span. Isotropic footprints have ~16 lines of 0-3
+// texels a lookup, where the span's square root, rounding and loop exit cost more than the texels. The
+// choice depends on geometry only, and boxes of every layout and storage are summed by the same kernel
+// (read in place for row-major float32, copied and decoded first otherwise), so layouts, storages and
+// counting mode give the same bits (tests/texture/texel_layout_test.cpp); the AVX2 kernel and its scalar
+// fallback agree bit for bit too (tests/texture/ewa_block_test.cpp). The two paths' weights differ by
+// less than the table's 6e-6.
 #include <array>
+#include <vector>
 
+#include "texture/ewa_block.h"
 #include "texture/filter.h"
 #include "texture/texture.h"
 
@@ -67,26 +75,35 @@ class EwaFilter final : public TextureFilter {
  private:
   // One level's ellipse as scan lines: r^2 = a i^2 + 2 B i o + c o^2 about the centre (ci, co) in texel
   // indices, lines o0..o1 along the outer axis (columns when by_columns, else rows).
+  // No default values: scan() sets every member, and lookup() leaves the coarse level's unset when it
+  // reads one level only (zeroing ~100 bytes a lookup showed in the profile).
   struct Scan {
-    const Image* img = nullptr;
-    glm::dvec2 uv{0.0};
-    double a = 0.0, B = 0.0, c = 0.0, ci = 0.0, co = 0.0;
-    int64_t n_inner = 0, n_outer = 0, o0 = 0, o1 = -1;
-    int64_t i0 = 0, i1 = -1;  // the ellipse's bounding box along the lines
-    Wrap wrap_inner = Wrap::Repeat, wrap_outer = Wrap::Repeat;
-    bool by_columns = false;
+    const Image* img;
+    glm::dvec2 uv;
+    double a, B, c, ci, co;
+    int64_t n_inner, n_outer, o0, o1;
+    int64_t i0, i1;  // the ellipse's bounding box along the lines
+    double box_texels;  // texels in the bounding box (with the reconstruction term), for the cap
+    Wrap wrap_inner, wrap_outer;
+    bool by_columns;
   };
-  // The scan of `level` for the level-0 quadratic form e0 (symmetric 2x2: xx, xy, yy).
-  Scan scan(int level, glm::dvec2 uv, const double e0[3]) const;
+  // The scan of `level` for the level-0 quadratic form e0 (symmetric 2x2: xx, xy, yy) about uv, whose
+  // coordinates reduced by the wrap modes are `reduced`.
+  Scan scan(int level, glm::dvec2 uv, glm::dvec2 reduced, const double e0[3]) const;
   // Asks the memory system for the scan's lines (no effect on the result).
   void prefetch(const Scan& s) const;
   // The Gaussian-weighted average over the scan. Adds the texels read to *texels.
   Texel average(const Scan& s, long long* texels) const;
-  // Texels in the bounding box of the level's ellipse (with the reconstruction term).
-  double box_texels(int level, const double e0[3]) const;
+  // Whether the scan takes the block kernel: a small ellipse whose box lies inside the level.
+  static bool is_block(const Scan& s);
+  // The line scan's sums (any ellipse, wrapping, every layout and storage); adds to sum, wsum, read.
+  [[gnu::noinline]] void line_sum(const Scan& s, glm::vec4& sum, float& wsum, long long& read) const;
+  // The same for a small ellipse inside the level, through the block kernel (texture/ewa_block.h); counts
+  // its reads in counting mode.
+  void block_sum(const Scan& s, simd::EwaBlockSum& r) const;
 
   static constexpr int kWeightTableSize = 256;
-  static constexpr int64_t kBlockSide = 6;  // ellipses whose box is at most this wide along the lines
+  static constexpr int64_t kBlockSide = simd::kEwaBlockMax;  // ellipses whose box is at most this wide along the lines
   float weight(float r2) const;  // exp(-alpha r2) - exp(-alpha) for r2 in [0, 1], from the table
 
   TexturePtr tex_;
@@ -97,6 +114,10 @@ class EwaFilter final : public TextureFilter {
   double radius2_;  // ewa_radius squared
   double max_texels_;
   std::array<float, kWeightTableSize + 2> weights_;  // one past the end, so r2 = 1 needs no branch
+  float exp2_scale_;  // the block kernel's weight: 2^(exp2_scale_ r^2) - edge_
+  float edge_;
+  EwaBlockKernel block_kernel_;
+  std::vector<glm::dvec2> level_scale_;  // level k's size over level 0's, per axis
 };
 
 }  // namespace tt

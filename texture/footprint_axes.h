@@ -29,6 +29,14 @@ struct FootprintAxes {
   bool finite() const { return std::isfinite(major); }
 };
 
+// |(x, y)|: sqrt(x^2 + y^2) where the squares neither overflow nor underflow (within 1 ulp of hypot, at a
+// fraction of its cost: hypot scales its arguments in a library call), 0 for (0, 0), std::hypot elsewhere.
+inline double axes_hypot(double x, double y) {
+  const double s = x * x + y * y;
+  if (s > 1e-290 && s < 1e290) return std::sqrt(s);
+  return x == 0.0 && y == 0.0 ? 0.0 : std::hypot(x, y);  // square footprints have both 0
+}
+
 inline FootprintAxes footprint_axes(const Footprint& fp, int w, int h) {
   const double m00 = fp.dx.x * w, m01 = fp.dy.x * w;  // rows of M: u in texels, v in texels
   const double m10 = fp.dx.y * h, m11 = fp.dy.y * h;
@@ -39,14 +47,14 @@ inline FootprintAxes footprint_axes(const Footprint& fp, int w, int h) {
     return r;
   }
   const double half_diff = 0.5 * (a - c);
-  const double root = std::hypot(half_diff, b);
+  const double root = axes_hypot(half_diff, b);
   const double l1 = 0.5 * (a + c) + root;
   r.major = std::sqrt(l1);
   if (!(r.major > 0.0)) return r;  // J = 0
   r.minor = std::min(r.major, std::abs(m00 * m11 - m01 * m10) / r.major);
   // Eigenvector of M M^T for l1, from whichever row of (M M^T - l1 I) is better conditioned.
   glm::dvec2 v = a >= c ? glm::dvec2(l1 - c, b) : glm::dvec2(b, l1 - a);
-  const double len = std::hypot(v.x, v.y);
+  const double len = axes_hypot(v.x, v.y);
   r.major_dir = len > 0.0 ? v / len : glm::dvec2(1.0, 0.0);
   return r;
 }

@@ -55,4 +55,36 @@ struct SatView {
 void sat_boxes_avx2(const SatView& t, const double* x1, const double* x2, const double* y1, const double* y2,
                     size_t n, float* out);
 
+// EWA's small-ellipse block (texture/ewa_block.h): Gaussian-weighted sums over a box of at most
+// kEwaBlockMax x kEwaBlockMax texels. The AVX2 kernel and the scalar one (texture/ewa_block.cpp) round
+// the same operations in the same order, so they agree bit for bit (tests/texture/ewa_block_test.cpp).
+inline constexpr int kEwaBlockMax = 8;
+
+struct EwaBlockView {
+  const float* texels;      // the box's first texel (line 0, position 0), 4 floats
+  ptrdiff_t inner_stride;   // floats from a texel to the next along a line
+  ptrdiff_t outer_stride;   // floats from a line to the next
+  int32_t n_inner;          // texels a line, 1 .. kEwaBlockMax
+  int32_t n_outer;          // lines, 1 .. kEwaBlockMax
+  // r^2 at position k of line o: (a d + b e) d + c e^2, d = d0 + k, e = e0 + o (offsets from the centre)
+  float a, b, c, d0, e0;
+  float exp2_scale;         // -alpha log2(e): exp(-alpha r^2) = 2^(exp2_scale r^2)
+  float edge;               // exp(-alpha) as the kernels compute it (ewa_block_edge), subtracted: w(1) = 0
+};
+
+// The weight's 2^f polynomial (texture/ewa_block.h), constant term first, and the shift that rounds a
+// float to an integer.
+inline constexpr float kExp2Poly[6] = {1.0000001192092896f, 0.6931469440460205f, 0.24022121727466583f,
+                                       0.05550742521882057f, 0.009675459936261177f, 0.0013266970636323094f};
+inline constexpr float kExp2Shift = 12582912.0f;  // 1.5 * 2^23
+
+struct EwaBlockSum {
+  float sum[4];                    // sum of w * texel over the texels with r^2 <= 1
+  float wsum;                      // sum of their weights
+  int32_t count;                   // how many
+  uint8_t inside[kEwaBlockMax];    // per line (the first n_outer), bit k: position k has r^2 <= 1
+};
+
+void ewa_block_avx2(const EwaBlockView& v, EwaBlockSum& out);
+
 }  // namespace tt::simd

@@ -1,0 +1,163 @@
+// EWA's small-ellipse block kernel (texture/ewa_block.h): the weight against exp, the sums against a
+// direct evaluation in double, the masking of texels outside the ellipse, and the AVX2 kernel against the
+// scalar one bit for bit.
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "texture/batch_lookup.h"
+#include "texture/ewa_block.h"
+
+namespace tt {
+namespace {
+
+simd::EwaBlockView view_for(double alpha) {
+  simd::EwaBlockView v{};
+  v.exp2_scale = float(-alpha * 1.4426950408889634);
+  v.edge = ewa_block_edge(v.exp2_scale);
+  return v;
+}
+
+// w(r^2) = exp(-alpha r^2) - exp(-alpha). Error sources, for v = exp(-alpha r^2) <= 1: the polynomial's
+// 2.2e-7 relative (ewa_block.h), the float rounding of y = -alpha log2(e) r^2 (half an ulp of |y|, which
+// moves 2^y by ln 2 |y| 2^-24 relative, |y| <= 1.45 alpha), the rounded exp2_scale and edge (another
+// 2^-24, relative), edge (the polynomial's own 2^y at r^2 = 1, so within 2.2e-7 + 2^-24 of exp(-alpha)) and
+// the final subtraction (2^-24): 4.2e-7 + alpha 1.2e-7 covers them all.
+TEST(EwaBlock, WeightIsTheCutGaussian) {
+  for (double alpha : {0.5, 2.0, 4.5, 20.0}) {
+    const simd::EwaBlockView v = view_for(alpha);
+    const double tol = 4.2e-7 + alpha * 1.2e-7;
+    double worst = 0.0;
+    for (int k = 0; k <= 100000; ++k) {
+      const float r2 = float(k) / 100000.0f;
+      const double exact = std::exp(-alpha * double(r2)) - std::exp(-alpha);
+      worst = std::max(worst, std::abs(double(ewa_block_weight(v, r2)) - exact));
+    }
+    EXPECT_LT(worst, tol) << "alpha " << alpha;
+    EXPECT_EQ(ewa_block_weight(v, 1.0f), 0.0f) << "the weight must reach 0 at the cut, alpha " << alpha;
+    EXPECT_GE(ewa_block_weight(v, 0.999999f), 0.0f);
+  }
+}
+
+struct Box {
+  std::vector<float> texels;  // line-major, 4 floats a texel, inner stride 4 * inner_gap
+  double alpha;
+  simd::EwaBlockView v;
+};
+
+// A random ellipse's box: r^2 = (a d + b e) d + c e^2 positive definite, centre anywhere in the first
+// texel, n_inner x n_outer texels, the texels spread `inner_gap` texels apart along the lines.
+Box random_box(std::mt19937& rng, int n_inner, int n_outer, int inner_gap) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Box box;
+  box.alpha = u(rng) < 0.5 ? 2.0 : 4.5;
+  box.v = view_for(box.alpha);
+  const double s1 = 0.6 + 3.0 * u(rng), s2 = 0.6 + 3.0 * u(rng), th = 6.3 * u(rng);
+  const double cs = std::cos(th), sn = std::sin(th);
+  // E = R diag(s1^2, s2^2) R^T, r^2 = x^T E^-1 x.
+  const double exx = s1 * s1 * cs * cs + s2 * s2 * sn * sn, eyy = s1 * s1 * sn * sn + s2 * s2 * cs * cs;
+  const double exy = (s1 * s1 - s2 * s2) * cs * sn, det = exx * eyy - exy * exy;
+  box.v.a = float(eyy / det);
+  box.v.b = float(-2.0 * exy / det);
+  box.v.c = float(exx / det);
+  box.v.n_inner = n_inner;
+  box.v.n_outer = n_outer;
+  box.v.d0 = float(-0.5 * (n_inner - 1) - u(rng) + 0.5);
+  box.v.e0 = float(-0.5 * (n_outer - 1) - u(rng) + 0.5);
+  box.v.inner_stride = 4 * inner_gap;
+  box.v.outer_stride = 4 * inner_gap * simd::kEwaBlockMax;
+  box.texels.resize(size_t(4 * inner_gap * simd::kEwaBlockMax * n_outer));
+  for (float& t : box.texels) t = float(u(rng) * 4.0 - 1.0);
+  box.v.texels = box.texels.data();
+  return box;
+}
+
+TEST(EwaBlock, SumsAreTheWeightedTexelsInside) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 2000; ++trial) {
+    Box box = random_box(rng, 1 + trial % simd::kEwaBlockMax, 1 + (trial / 8) % simd::kEwaBlockMax, 1);
+    const simd::EwaBlockView& v = box.v;
+    simd::EwaBlockSum out;
+    ewa_block_scalar(v, out);
+    // Direct: the kernel's own r^2 (float, same formula) picks the texels; weights and sums in double.
+    double sum[4] = {0, 0, 0, 0}, wsum = 0.0, abs_sum[4] = {0, 0, 0, 0};
+    int count = 0;
+    for (int o = 0; o < v.n_outer; ++o) {
+      const float e = v.e0 + float(o);
+      for (int k = 0; k < v.n_inner; ++k) {
+        const float d = v.d0 + float(k);
+        const float r2 = (v.a * d + v.b * e) * d + (v.c * e) * e;
+        const bool in = r2 <= 1.0f;
+        ASSERT_EQ(bool(out.inside[o] >> k & 1), in) << trial;
+        if (!in) continue;
+        ++count;
+        const double w = std::exp(-box.alpha * std::max(0.0, double(r2))) - std::exp(-box.alpha);
+        wsum += w;
+        for (int ch = 0; ch < 4; ++ch) {
+          sum[ch] += w * v.texels[o * v.outer_stride + k * v.inner_stride + ch];
+          abs_sum[ch] += std::abs(w * v.texels[o * v.outer_stride + k * v.inner_stride + ch]);
+        }
+      }
+    }
+    ASSERT_EQ(out.count, count);
+    // Weights: 1e-6 each (WeightIsTheCutGaussian's bound at alpha 4.5, rounded up); float sums of at most
+    // 64 terms: 64 * 2^-24 of the sum of magnitudes.
+    const double rounding = 64.0 * std::ldexp(1.0, -24);
+    EXPECT_NEAR(out.wsum, wsum, 1e-6 * count + rounding * wsum) << trial;
+    for (int ch = 0; ch < 4; ++ch)
+      EXPECT_NEAR(out.sum[ch], sum[ch], 1e-6 * count + rounding * abs_sum[ch]) << trial << " channel " << ch;
+  }
+}
+
+TEST(EwaBlock, TexelsOutsideTheEllipseNeverReachTheSum) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    Box box = random_box(rng, 1 + trial % simd::kEwaBlockMax, simd::kEwaBlockMax, 1);
+    simd::EwaBlockSum clean;
+    ewa_block_scalar(box.v, clean);
+    for (int o = 0; o < box.v.n_outer; ++o)
+      for (int k = 0; k < box.v.n_inner; ++k)
+        if (!(clean.inside[o] >> k & 1))
+          for (int ch = 0; ch < 4; ++ch)
+            box.texels[size_t(o * box.v.outer_stride + k * box.v.inner_stride + ch)] =
+                (k + ch) % 2 ? std::numeric_limits<float>::infinity() : std::numeric_limits<float>::quiet_NaN();
+    for (SimdPath path : {SimdPath::Scalar, SimdPath::Avx2}) {
+      if (!simd_path_supported(path)) continue;
+      simd::EwaBlockSum dirty;
+      ewa_block_kernel(path)(box.v, dirty);
+      for (int ch = 0; ch < 4; ++ch) EXPECT_EQ(std::bit_cast<uint32_t>(dirty.sum[ch]), std::bit_cast<uint32_t>(clean.sum[ch]));
+      EXPECT_EQ(dirty.wsum, clean.wsum);
+    }
+  }
+}
+
+// Every shape of box, contiguous lines and strided ones (the column scans of a row-major level).
+TEST(EwaBlock, Avx2KernelEqualsScalarBitForBit) {
+  if (!simd_path_supported(SimdPath::Avx2)) GTEST_SKIP() << "no AVX2 on this CPU or build";
+  const EwaBlockKernel avx2 = ewa_block_kernel(SimdPath::Avx2);
+  ASSERT_NE(avx2, &ewa_block_scalar);
+  std::mt19937 rng(3);
+  int checked_inside = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int gap = trial % 3 == 0 ? 5 : 1;
+    Box box = random_box(rng, 1 + trial % simd::kEwaBlockMax, 1 + (trial / 8) % simd::kEwaBlockMax, gap);
+    simd::EwaBlockSum a, b;
+    ewa_block_scalar(box.v, a);
+    avx2(box.v, b);
+    ASSERT_EQ(a.count, b.count) << trial;
+    checked_inside += a.count;
+    for (int o = 0; o < box.v.n_outer; ++o) ASSERT_EQ(a.inside[o], b.inside[o]) << trial;
+    for (int ch = 0; ch < 4; ++ch)
+      ASSERT_EQ(std::bit_cast<uint32_t>(a.sum[ch]), std::bit_cast<uint32_t>(b.sum[ch])) << trial << " channel " << ch;
+    ASSERT_EQ(std::bit_cast<uint32_t>(a.wsum), std::bit_cast<uint32_t>(b.wsum)) << trial;
+  }
+  EXPECT_GT(checked_inside, 20000);  // the random ellipses do cover their boxes
+}
+
+}  // namespace
+}  // namespace tt

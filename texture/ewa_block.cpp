@@ -1,0 +1,84 @@
+#include "texture/ewa_block.h"
+
+#include <cstdint>
+#include <cstring>
+
+#include "texture/batch_lookup.h"
+
+namespace tt {
+
+using simd::kExp2Poly;
+using simd::kExp2Shift;
+
+namespace {
+
+// 2^y for y in [-125, 0]: y = n + f with n an integer (rounded to nearest through the 1.5 * 2^23 shift)
+// and f in [-1/2, 1/2]; 2^f from its degree-5 polynomial, 2^n added to the exponent bits.
+float exp2_block(float y) {
+  y = y > -125.0f ? y : -125.0f;
+  const float n = (y + kExp2Shift) - kExp2Shift;
+  const float f = y - n;
+  float p = kExp2Poly[5];
+  for (int k = 4; k >= 0; --k) p = p * f + kExp2Poly[k];
+  uint32_t bits;
+  std::memcpy(&bits, &p, sizeof bits);
+  bits += uint32_t(int32_t(n)) << 23;
+  std::memcpy(&p, &bits, sizeof p);
+  return p;
+}
+
+}  // namespace
+
+float ewa_block_edge(float exp2_scale) { return exp2_block(exp2_scale); }
+
+float ewa_block_weight(const simd::EwaBlockView& v, float r2) {
+  float x = r2 > 0.0f ? r2 : 0.0f;  // NaN -> 0
+  x = x < 1.0f ? x : 1.0f;
+  const float w = exp2_block(x * v.exp2_scale) - v.edge;
+  return w > 0.0f ? w : 0.0f;
+}
+
+void ewa_block_scalar(const simd::EwaBlockView& v, simd::EwaBlockSum& out) {
+  constexpr int kLanes = simd::kEwaBlockMax;
+  float acc[kLanes][4] = {}, wacc[kLanes] = {};
+  const int used = 2 * ((v.n_inner + 1) / 2);  // lanes with texels: whole pairs, as the vector kernel loads them
+  int count = 0;
+  for (int o = 0; o < v.n_outer; ++o) {
+    const float* line = v.texels + o * v.outer_stride;
+    const float e = v.e0 + float(o), be = v.b * e, ce = (v.c * e) * e;
+    unsigned bits = 0;
+    for (int k = 0; k < kLanes; ++k) {
+      const float d = v.d0 + float(k);
+      const float r2 = (v.a * d + be) * d + ce;
+      const bool in = r2 <= 1.0f && k < v.n_inner;
+      const float w = in ? ewa_block_weight(v, r2) : 0.0f;
+      wacc[k] += w;
+      bits |= unsigned(in) << k;
+      if (k >= used) continue;
+      for (int ch = 0; ch < 4; ++ch) {
+        const float texel = k < v.n_inner ? line[k * v.inner_stride + ch] : 0.0f;
+        acc[k][ch] += in ? w * texel : 0.0f;
+      }
+    }
+    out.inside[o] = uint8_t(bits);
+    count += __builtin_popcount(bits);
+  }
+  for (int ch = 0; ch < 4; ++ch) {
+    const float even = ((acc[0][ch] + acc[2][ch]) + acc[4][ch]) + acc[6][ch];
+    const float odd = ((acc[1][ch] + acc[3][ch]) + acc[5][ch]) + acc[7][ch];
+    out.sum[ch] = even + odd;
+  }
+  out.wsum = ((wacc[0] + wacc[4]) + (wacc[2] + wacc[6])) + ((wacc[1] + wacc[5]) + (wacc[3] + wacc[7]));
+  out.count = count;
+}
+
+EwaBlockKernel ewa_block_kernel(SimdPath path) {
+#if defined(TT_X86_KERNELS)
+  if (path != SimdPath::Scalar && simd_path_supported(path)) return simd::ewa_block_avx2;
+#else
+  (void)path;
+#endif
+  return ewa_block_scalar;
+}
+
+}  // namespace tt

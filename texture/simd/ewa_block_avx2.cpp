@@ -1,0 +1,114 @@
+// EWA's small-ellipse block (texture/simd/kernels.h, texture/ewa_block.h) with 8 positions of a line in
+// one 256-bit vector: r^2, the inside test and the weight of all 8 at once, then the texels two at a time
+// (one per 128-bit half). Built with -mavx2 -mfma -ffp-contract=off (texture/CMakeLists.txt); reached
+// only through ewa_block_kernel(), after the CPU check.
+//
+// The scalar kernel (texture/ewa_block.cpp) is the specification: every operation below is one of its
+// roundings in its order (no fused multiply-add), so the two agree bit for bit.
+#include <immintrin.h>
+
+#include <cstddef>
+#include <cstdint>
+
+#include "texture/simd/kernels.h"
+
+namespace {
+
+using tt::simd::kExp2Poly;
+
+// Two texels (a pair of positions) of a line; the second is zero when the line ends after the first,
+// so no read leaves the box.
+__m256 load_pair(const float* first, ptrdiff_t inner_stride, bool second) {
+  const __m128 lo = _mm_loadu_ps(first);
+  if (!second) return _mm256_zextps128_ps256(lo);
+  if (inner_stride == 4) return _mm256_loadu_ps(first);
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(lo), _mm_loadu_ps(first + inner_stride), 1);
+}
+
+// ewa_block.cpp's exp2_block, 8 at a time.
+__m256 exp2_block(__m256 y) {
+  const __m256 shift = _mm256_set1_ps(tt::simd::kExp2Shift);
+  y = _mm256_max_ps(y, _mm256_set1_ps(-125.0f));
+  const __m256 n = _mm256_sub_ps(_mm256_add_ps(y, shift), shift);
+  const __m256 f = _mm256_sub_ps(y, n);
+  __m256 p = _mm256_set1_ps(kExp2Poly[5]);
+  for (int k = 4; k >= 0; --k) p = _mm256_add_ps(_mm256_mul_ps(p, f), _mm256_set1_ps(kExp2Poly[k]));
+  const __m256i bits = _mm256_add_epi32(_mm256_castps_si256(p), _mm256_slli_epi32(_mm256_cvttps_epi32(n), 23));
+  return _mm256_castsi256_ps(bits);
+}
+
+}  // namespace
+
+namespace {
+
+using tt::simd::EwaBlockSum;
+using tt::simd::EwaBlockView;
+
+// The kernel for lines of 2 * kPairs - 1 or 2 * kPairs texels, the pairs unrolled; kContiguous: texels
+// adjacent along the lines (inner_stride 4).
+template <int kPairs, bool kContiguous>
+void block(const EwaBlockView& v, EwaBlockSum& out) {
+  const __m256 lane = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256 d = _mm256_add_ps(_mm256_set1_ps(v.d0), lane);
+  const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
+  const __m256 scale = _mm256_set1_ps(v.exp2_scale), edge = _mm256_set1_ps(v.edge);
+  const __m256 in_line = _mm256_cmp_ps(lane, _mm256_set1_ps(float(v.n_inner)), _CMP_LT_OQ);
+  const __m256 ad = _mm256_mul_ps(_mm256_set1_ps(v.a), d);
+  const bool last_pair_full = v.n_inner == 2 * kPairs;
+  const ptrdiff_t step = kContiguous ? 4 : v.inner_stride;
+  __m256 acc[kPairs];
+  for (int p = 0; p < kPairs; ++p) acc[p] = zero;
+  __m256 wacc = zero;
+  int count = 0;
+  for (int o = 0; o < v.n_outer; ++o) {
+    const float e = v.e0 + float(o), be = v.b * e, ce = (v.c * e) * e;
+    const __m256 r2 = _mm256_add_ps(_mm256_mul_ps(_mm256_add_ps(ad, _mm256_set1_ps(be)), d), _mm256_set1_ps(ce));
+    const __m256 in = _mm256_and_ps(_mm256_cmp_ps(r2, one, _CMP_LE_OQ), in_line);
+    const int bits = _mm256_movemask_ps(in);
+    out.inside[o] = uint8_t(bits);
+    if (bits == 0) continue;  // adds +0 everywhere in the scalar kernel: the same sums
+    const __m256 x = _mm256_min_ps(_mm256_max_ps(r2, zero), one);  // NaN -> 0, like the scalar kernel
+    const __m256 w = _mm256_and_ps(_mm256_max_ps(_mm256_sub_ps(exp2_block(_mm256_mul_ps(x, scale)), edge), zero), in);
+    wacc = _mm256_add_ps(wacc, w);
+    count += __builtin_popcount(unsigned(bits));
+    const float* line = v.texels + o * v.outer_stride;
+    for (int p = 0; p < kPairs; ++p) {
+      const __m256i spread = _mm256_setr_epi32(2 * p, 2 * p, 2 * p, 2 * p, 2 * p + 1, 2 * p + 1, 2 * p + 1, 2 * p + 1);
+      const bool second = p + 1 < kPairs || last_pair_full;
+      const __m256 tex = load_pair(line + 2 * p * step, step, second);
+      const __m256 prod = _mm256_and_ps(_mm256_mul_ps(_mm256_permutevar8x32_ps(w, spread), tex),
+                                        _mm256_permutevar8x32_ps(in, spread));
+      acc[p] = _mm256_add_ps(acc[p], prod);
+    }
+  }
+  // ((acc0 + acc1) + acc2) + acc3 with the pairs never loaded +0: adding them changes nothing, because no
+  // sum here is -0 (each starts at +0 and IEEE addition of opposite values gives +0).
+  __m256 s = acc[0];
+  for (int p = 1; p < kPairs; ++p) s = _mm256_add_ps(s, acc[p]);
+  _mm_storeu_ps(out.sum, _mm_add_ps(_mm256_castps256_ps128(s), _mm256_extractf128_ps(s, 1)));
+  const __m128 h4 = _mm_add_ps(_mm256_castps256_ps128(wacc), _mm256_extractf128_ps(wacc, 1));
+  const __m128 h2 = _mm_add_ps(h4, _mm_movehl_ps(h4, h4));
+  out.wsum = _mm_cvtss_f32(_mm_add_ss(h2, _mm_shuffle_ps(h2, h2, 1)));
+  out.count = count;
+}
+
+template <bool kContiguous>
+void block_any(const EwaBlockView& v, EwaBlockSum& out) {
+  switch ((v.n_inner + 1) / 2) {
+    case 1: return block<1, kContiguous>(v, out);
+    case 2: return block<2, kContiguous>(v, out);
+    case 3: return block<3, kContiguous>(v, out);
+    default: return block<4, kContiguous>(v, out);
+  }
+}
+
+}  // namespace
+
+namespace tt::simd {
+
+void ewa_block_avx2(const EwaBlockView& v, EwaBlockSum& out) {
+  if (v.inner_stride == 4) return block_any<true>(v, out);
+  block_any<false>(v, out);
+}
+
+}  // namespace tt::simd
