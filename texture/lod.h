@@ -57,7 +57,7 @@ struct LevelBlend {
 inline LevelBlend blend_levels(double lod, int levels) {
   if (!(lod > 0.0)) return {0, 0, 0.0};  // also NaN, which cannot reach here but must not index
   if (lod >= double(levels - 1)) return {levels - 1, levels - 1, 0.0};
-  int fine = int(std::floor(lod));
+  int fine = int(lod);  // lod > 0 here: truncation is floor
   return {fine, fine + 1, lod - double(fine)};
 }
 

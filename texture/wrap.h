@@ -35,6 +35,15 @@ inline int64_t wrap_index(int64_t i, int64_t n, Wrap w) {
   return -1;
 }
 
+// std::floor, the same value (signed zeros included) for every double: the baseline x86-64 build has no
+// SSE4.1 rounding instruction, so std::floor expands to a long sequence; below 2^52 in magnitude a
+// truncation to int64 and one comparison give it.
+inline double floor_exact(double x) {
+  if (!(std::abs(x) < 4503599627370496.0)) return std::floor(x);  // integers already, inf, NaN
+  const double t = double(int64_t(x));  // towards zero
+  return t > x ? t - 1.0 : std::copysign(t, x);  // copysign: floor(-0.0) is -0.0
+}
+
 // Brings a texture coordinate into a range where texel arithmetic cannot overflow, without changing
 // what it reads: repeat is periodic in 1, mirror in 2, clamp and black read nothing new beyond [-1, 2].
 // NaN becomes 0, so a broken coordinate reads a real texel instead of poisoning the result.
@@ -44,8 +53,8 @@ inline double reduce_coordinate(double u, Wrap w) {
     return w == Wrap::Black ? -1.0 : (u > 0 ? 1.0 : 0.0);
   }
   switch (w) {
-    case Wrap::Repeat: return u - std::floor(u);
-    case Wrap::Mirror: return u - 2.0 * std::floor(0.5 * u);
+    case Wrap::Repeat: return u - floor_exact(u);
+    case Wrap::Mirror: return u - 2.0 * floor_exact(0.5 * u);
     case Wrap::Clamp:
     case Wrap::Black: return u < -1.0 ? -1.0 : (u > 2.0 ? 2.0 : u);
   }

@@ -1,4 +1,11 @@
 // Wrap modes and the two reconstruction kernels.
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "tests/support/random_image.h"
@@ -20,6 +27,23 @@ TEST(Wrap, IndexMapping) {
     EXPECT_EQ(wrap_index(idx[k], 4, Wrap::Clamp), clp[k]) << idx[k];
     EXPECT_EQ(wrap_index(idx[k], 4, Wrap::Black), blk[k]) << idx[k];
   }
+}
+
+// floor_exact must be std::floor bit for bit (reduce_coordinate's results feed filters whose row/tiled and
+// scalar/SIMD agreement is tested bit for bit): every edge of its fast range and random values across it.
+TEST(Wrap, FloorExactIsStdFloor) {
+  const double big = 4503599627370496.0;  // 2^52
+  std::vector<double> xs = {0.0, -0.0, 1e-300, -1e-300, 5e-324, -5e-324, 0.5, -0.5, 1.0, -1.0, 1.5, -1.5,
+                            std::nextafter(1.0, 0.0), -std::nextafter(1.0, 0.0), big - 0.5, -(big - 0.5), big, -big,
+                            big + 1.0, -(big + 1.0), 1e300, -1e300, std::numeric_limits<double>::infinity(),
+                            -std::numeric_limits<double>::infinity()};
+  std::mt19937_64 rng(1);
+  for (int i = 0; i < 100000; ++i) {
+    const double m = std::ldexp(std::uniform_real_distribution<double>(-1.0, 1.0)(rng), int(rng() % 60) - 4);
+    xs.push_back(m);
+  }
+  for (double x : xs) EXPECT_EQ(std::bit_cast<uint64_t>(floor_exact(x)), std::bit_cast<uint64_t>(std::floor(x))) << x;
+  EXPECT_TRUE(std::isnan(floor_exact(std::numeric_limits<double>::quiet_NaN())));
 }
 
 TEST(Wrap, ParseAndName) {

@@ -66,7 +66,6 @@ void block(const EwaBlockView& v, EwaBlockSum& out) {
     const __m256 in = _mm256_and_ps(_mm256_cmp_ps(r2, one, _CMP_LE_OQ), in_line);
     const int bits = _mm256_movemask_ps(in);
     out.inside[o] = uint8_t(bits);
-    if (bits == 0) continue;  // adds +0 everywhere in the scalar kernel: the same sums
     const __m256 x = _mm256_min_ps(_mm256_max_ps(r2, zero), one);  // NaN -> 0, like the scalar kernel
     const __m256 w = _mm256_and_ps(_mm256_max_ps(_mm256_sub_ps(exp2_block(_mm256_mul_ps(x, scale)), edge), zero), in);
     wacc = _mm256_add_ps(wacc, w);
