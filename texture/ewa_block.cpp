@@ -1,5 +1,6 @@
 #include "texture/ewa_block.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 
@@ -27,16 +28,18 @@ float exp2_block(float y) {
   return p;
 }
 
+float ewa_block_weight_impl(float exp2_scale, float edge, float r2) {
+  float x = r2 > 0.0f ? r2 : 0.0f;  // NaN -> 0
+  x = x < 1.0f ? x : 1.0f;
+  const float w = exp2_block(x * exp2_scale) - edge;
+  return w > 0.0f ? w : 0.0f;
+}
+
 }  // namespace
 
 float ewa_block_edge(float exp2_scale) { return exp2_block(exp2_scale); }
 
-float ewa_block_weight(const simd::EwaBlockView& v, float r2) {
-  float x = r2 > 0.0f ? r2 : 0.0f;  // NaN -> 0
-  x = x < 1.0f ? x : 1.0f;
-  const float w = exp2_block(x * v.exp2_scale) - v.edge;
-  return w > 0.0f ? w : 0.0f;
-}
+float ewa_block_weight(const simd::EwaBlockView& v, float r2) { return ewa_block_weight_impl(v.exp2_scale, v.edge, r2); }
 
 void ewa_block_scalar(const simd::EwaBlockView& v, simd::EwaBlockSum& out) {
   constexpr int kLanes = simd::kEwaBlockMax;
@@ -70,6 +73,54 @@ void ewa_block_scalar(const simd::EwaBlockView& v, simd::EwaBlockSum& out) {
   }
   out.wsum = ((wacc[0] + wacc[4]) + (wacc[2] + wacc[6])) + ((wacc[1] + wacc[5]) + (wacc[3] + wacc[7]));
   out.count = count;
+}
+
+void ewa_lines_scalar(const simd::EwaLinesView& v, simd::EwaBlockSum& out) {
+  constexpr int kLanes = simd::kEwaBlockMax;
+  float acc[kLanes][4] = {}, wacc[kLanes] = {};
+  int count = 0;
+  uint8_t* inside = v.inside;
+  for (int l = 0; l < v.n_lines; ++l) {
+    const simd::EwaLine& line = v.lines[l];
+    const float be = v.b * line.e, ce = (v.c * line.e) * line.e;
+    for (int j = 0; j < line.count; j += kLanes) {
+      // One chunk of 8 positions, as the vector kernel takes them: the pairs it loads are those with a
+      // position in the line.
+      const int used = 2 * ((std::min(line.count - j, kLanes) + 1) / 2);
+      unsigned bits = 0;
+      for (int k = 0; k < kLanes; ++k) {
+        const float d = line.d0 + float(j + k);
+        const float r2 = (v.a * d + be) * d + ce;
+        const bool in = r2 <= 1.0f && j + k < line.count;
+        const float w = in ? ewa_block_weight_impl(v.exp2_scale, v.edge, r2) : 0.0f;
+        wacc[k] += w;
+        bits |= unsigned(in) << k;
+        if (k >= used) continue;
+        for (int ch = 0; ch < 4; ++ch) {
+          const float texel = j + k < line.count ? line.texels[(j + k) * line.stride + ch] : 0.0f;
+          acc[k][ch] += in ? w * texel : 0.0f;
+        }
+      }
+      if (inside) *inside++ = uint8_t(bits);
+      count += __builtin_popcount(bits);
+    }
+  }
+  for (int ch = 0; ch < 4; ++ch) {
+    const float even = ((acc[0][ch] + acc[2][ch]) + acc[4][ch]) + acc[6][ch];
+    const float odd = ((acc[1][ch] + acc[3][ch]) + acc[5][ch]) + acc[7][ch];
+    out.sum[ch] = even + odd;
+  }
+  out.wsum = ((wacc[0] + wacc[4]) + (wacc[2] + wacc[6])) + ((wacc[1] + wacc[5]) + (wacc[3] + wacc[7]));
+  out.count = count;
+}
+
+EwaLinesKernel ewa_lines_kernel(SimdPath path) {
+#if defined(TT_X86_KERNELS)
+  if (path != SimdPath::Scalar && simd_path_supported(path)) return simd::ewa_lines_avx2;
+#else
+  (void)path;
+#endif
+  return ewa_lines_scalar;
 }
 
 EwaBlockKernel ewa_block_kernel(SimdPath path) {

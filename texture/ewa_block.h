@@ -23,6 +23,7 @@
 namespace tt {
 
 using EwaBlockKernel = void (*)(const simd::EwaBlockView&, simd::EwaBlockSum&);
+using EwaLinesKernel = void (*)(const simd::EwaLinesView&, simd::EwaBlockSum&);
 
 // The kernels' own exp(-alpha) for exp2_scale = -alpha log2(e): the `edge` that makes w(1) exactly 0.
 float ewa_block_edge(float exp2_scale);
@@ -33,8 +34,12 @@ float ewa_block_weight(const simd::EwaBlockView& v, float r2);
 // The specification, in plain C++.
 void ewa_block_scalar(const simd::EwaBlockView& v, simd::EwaBlockSum& out);
 
-// The kernel for a SIMD path (texture/batch_lookup.h): AVX2 for avx2 and avx512 where built, else scalar.
+// The line scan's specification: the same per position, lines of any length and start (kernels.h).
+void ewa_lines_scalar(const simd::EwaLinesView& v, simd::EwaBlockSum& out);
+
+// The kernels for a SIMD path (texture/batch_lookup.h): AVX2 for avx2 and avx512 where built, else scalar.
 enum class SimdPath;
 EwaBlockKernel ewa_block_kernel(SimdPath path);
+EwaLinesKernel ewa_lines_kernel(SimdPath path);
 
 }  // namespace tt

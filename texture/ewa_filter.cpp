@@ -20,22 +20,14 @@ EwaFilter::EwaFilter(TexturePtr tex, const FilterOptions& opt)
       radius2_(opt.ewa_radius > 0.0 ? opt.ewa_radius * opt.ewa_radius : 1.0),
       max_texels_(std::max(16, opt.ewa_max_texels)),
       exp2_scale_(float(-alpha_ * 1.4426950408889634)),  // log2(e)
-      edge_(ewa_block_edge(exp2_scale_)),
-      block_kernel_(ewa_block_kernel(active_simd_path())) {
-  const double edge = std::exp(-alpha_);  // weights fall to 0 at r = 1: no pop as a texel enters
-  for (int i = 0; i <= kWeightTableSize; ++i)
-    weights_[i] = float(std::exp(-alpha_ * double(i) / kWeightTableSize) - edge);
-  weights_[kWeightTableSize + 1] = 0.0f;
+      edge_(ewa_block_edge(exp2_scale_)),  // weights fall to 0 at r = 1: no pop as a texel enters
+      block_kernel_(ewa_block_kernel(active_simd_path())),
+      lines_kernel_(ewa_lines_kernel(active_simd_path())) {
   for (int k = 0; k < pyramid_->levels(); ++k)
     level_scale_.emplace_back(double(pyramid_->level(k).width) / tex_->width(),
                               double(pyramid_->level(k).height) / tex_->height());
 }
 
-float EwaFilter::weight(float r2) const {
-  const float t = r2 * float(kWeightTableSize);
-  const int i = int(t);  // r2 in [0, 1]: i in [0, kWeightTableSize]
-  return weights_[i] + (t - float(i)) * (weights_[i + 1] - weights_[i]);
-}
 
 namespace {
 
@@ -176,15 +168,37 @@ bool EwaFilter::is_block(const Scan& s) {
          s.o1 - s.o0 < simd::kEwaBlockMax;
 }
 
-void EwaFilter::line_sum(const Scan& s, glm::vec4& sum, float& wsum, long long& read) const {
+namespace {
+
+// A lookup's line scan: the lines for the kernel, the texels copied for lines that cannot be read in
+// place, and each line's place in the level (for counting mode). Reused by every lookup on the thread.
+struct LineScratch {
+  std::vector<simd::EwaLine> lines;
+  std::vector<int64_t> outer, first;  // per line: its outer index before wrapping and first inner index
+  std::vector<float> copies;
+  std::vector<std::pair<size_t, size_t>> copy_at;  // (line, first float in copies) of the copied lines
+  std::vector<uint8_t> inside;
+};
+
+}  // namespace
+
+void EwaFilter::line_sum(const Scan& s, simd::EwaBlockSum& r) const {
   const Image& img = *s.img;
   const double a = s.a, B = s.B, c = s.c, ci = s.ci, co = s.co, inv_a = 1.0 / a;
-  const int64_t n_inner = s.n_inner, n_outer = s.n_outer;
-  const Wrap wrap_inner = s.wrap_inner, wrap_outer = s.wrap_outer;
   const bool by_columns = s.by_columns;
-  // Float32 storage, or null for half / srgb8 levels. Held in a register: note_read may write memory, so
-  // img.format and img.texels would otherwise be loaded again for every texel.
-  const Texel* const f32 = img.format == TexelFormat::Float32 ? img.texels.data() : nullptr;
+  const auto outer_part = [&](int64_t o) { return by_columns ? img.col_part(o) : img.row_part(o); };
+  const auto inner_part = [&](int64_t i) { return by_columns ? img.row_part(i) : img.col_part(i); };
+  // In place: row-major float32 lines inside the level. Everything else (wrapped lines, black ones,
+  // tiled or packed levels) is copied, decoded, first: the kernel then sums the same values in the same
+  // order whatever the storage.
+  const bool in_place = img.format == TexelFormat::Float32 && img.layout == TexelLayout::RowMajor;
+  const ptrdiff_t in_place_stride = by_columns ? 4 * ptrdiff_t(img.width) : 4;
+  thread_local LineScratch x;
+  x.lines.clear();
+  x.outer.clear();
+  x.first.clear();
+  x.copies.clear();
+  x.copy_at.clear();
   for (int64_t o = s.o0; o <= s.o1; ++o) {
     const double d_o = double(o) - co;
     // The line's span: a di^2 + 2 B d_o di + c d_o^2 <= 1, a quadratic in di.
@@ -193,33 +207,67 @@ void EwaFilter::line_sum(const Scan& s, glm::vec4& sum, float& wsum, long long& 
     const double root = std::sqrt(disc);
     const int64_t i0 = ceil_to_int(ci + (-B * d_o - root) * inv_a);
     const int64_t i1 = floor_to_int(ci + (-B * d_o + root) * inv_a);
-    const int64_t oi = wrap_index(o, n_outer, wrap_outer);  // -1: a black line (its weights still count)
-    const size_t outer_part = by_columns ? img.col_part(oi) : img.row_part(oi);  // index = outer + inner part
-    const bool inside = i0 >= 0 && i1 < n_inner;            // no wrapping along this line
-    // r^2 at i0 and its forward difference: r^2(di + 1) - r^2(di) = a (2 di + 1) + 2 B d_o.
-    const double di0 = double(i0) - ci;
-    // In float: over a span of n texels the sums drift by ~n ulps, far inside the table's accuracy.
-    float r2 = float(a * di0 * di0 + 2.0 * B * di0 * d_o + c * d_o * d_o);
-    float step = float(a * (2.0 * di0 + 1.0) + 2.0 * B * d_o);
-    const float step2 = float(2.0 * a);
-    for (int64_t i = i0; i <= i1; ++i, r2 += step, step += step2) {
-      if (!(r2 <= 1.0f)) continue;  // the span's ends may round just outside the ellipse
-      const float w = weight(std::max(r2, 0.0f));
-      wsum += w;
-      ++read;
-      if (oi < 0) continue;
-      const int64_t ii = inside ? i : wrap_index(i, n_inner, wrap_inner);
-      if (ii < 0) continue;
-      const size_t slot = outer_part + (by_columns ? img.row_part(ii) : img.col_part(ii));
-      if (f32) [[likely]] {
-        const Texel& t = f32[slot];
-        note_read(&t, sizeof(Texel));
-        sum += w * t;
-      } else {  // half / srgb8 levels: decoded to linear, then weighted as float32 would be
-        note_read(img.address(slot), img.texel_bytes());
-        sum += w * img.decode_packed(slot);
+    if (i1 < i0) continue;
+    const int64_t oi = wrap_index(o, s.n_outer, s.wrap_outer);  // -1: a black line (its weights still count)
+    const bool inside = i0 >= 0 && i1 < s.n_inner;              // no wrapping along this line
+    simd::EwaLine line;
+    line.count = int32_t(i1 - i0 + 1);
+    line.d0 = float(double(i0) - ci);
+    line.e = float(d_o);
+    if (in_place && oi >= 0 && inside) {
+      line.texels = &img.texels[outer_part(oi) + inner_part(i0)].x;
+      line.stride = in_place_stride;
+    } else {
+      const size_t at = x.copies.size();
+      x.copies.resize(at + 4 * size_t(line.count), 0.0f);  // black texels stay 0
+      if (oi >= 0) {
+        const size_t part = outer_part(oi);
+        for (int64_t i = i0; i <= i1; ++i) {
+          const int64_t ii = inside ? i : wrap_index(i, s.n_inner, s.wrap_inner);
+          if (ii < 0) continue;
+          const Texel t = img.texel(part + inner_part(ii));
+          std::memcpy(&x.copies[at + 4 * size_t(i - i0)], &t, sizeof t);
+        }
       }
+      line.texels = nullptr;  // set below, once the copies stop growing
+      line.stride = 4;
+      x.copy_at.push_back({x.lines.size(), at});
     }
+    x.lines.push_back(line);
+    x.outer.push_back(oi);
+    x.first.push_back(i0);
+  }
+  for (const auto& [l, at] : x.copy_at) x.lines[l].texels = x.copies.data() + at;
+  const bool counting = detail::active_counter != nullptr;
+  simd::EwaLinesView v;
+  v.lines = x.lines.data();
+  v.n_lines = int32_t(x.lines.size());
+  v.a = float(a);
+  v.b = float(2.0 * B);
+  v.c = float(c);
+  v.exp2_scale = exp2_scale_;
+  v.edge = edge_;
+  v.inside = nullptr;
+  if (counting) {
+    size_t bytes = 0;
+    for (const simd::EwaLine& line : x.lines) bytes += size_t(line.count + 7) / 8;
+    x.inside.assign(bytes, 0);
+    v.inside = x.inside.data();
+  }
+  lines_kernel_(v, r);
+  if (!counting) [[likely]]
+    return;
+  // Counting mode: the texels the sums used, as the line scan always noted them (black ones are not read).
+  const uint8_t* bits = x.inside.data();
+  for (size_t l = 0; l < x.lines.size(); ++l) {
+    const int64_t oi = x.outer[l], i0 = x.first[l];
+    for (int j = 0; j < x.lines[l].count; j += 8, ++bits)
+      for (int k = 0; k < 8 && j + k < x.lines[l].count; ++k) {
+        if (!(*bits >> k & 1) || oi < 0) continue;
+        const int64_t i = i0 + j + k;
+        const int64_t ii = i >= 0 && i < s.n_inner ? i : wrap_index(i, s.n_inner, s.wrap_inner);
+        if (ii >= 0) note_read(img.address(outer_part(oi) + inner_part(ii)), img.texel_bytes());
+      }
   }
 }
 
@@ -237,7 +285,11 @@ Texel EwaFilter::average(const Scan& s, long long* texels) const {
     wsum = r.wsum;
     read = r.count;
   } else {
-    line_sum(s, sum, wsum, read);
+    simd::EwaBlockSum r;
+    line_sum(s, r);
+    sum = glm::vec4(r.sum[0], r.sum[1], r.sum[2], r.sum[3]);
+    wsum = r.wsum;
+    read = r.count;
   }
   if (texels) *texels += read;
   if (!(wsum > 0.0)) {

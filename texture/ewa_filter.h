@@ -38,25 +38,21 @@
 // and can miss every centre) falls back to bilinear at
 // that level, so no lookup divides by zero.
 //
-// Speed. The weight is read from a table of w(r^2) at kWeightTableSize + 1 even steps of r^2 in [0, 1],
-// interpolated linearly: the error of linear interpolation is at most max|w''| h^2 / 8 = alpha^2 h^2 / 8
-// (h = 1 / kWeightTableSize), 6e-6 at alpha = 2, far below a float texel's 8-bit origin. The ellipse is
-// scanned in lines along its wider extent (rows or columns), r^2 is updated along each line by forward
-// differences (r^2(i + 1) - r^2(i) is linear in i), the line's wrapped index is found once per line, and
-// sums are kept in float like the texels (at most 2 * ewa_max_texels terms, so
-// the rounding is < 1e-4 relative in the worst case and ~1e-6 typically).
-//
-// Small ellipses. A level whose box is at most kBlockSide (8) texels along its lines and 8 lines, inside
-// the level, goes through the block kernel instead (texture/ewa_block.h): all 8 positions of a line at
-// once in one vector, r^2 evaluated directly, the weight from a polynomial exp (2.2e-7 relative, no
-// table), texels outside the ellipse masked, no per-line span. Isotropic footprints have ~16 lines of 0-3
-// texels a lookup, where the span's square root, rounding and loop exit cost more than the texels. The
-// choice depends on geometry only, and boxes of every layout and storage are summed by the same kernel
-// (read in place for row-major float32, copied and decoded first otherwise), so layouts, storages and
-// counting mode give the same bits (tests/texture/texel_layout_test.cpp); the AVX2 kernel and its scalar
-// fallback agree bit for bit too (tests/texture/ewa_block_test.cpp). The two paths' weights differ by
-// less than the table's 6e-6.
-#include <array>
+// Speed. Both ways of reading a level go through the kernels of texture/ewa_block.h, AVX2 where the CPU has
+// it (a scalar fallback with the same bits otherwise): 8 positions of a line a vector, r^2 evaluated
+// directly in float, the weight from a polynomial exp (2.2e-7 relative), texels outside the ellipse
+// masked, sums kept in float like the texels (at most 2 * ewa_max_texels terms, so the rounding is
+// < 1e-4 relative in the worst case and ~1e-6 typically).
+//   - The line scan: lines along the ellipse's wider extent (rows or columns), so that a tall thin
+//     ellipse (the receding plane's) costs a few long lines rather than many lines of one or two
+//     texels; each line's span from its quadratic, its wrapped index found once.
+//   - Small ellipses: a level whose box is at most kBlockSide (8) texels along its lines and 8 lines,
+//     inside the level, takes the box whole (no span: isotropic footprints have ~16 lines of 0-3 texels
+//     a lookup, where the span's square root, rounding and loop exit cost more than the texels).
+// Row-major float32 lines are read in place; wrapped or black lines and tiled or packed levels are
+// copied (and decoded) first, so every layout, storage and counting mode sums the same values in the
+// same order (tests/texture/texel_layout_test.cpp), and the choice between box and span depends on
+// geometry only.
 #include <vector>
 
 #include "texture/ewa_block.h"
@@ -96,15 +92,14 @@ class EwaFilter final : public TextureFilter {
   Texel average(const Scan& s, long long* texels) const;
   // Whether the scan takes the block kernel: a small ellipse whose box lies inside the level.
   static bool is_block(const Scan& s);
-  // The line scan's sums (any ellipse, wrapping, every layout and storage); adds to sum, wsum, read.
-  [[gnu::noinline]] void line_sum(const Scan& s, glm::vec4& sum, float& wsum, long long& read) const;
+  // The line scan's sums (any ellipse, wrapping, every layout and storage) through the lines kernel;
+  // counts its reads in counting mode.
+  [[gnu::noinline]] void line_sum(const Scan& s, simd::EwaBlockSum& r) const;
   // The same for a small ellipse inside the level, through the block kernel (texture/ewa_block.h); counts
   // its reads in counting mode.
   void block_sum(const Scan& s, simd::EwaBlockSum& r) const;
 
-  static constexpr int kWeightTableSize = 256;
   static constexpr int64_t kBlockSide = simd::kEwaBlockMax;  // ellipses whose box is at most this wide along the lines
-  float weight(float r2) const;  // exp(-alpha r2) - exp(-alpha) for r2 in [0, 1], from the table
 
   TexturePtr tex_;
   const MipPyramid* pyramid_;
@@ -113,10 +108,10 @@ class EwaFilter final : public TextureFilter {
   double alpha_;
   double radius2_;  // ewa_radius squared
   double max_texels_;
-  std::array<float, kWeightTableSize + 2> weights_;  // one past the end, so r2 = 1 needs no branch
   float exp2_scale_;  // the block kernel's weight: 2^(exp2_scale_ r^2) - edge_
   float edge_;
   EwaBlockKernel block_kernel_;
+  EwaLinesKernel lines_kernel_;
   std::vector<glm::dvec2> level_scale_;  // level k's size over level 0's, per axis
 };
 

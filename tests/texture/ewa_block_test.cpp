@@ -1,6 +1,6 @@
-// EWA's small-ellipse block kernel (texture/ewa_block.h): the weight against exp, the sums against a
-// direct evaluation in double, the masking of texels outside the ellipse, and the AVX2 kernel against the
-// scalar one bit for bit.
+// EWA's kernels (texture/ewa_block.h): the weight against exp, the sums against a direct evaluation in
+// double, the masking of texels outside the ellipse, the AVX2 kernels against the scalar ones bit for bit,
+// and the lines kernel against the block kernel on a box.
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -157,6 +157,131 @@ TEST(EwaBlock, Avx2KernelEqualsScalarBitForBit) {
     ASSERT_EQ(std::bit_cast<uint32_t>(a.wsum), std::bit_cast<uint32_t>(b.wsum)) << trial;
   }
   EXPECT_GT(checked_inside, 20000);  // the random ellipses do cover their boxes
+}
+
+// Lines of any length and start: n lines of 1-40 positions about a random ellipse's centre, each with its
+// own texels (stride 4 or strided), `inside` bytes requested.
+struct Lines {
+  std::vector<std::vector<float>> texels;
+  std::vector<simd::EwaLine> lines;
+  std::vector<uint8_t> inside;
+  double alpha;
+  simd::EwaLinesView v;
+};
+
+Lines random_lines(std::mt19937& rng, int n) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Box shape = random_box(rng, 8, 8, 1);  // borrows its ellipse and weight
+  Lines ls;
+  ls.alpha = shape.alpha;
+  ls.v = {};
+  ls.v.a = shape.v.a;
+  ls.v.b = shape.v.b;
+  ls.v.c = shape.v.c;
+  ls.v.exp2_scale = shape.v.exp2_scale;
+  ls.v.edge = shape.v.edge;
+  size_t bytes = 0;
+  for (int l = 0; l < n; ++l) {
+    simd::EwaLine line{};
+    line.count = 1 + int(rng() % 40);
+    line.stride = rng() % 2 ? 4 : 12;
+    line.d0 = float(-0.5 * line.count + 2.0 * u(rng) - 1.0);
+    line.e = float(8.0 * u(rng) - 4.0);
+    ls.texels.emplace_back(size_t(line.stride * line.count));
+    for (float& t : ls.texels.back()) t = float(u(rng) * 4.0 - 1.0);
+    line.texels = ls.texels.back().data();
+    ls.lines.push_back(line);
+    bytes += size_t(line.count + 7) / 8;
+  }
+  ls.inside.assign(bytes, 0xff);
+  ls.v.lines = ls.lines.data();
+  ls.v.n_lines = n;
+  ls.v.inside = ls.inside.data();
+  return ls;
+}
+
+TEST(EwaLines, Avx2KernelEqualsScalarBitForBit) {
+  if (!simd_path_supported(SimdPath::Avx2)) GTEST_SKIP() << "no AVX2 on this CPU or build";
+  const EwaLinesKernel avx2 = ewa_lines_kernel(SimdPath::Avx2);
+  ASSERT_NE(avx2, &ewa_lines_scalar);
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 2000; ++trial) {
+    Lines a = random_lines(rng, 1 + trial % 12);
+    Lines b = a;
+    b.v.lines = b.lines.data();
+    b.v.inside = b.inside.data();
+    simd::EwaBlockSum ra, rb;
+    ewa_lines_scalar(a.v, ra);
+    avx2(b.v, rb);
+    ASSERT_EQ(ra.count, rb.count) << trial;
+    ASSERT_EQ(a.inside, b.inside) << trial;
+    for (int ch = 0; ch < 4; ++ch) ASSERT_EQ(std::bit_cast<uint32_t>(ra.sum[ch]), std::bit_cast<uint32_t>(rb.sum[ch])) << trial;
+    ASSERT_EQ(std::bit_cast<uint32_t>(ra.wsum), std::bit_cast<uint32_t>(rb.wsum)) << trial;
+  }
+}
+
+// Both kernels on every path: the lines kernel on a box's lines (same start, at most 8 positions) gives
+// the block kernel's bits, so the filter's choice between them moves no result beyond the texels chosen.
+TEST(EwaLines, BoxLinesGiveTheBlockKernelsBits) {
+  std::mt19937 rng(17);
+  for (SimdPath path : {SimdPath::Scalar, SimdPath::Avx2}) {
+    if (!simd_path_supported(path)) continue;
+    for (int trial = 0; trial < 1000; ++trial) {
+      const Box box = random_box(rng, 1 + trial % simd::kEwaBlockMax, 1 + (trial / 8) % simd::kEwaBlockMax, trial % 2 ? 1 : 3);
+      std::vector<simd::EwaLine> lines;
+      for (int o = 0; o < box.v.n_outer; ++o)
+        lines.push_back({box.v.texels + o * box.v.outer_stride, box.v.inner_stride, box.v.n_inner, box.v.d0, box.v.e0 + float(o)});
+      simd::EwaLinesView lv{};
+      lv.lines = lines.data();
+      lv.n_lines = box.v.n_outer;
+      lv.a = box.v.a;
+      lv.b = box.v.b;
+      lv.c = box.v.c;
+      lv.exp2_scale = box.v.exp2_scale;
+      lv.edge = box.v.edge;
+      std::vector<uint8_t> inside(size_t(box.v.n_outer));
+      lv.inside = inside.data();
+      simd::EwaBlockSum rb, rl;
+      ewa_block_kernel(path)(box.v, rb);
+      ewa_lines_kernel(path)(lv, rl);
+      ASSERT_EQ(rb.count, rl.count);
+      for (int o = 0; o < box.v.n_outer; ++o) ASSERT_EQ(rb.inside[o], inside[size_t(o)]);
+      for (int ch = 0; ch < 4; ++ch) ASSERT_EQ(std::bit_cast<uint32_t>(rb.sum[ch]), std::bit_cast<uint32_t>(rl.sum[ch]));
+      ASSERT_EQ(std::bit_cast<uint32_t>(rb.wsum), std::bit_cast<uint32_t>(rl.wsum));
+    }
+  }
+}
+
+// Long lines against the definition in double, with the same bounds as SumsAreTheWeightedTexelsInside
+// (at most 12 x 40 terms: 512 * 2^-24 of the magnitudes for the float sums).
+TEST(EwaLines, SumsAreTheWeightedTexelsInside) {
+  std::mt19937 rng(19);
+  for (int trial = 0; trial < 500; ++trial) {
+    Lines ls = random_lines(rng, 1 + trial % 12);
+    simd::EwaBlockSum out;
+    ewa_lines_scalar(ls.v, out);
+    double sum[4] = {0, 0, 0, 0}, mag[4] = {0, 0, 0, 0}, wsum = 0.0;
+    int count = 0;
+    for (const simd::EwaLine& line : ls.lines) {
+      const float be = ls.v.b * line.e, ce = (ls.v.c * line.e) * line.e;
+      for (int k = 0; k < line.count; ++k) {
+        const float d = line.d0 + float(k);
+        const float r2 = (ls.v.a * d + be) * d + ce;
+        if (!(r2 <= 1.0f)) continue;
+        ++count;
+        const double w = std::exp(-ls.alpha * std::max(0.0, double(r2))) - std::exp(-ls.alpha);
+        wsum += w;
+        for (int ch = 0; ch < 4; ++ch) {
+          sum[ch] += w * line.texels[k * line.stride + ch];
+          mag[ch] += std::abs(w * line.texels[k * line.stride + ch]);
+        }
+      }
+    }
+    ASSERT_EQ(out.count, count);
+    const double rounding = 512.0 * std::ldexp(1.0, -24);
+    EXPECT_NEAR(out.wsum, wsum, 1e-6 * count + rounding * wsum) << trial;
+    for (int ch = 0; ch < 4; ++ch) EXPECT_NEAR(out.sum[ch], sum[ch], 1e-6 * count + rounding * mag[ch]) << trial;
+  }
 }
 
 }  // namespace

@@ -50,8 +50,9 @@ TEST(Ewa, MagnificationIsContinuousAndHasNoHoles) {
 // a footprint of one texel a pixel step (level 0 alone): the lookup returns sum w dx^2 / sum w, the
 // kernel's variance along x on the texel grid. Expected: the definition of the weights, w = exp(-alpha
 // r^2) - exp(-alpha) with r^2 = d^T E^-1 d and E = (R^2 + alpha / 2) I, summed here over the lattice
-// independently of the filter's table and scan. The table's interpolation error (alpha^2 h^2 / 8 <= 3e-6
-// of a weight at alpha = 6) and float sums of ~30 terms stay below 1e-5 relative; 1e-4 leaves room. The
+// independently of the filter's kernels. The kernels' weight error (2.2e-7 + alpha 1.2e-7 + 2e-7 <= 1.2e-6
+// of a weight at alpha = 6, tests/texture/ewa_block_test.cpp) and float sums of ~30 terms stay below 1e-5
+// relative; 1e-4 leaves room. The
 // same moments tell the kernels apart: 0.259 texel^2 for the classic (2, 1), 0.431 for the Gaussian
 // pixel's match (4.5, 1.5).
 double lattice_variance(double alpha, double radius) {

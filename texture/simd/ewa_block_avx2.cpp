@@ -101,9 +101,64 @@ void block_any(const EwaBlockView& v, EwaBlockSum& out) {
   }
 }
 
+// One chunk's weights (positions j .. j + 7 of a line) into the pair accumulators; returns the inside bits.
+// `remaining` (1 .. 8) positions of the chunk are in the line.
+inline int lines_chunk(const tt::simd::EwaLinesView& v, const tt::simd::EwaLine& line, int j, __m256 be, __m256 ce,
+                       __m256 acc[4], __m256& wacc) {
+  const __m256 lane = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
+  const __m256 k = _mm256_add_ps(lane, _mm256_set1_ps(float(j)));  // exact: small integers
+  const __m256 d = _mm256_add_ps(_mm256_set1_ps(line.d0), k);
+  const __m256 r2 = _mm256_add_ps(_mm256_mul_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(v.a), d), be), d), ce);
+  const __m256 in = _mm256_and_ps(_mm256_cmp_ps(r2, one, _CMP_LE_OQ),
+                                  _mm256_cmp_ps(k, _mm256_set1_ps(float(line.count)), _CMP_LT_OQ));
+  const __m256 x = _mm256_min_ps(_mm256_max_ps(r2, zero), one);
+  const __m256 w = _mm256_and_ps(
+      _mm256_max_ps(_mm256_sub_ps(exp2_block(_mm256_mul_ps(x, _mm256_set1_ps(v.exp2_scale))), _mm256_set1_ps(v.edge)), zero),
+      in);
+  wacc = _mm256_add_ps(wacc, w);
+  const int remaining = line.count - j < 8 ? line.count - j : 8;
+  const int pairs = (remaining + 1) / 2;
+  const ptrdiff_t step = line.stride;
+  const float* first = line.texels + ptrdiff_t(j) * step;
+  for (int p = 0; p < pairs; ++p) {
+    const __m256i spread = _mm256_setr_epi32(2 * p, 2 * p, 2 * p, 2 * p, 2 * p + 1, 2 * p + 1, 2 * p + 1, 2 * p + 1);
+    const __m256 tex = load_pair(first + 2 * p * step, step, 2 * p + 1 < remaining);
+    const __m256 prod = _mm256_and_ps(_mm256_mul_ps(_mm256_permutevar8x32_ps(w, spread), tex),
+                                      _mm256_permutevar8x32_ps(in, spread));
+    acc[p] = _mm256_add_ps(acc[p], prod);
+  }
+  return _mm256_movemask_ps(in);
+}
+
 }  // namespace
 
 namespace tt::simd {
+
+void ewa_lines_avx2(const EwaLinesView& v, EwaBlockSum& out) {
+  const __m256 zero = _mm256_setzero_ps();
+  __m256 acc[4] = {zero, zero, zero, zero};
+  __m256 wacc = zero;
+  int count = 0;
+  uint8_t* inside = v.inside;
+  for (int l = 0; l < v.n_lines; ++l) {
+    const EwaLine& line = v.lines[l];
+    const float be = v.b * line.e, ce = (v.c * line.e) * line.e;
+    const __m256 bev = _mm256_set1_ps(be), cev = _mm256_set1_ps(ce);
+    for (int j = 0; j < line.count; j += 8) {
+      const int bits = lines_chunk(v, line, j, bev, cev, acc, wacc);
+      if (inside) *inside++ = uint8_t(bits);
+      count += __builtin_popcount(unsigned(bits));
+    }
+  }
+  const __m256 s = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(acc[0], acc[1]), acc[2]), acc[3]);
+  _mm_storeu_ps(out.sum, _mm_add_ps(_mm256_castps256_ps128(s), _mm256_extractf128_ps(s, 1)));
+  const __m128 h4 = _mm_add_ps(_mm256_castps256_ps128(wacc), _mm256_extractf128_ps(wacc, 1));
+  const __m128 h2 = _mm_add_ps(h4, _mm_movehl_ps(h4, h4));
+  out.wsum = _mm_cvtss_f32(_mm_add_ss(h2, _mm_shuffle_ps(h2, h2, 1)));
+  out.count = count;
+}
+
 
 void ewa_block_avx2(const EwaBlockView& v, EwaBlockSum& out) {
   if (v.inner_stride == 4) return block_any<true>(v, out);

@@ -87,4 +87,24 @@ struct EwaBlockSum {
 
 void ewa_block_avx2(const EwaBlockView& v, EwaBlockSum& out);
 
+// EWA's line scan (texture/ewa_block.h): lines of any length, each with its own start. Position k of a
+// line is d = d0 + k along it and e across; the sums are the block kernel's, position k accumulating in
+// lane k mod 8, so a set of lines of equal d0 and at most 8 positions gives the block kernel's bits.
+struct EwaLine {
+  const float* texels;  // the line's first position, 4 floats a texel
+  ptrdiff_t stride;     // floats from a position to the next
+  int32_t count;        // positions, >= 1
+  float d0, e;
+};
+
+struct EwaLinesView {
+  const EwaLine* lines;
+  int32_t n_lines;
+  float a, b, c;              // r^2 = (a d + b e) d + c e^2
+  float exp2_scale, edge;     // as EwaBlockView's
+  uint8_t* inside;            // null, or (count + 7) / 8 bytes a line, consecutive: bit k of byte j is position 8 j + k
+};
+
+void ewa_lines_avx2(const EwaLinesView& v, EwaBlockSum& out);  // out.inside is not written
+
 }  // namespace tt::simd
