@@ -35,6 +35,18 @@ float ewa_block_weight_impl(float exp2_scale, float edge, float r2) {
   return w > 0.0f ? w : 0.0f;
 }
 
+// The 8 lanes' sums combined as a 256-bit vector combines them (ewa_block.h, Order).
+void combine_lanes(const float (&acc)[simd::kEwaBlockMax][4], const float (&wacc)[simd::kEwaBlockMax], int count,
+                   simd::EwaBlockSum& out) {
+  for (int ch = 0; ch < 4; ++ch) {
+    const float even = ((acc[0][ch] + acc[2][ch]) + acc[4][ch]) + acc[6][ch];
+    const float odd = ((acc[1][ch] + acc[3][ch]) + acc[5][ch]) + acc[7][ch];
+    out.sum[ch] = even + odd;
+  }
+  out.wsum = ((wacc[0] + wacc[4]) + (wacc[2] + wacc[6])) + ((wacc[1] + wacc[5]) + (wacc[3] + wacc[7]));
+  out.count = count;
+}
+
 }  // namespace
 
 float ewa_block_edge(float exp2_scale) { return exp2_block(exp2_scale); }
@@ -66,13 +78,7 @@ void ewa_block_scalar(const simd::EwaBlockView& v, simd::EwaBlockSum& out) {
     out.inside[o] = uint8_t(bits);
     count += __builtin_popcount(bits);
   }
-  for (int ch = 0; ch < 4; ++ch) {
-    const float even = ((acc[0][ch] + acc[2][ch]) + acc[4][ch]) + acc[6][ch];
-    const float odd = ((acc[1][ch] + acc[3][ch]) + acc[5][ch]) + acc[7][ch];
-    out.sum[ch] = even + odd;
-  }
-  out.wsum = ((wacc[0] + wacc[4]) + (wacc[2] + wacc[6])) + ((wacc[1] + wacc[5]) + (wacc[3] + wacc[7]));
-  out.count = count;
+  combine_lanes(acc, wacc, count, out);
 }
 
 void ewa_lines_scalar(const simd::EwaLinesView& v, simd::EwaBlockSum& out) {
@@ -105,31 +111,22 @@ void ewa_lines_scalar(const simd::EwaLinesView& v, simd::EwaBlockSum& out) {
       count += __builtin_popcount(bits);
     }
   }
-  for (int ch = 0; ch < 4; ++ch) {
-    const float even = ((acc[0][ch] + acc[2][ch]) + acc[4][ch]) + acc[6][ch];
-    const float odd = ((acc[1][ch] + acc[3][ch]) + acc[5][ch]) + acc[7][ch];
-    out.sum[ch] = even + odd;
-  }
-  out.wsum = ((wacc[0] + wacc[4]) + (wacc[2] + wacc[6])) + ((wacc[1] + wacc[5]) + (wacc[3] + wacc[7]));
-  out.count = count;
+  combine_lanes(acc, wacc, count, out);
 }
 
-EwaLinesKernel ewa_lines_kernel(SimdPath path) {
 #if defined(TT_X86_KERNELS)
-  if (path != SimdPath::Scalar && simd_path_supported(path)) return simd::ewa_lines_avx2;
-#else
-  (void)path;
-#endif
-  return ewa_lines_scalar;
-}
+namespace {
 
-EwaBlockKernel ewa_block_kernel(SimdPath path) {
-#if defined(TT_X86_KERNELS)
-  if (path != SimdPath::Scalar && simd_path_supported(path)) return simd::ewa_block_avx2;
+// Whether a path gets the AVX2 kernels: avx2 and avx512, where built and on this CPU.
+bool use_avx2(SimdPath path) { return path != SimdPath::Scalar && simd_path_supported(path); }
+
+}  // namespace
+
+EwaLinesKernel ewa_lines_kernel(SimdPath path) { return use_avx2(path) ? simd::ewa_lines_avx2 : ewa_lines_scalar; }
+EwaBlockKernel ewa_block_kernel(SimdPath path) { return use_avx2(path) ? simd::ewa_block_avx2 : ewa_block_scalar; }
 #else
-  (void)path;
+EwaLinesKernel ewa_lines_kernel(SimdPath) { return ewa_lines_scalar; }
+EwaBlockKernel ewa_block_kernel(SimdPath) { return ewa_block_scalar; }
 #endif
-  return ewa_block_scalar;
-}
 
 }  // namespace tt

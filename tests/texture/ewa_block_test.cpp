@@ -169,17 +169,23 @@ struct Lines {
   simd::EwaLinesView v;
 };
 
+// A lines view with a box's ellipse and weight, no lines yet.
+simd::EwaLinesView lines_view_like(const simd::EwaBlockView& box) {
+  simd::EwaLinesView v{};
+  v.a = box.a;
+  v.b = box.b;
+  v.c = box.c;
+  v.exp2_scale = box.exp2_scale;
+  v.edge = box.edge;
+  return v;
+}
+
 Lines random_lines(std::mt19937& rng, int n) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Box shape = random_box(rng, 8, 8, 1);  // borrows its ellipse and weight
   Lines ls;
   ls.alpha = shape.alpha;
-  ls.v = {};
-  ls.v.a = shape.v.a;
-  ls.v.b = shape.v.b;
-  ls.v.c = shape.v.c;
-  ls.v.exp2_scale = shape.v.exp2_scale;
-  ls.v.edge = shape.v.edge;
+  ls.v = lines_view_like(shape.v);
   size_t bytes = 0;
   for (int l = 0; l < n; ++l) {
     simd::EwaLine line{};
@@ -231,14 +237,9 @@ TEST(EwaLines, BoxLinesGiveTheBlockKernelsBits) {
       std::vector<simd::EwaLine> lines;
       for (int o = 0; o < box.v.n_outer; ++o)
         lines.push_back({box.v.texels + o * box.v.outer_stride, box.v.inner_stride, box.v.n_inner, box.v.d0, box.v.e0 + float(o)});
-      simd::EwaLinesView lv{};
+      simd::EwaLinesView lv = lines_view_like(box.v);
       lv.lines = lines.data();
       lv.n_lines = box.v.n_outer;
-      lv.a = box.v.a;
-      lv.b = box.v.b;
-      lv.c = box.v.c;
-      lv.exp2_scale = box.v.exp2_scale;
-      lv.edge = box.v.edge;
       std::vector<uint8_t> inside(size_t(box.v.n_outer));
       lv.inside = inside.data();
       simd::EwaBlockSum rb, rl;

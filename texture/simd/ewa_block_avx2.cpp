@@ -25,6 +25,16 @@ __m256 load_pair(const float* first, ptrdiff_t inner_stride, bool second) {
   return _mm256_insertf128_ps(_mm256_castps128_ps256(lo), _mm_loadu_ps(first + inner_stride), 1);
 }
 
+// The summed pairs s (texel lanes 2p in the low half, 2p + 1 in the high one) and the weight lanes, combined
+// as ewa_block.cpp's combine_lanes combines them.
+void finish(__m256 s, __m256 wacc, int count, tt::simd::EwaBlockSum& out) {
+  _mm_storeu_ps(out.sum, _mm_add_ps(_mm256_castps256_ps128(s), _mm256_extractf128_ps(s, 1)));
+  const __m128 h4 = _mm_add_ps(_mm256_castps256_ps128(wacc), _mm256_extractf128_ps(wacc, 1));
+  const __m128 h2 = _mm_add_ps(h4, _mm_movehl_ps(h4, h4));
+  out.wsum = _mm_cvtss_f32(_mm_add_ss(h2, _mm_shuffle_ps(h2, h2, 1)));
+  out.count = count;
+}
+
 // ewa_block.cpp's exp2_block, 8 at a time.
 __m256 exp2_block(__m256 y) {
   const __m256 shift = _mm256_set1_ps(tt::simd::kExp2Shift);
@@ -84,11 +94,7 @@ void block(const EwaBlockView& v, EwaBlockSum& out) {
   // sum here is -0 (each starts at +0 and IEEE addition of opposite values gives +0).
   __m256 s = acc[0];
   for (int p = 1; p < kPairs; ++p) s = _mm256_add_ps(s, acc[p]);
-  _mm_storeu_ps(out.sum, _mm_add_ps(_mm256_castps256_ps128(s), _mm256_extractf128_ps(s, 1)));
-  const __m128 h4 = _mm_add_ps(_mm256_castps256_ps128(wacc), _mm256_extractf128_ps(wacc, 1));
-  const __m128 h2 = _mm_add_ps(h4, _mm_movehl_ps(h4, h4));
-  out.wsum = _mm_cvtss_f32(_mm_add_ss(h2, _mm_shuffle_ps(h2, h2, 1)));
-  out.count = count;
+  finish(s, wacc, count, out);
 }
 
 template <bool kContiguous>
@@ -152,11 +158,7 @@ void ewa_lines_avx2(const EwaLinesView& v, EwaBlockSum& out) {
     }
   }
   const __m256 s = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(acc[0], acc[1]), acc[2]), acc[3]);
-  _mm_storeu_ps(out.sum, _mm_add_ps(_mm256_castps256_ps128(s), _mm256_extractf128_ps(s, 1)));
-  const __m128 h4 = _mm_add_ps(_mm256_castps256_ps128(wacc), _mm256_extractf128_ps(wacc, 1));
-  const __m128 h2 = _mm_add_ps(h4, _mm_movehl_ps(h4, h4));
-  out.wsum = _mm_cvtss_f32(_mm_add_ss(h2, _mm_shuffle_ps(h2, h2, 1)));
-  out.count = count;
+  finish(s, wacc, count, out);
 }
 
 
