@@ -257,7 +257,8 @@ def ratio_section():
     rate = lambda run: f.get(run, {}).get("items_per_second")  # noqa: E731
     if f:
         lines += ["## Ratios measured side by side", "",
-                  "Medians of `filters_bench --benchmark_repetitions=5` for these four filters alone "
+                  "Medians of `filters_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true` "
+                  "for these four filters alone "
                   "(`bench/results/filters_ratios.json`; lookups/s on a 1024² noise texture; sets in "
                   "`bench/filters_bench.cpp`). Targets: trilinear ours/OIIO >= 4, ewa / oiio-aniso (max_aniso 16) >= 2, "
                   "2-thread scaling >= 1.8."

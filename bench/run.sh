@@ -25,10 +25,11 @@ for exe in "$root/$build"/bench/*_bench; do
     --benchmark_out="$root/bench/results/$name.json" --benchmark_out_format=json
 done
 # The targets' ratios once more, alone and back to back (ours and OIIO's in one run): the full run above
-# takes many minutes, over which a shared machine's load changes.
+# takes many minutes, over which a shared machine's load changes; the repetitions are interleaved at random,
+# so a slow spell falls on ours and OIIO's alike.
 cat /proc/loadavg > "$root/bench/results/loadavg-ratios.txt"
 "$root/$build/bench/filters_bench" --benchmark_filter='lookups/(trilinear|oiio-trilinear|ewa|oiio-aniso)/' \
-  --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \
   --benchmark_out="$root/bench/results/filters_ratios.json" --benchmark_out_format=json >/dev/null
 # Cache behaviour (docs/cache.md): simulated misses of a fixed workload per filter, set and layout, and
 # lookups/s of the same rows (bench/results/cache/; about 2-3 minutes on this 2-core machine).
