@@ -80,12 +80,17 @@ EwaFilter::Scan EwaFilter::scan(int level, glm::dvec2 uv, glm::dvec2 reduced, co
   s.wrap_inner = s.by_columns ? wrap_.v : wrap_.u;
   s.wrap_outer = s.by_columns ? wrap_.u : wrap_.v;
   const double half_outer = std::sqrt(s.by_columns ? e.xx : e.yy);
+  const double half_inner = std::sqrt(s.by_columns ? e.yy : e.xx);
+  s.box_texels = (2.0 * half_inner + 1.0) * (2.0 * half_outer + 1.0);
+  if (!(s.box_texels <= max_texels_)) {  // over the cap (lookup reads a coarser level): no bounds, whose
+    s.o0 = s.i0 = 0;                     // texel indices may not even fit an int64
+    s.o1 = s.i1 = -1;
+    return s;
+  }
   s.o0 = ceil_to_int(s.co - half_outer);
   s.o1 = floor_to_int(s.co + half_outer);
-  const double half_inner = std::sqrt(s.by_columns ? e.yy : e.xx);
   s.i0 = ceil_to_int(s.ci - half_inner);
   s.i1 = floor_to_int(s.ci + half_inner);
-  s.box_texels = (2.0 * half_inner + 1.0) * (2.0 * half_outer + 1.0);
   return s;
 }
 

@@ -102,6 +102,20 @@ TEST(Ewa, TexelsReadPerLookupAreCapped) {
   }
 }
 
+// A footprint whose ellipse spans ~1e22 texels (kept by the lookup fuzzer: the texel cap must be tested
+// before any texel index is formed, or the bounds overflow int64) reads the coarsest level, a single texel
+// holding the texture's mean (box downsampling of 8 x 8: the mean of 64 floats, within 1e-6).
+TEST(Ewa, FootprintFarBeyondTheCapReadsTheCoarsestLevel) {
+  const Image img = test::random_image(8, 8, 5);
+  double mean = 0.0;
+  for (const Texel& t : img.texels) mean += t.r / 64.0;
+  EwaFilter f(make_texture(Image(img)), FilterOptions{});
+  LookupStats st;
+  const Texel c = f.lookup({{0.5, 8.5}, {0.01, 0.0}, {0.0, 8.9e21}}, &st);
+  EXPECT_NEAR(c.r, mean, 1e-6);
+  EXPECT_EQ(st.texels, 4);  // the coarsest level's bilinear read
+}
+
 TEST(Ewa, ConstantTextureGivesTheConstant) {
   EwaFilter f(make_texture(Image(16, 16, Texel(0.25f))), FilterOptions{});
   for (double s : {0.0, 0.01, 0.3, 3.0})
