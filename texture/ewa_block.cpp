@@ -54,31 +54,13 @@ float ewa_block_edge(float exp2_scale) { return exp2_block(exp2_scale); }
 float ewa_block_weight(const simd::EwaBlockView& v, float r2) { return ewa_block_weight_impl(v.exp2_scale, v.edge, r2); }
 
 void ewa_block_scalar(const simd::EwaBlockView& v, simd::EwaBlockSum& out) {
-  constexpr int kLanes = simd::kEwaBlockMax;
-  float acc[kLanes][4] = {}, wacc[kLanes] = {};
-  const int used = 2 * ((v.n_inner + 1) / 2);  // lanes with texels: whole pairs, as the vector kernel loads them
-  int count = 0;
-  for (int o = 0; o < v.n_outer; ++o) {
-    const float* line = v.texels + o * v.outer_stride;
-    const float e = v.e0 + float(o), be = v.b * e, ce = (v.c * e) * e;
-    unsigned bits = 0;
-    for (int k = 0; k < kLanes; ++k) {
-      const float d = v.d0 + float(k);
-      const float r2 = (v.a * d + be) * d + ce;
-      const bool in = r2 <= 1.0f && k < v.n_inner;
-      const float w = in ? ewa_block_weight(v, r2) : 0.0f;
-      wacc[k] += w;
-      bits |= unsigned(in) << k;
-      if (k >= used) continue;
-      for (int ch = 0; ch < 4; ++ch) {
-        const float texel = k < v.n_inner ? line[k * v.inner_stride + ch] : 0.0f;
-        acc[k][ch] += in ? w * texel : 0.0f;
-      }
-    }
-    out.inside[o] = uint8_t(bits);
-    count += __builtin_popcount(bits);
-  }
-  combine_lanes(acc, wacc, count, out);
+  // A box is n_outer lines of n_inner positions from the same start: the lines kernel's sums, the same
+  // bits (a line of at most 8 positions is one chunk, its inside bits one byte).
+  simd::EwaLine lines[simd::kEwaBlockMax];
+  for (int o = 0; o < v.n_outer; ++o)
+    lines[o] = {v.texels + o * v.outer_stride, v.inner_stride, v.n_inner, v.d0, v.e0 + float(o)};
+  simd::EwaLinesView lv{lines, v.n_outer, v.a, v.b, v.c, v.exp2_scale, v.edge, out.inside};
+  ewa_lines_scalar(lv, out);
 }
 
 void ewa_lines_scalar(const simd::EwaLinesView& v, simd::EwaBlockSum& out) {

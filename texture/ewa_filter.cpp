@@ -118,10 +118,9 @@ void EwaFilter::prefetch(const Scan& s) const {
   for (int64_t o = s.o0; o <= s.o1; ++o) {
     const int64_t oi = wrap_index(o, s.n_outer, s.wrap_outer);
     if (oi < 0) continue;
-    const size_t outer_part = s.by_columns ? img.col_part(oi) : img.row_part(oi);
     for (int64_t i : {mid - 2, mid + 2}) {
       const int64_t ii = wrap_index(i, s.n_inner, s.wrap_inner);
-      if (ii >= 0) __builtin_prefetch(img.address(outer_part + (s.by_columns ? img.row_part(ii) : img.col_part(ii))));
+      if (ii >= 0) __builtin_prefetch(img.address(s.outer_part(oi) + s.inner_part(ii)));
     }
   }
 }
@@ -130,8 +129,6 @@ void EwaFilter::block_sum(const Scan& s, simd::EwaBlockSum& r) const {
   const Image& img = *s.img;
   const bool by_columns = s.by_columns;
   const int n_inner = int(s.i1 - s.i0 + 1), n_outer = int(s.o1 - s.o0 + 1);
-  const auto outer_part = [&](int64_t o) { return by_columns ? img.col_part(o) : img.row_part(o); };
-  const auto inner_part = [&](int64_t i) { return by_columns ? img.row_part(i) : img.col_part(i); };
   simd::EwaBlockView v;
   v.n_inner = n_inner;
   v.n_outer = n_outer;
@@ -145,14 +142,14 @@ void EwaFilter::block_sum(const Scan& s, simd::EwaBlockSum& r) const {
   alignas(32) float box[simd::kEwaBlockMax * simd::kEwaBlockMax * 4];
   if (img.format == TexelFormat::Float32 && img.layout == TexelLayout::RowMajor) {  // read in place
     const ptrdiff_t row = 4 * ptrdiff_t(img.width);
-    v.texels = &img.texels[outer_part(s.o0) + inner_part(s.i0)].x;
+    v.texels = &img.texels[s.outer_part(s.o0) + s.inner_part(s.i0)].x;
     v.inner_stride = by_columns ? row : 4;
     v.outer_stride = by_columns ? 4 : row;
   } else {  // copied (and decoded) into the box first: the same values, so the same sums
     for (int o = 0; o < n_outer; ++o) {
-      const size_t line = outer_part(s.o0 + o);
+      const size_t line = s.outer_part(s.o0 + o);
       for (int k = 0; k < n_inner; ++k) {
-        const Texel t = img.texel(line + inner_part(s.i0 + k));
+        const Texel t = img.texel(line + s.inner_part(s.i0 + k));
         std::memcpy(box + (o * simd::kEwaBlockMax + k) * 4, &t, sizeof t);
       }
     }
@@ -165,7 +162,7 @@ void EwaFilter::block_sum(const Scan& s, simd::EwaBlockSum& r) const {
     return;
   for (int o = 0; o < n_outer; ++o)  // counting mode: the texels inside the ellipse, as the line scan notes them
     for (int k = 0; k < n_inner; ++k)
-      if (r.inside[o] >> k & 1) note_read(img.address(outer_part(s.o0 + o) + inner_part(s.i0 + k)), img.texel_bytes());
+      if (r.inside[o] >> k & 1) note_read(img.address(s.outer_part(s.o0 + o) + s.inner_part(s.i0 + k)), img.texel_bytes());
 }
 
 bool EwaFilter::is_block(const Scan& s) {
@@ -179,7 +176,7 @@ namespace {
 // place, and each line's place in the level (for counting mode). Reused by every lookup on the thread.
 struct LineScratch {
   std::vector<simd::EwaLine> lines;
-  std::vector<int64_t> outer, first;  // per line: its outer index before wrapping and first inner index
+  std::vector<int64_t> outer, first;  // counting mode, per line: its wrapped outer index and first inner index
   std::vector<float> copies;
   std::vector<std::pair<size_t, size_t>> copy_at;  // (line, first float in copies) of the copied lines
   std::vector<uint8_t> inside;
@@ -190,14 +187,12 @@ struct LineScratch {
 void EwaFilter::line_sum(const Scan& s, simd::EwaBlockSum& r) const {
   const Image& img = *s.img;
   const double a = s.a, B = s.B, c = s.c, ci = s.ci, co = s.co, inv_a = 1.0 / a;
-  const bool by_columns = s.by_columns;
-  const auto outer_part = [&](int64_t o) { return by_columns ? img.col_part(o) : img.row_part(o); };
-  const auto inner_part = [&](int64_t i) { return by_columns ? img.row_part(i) : img.col_part(i); };
   // In place: row-major float32 lines inside the level. Everything else (wrapped lines, black ones,
   // tiled or packed levels) is copied, decoded, first: the kernel then sums the same values in the same
   // order whatever the storage.
   const bool in_place = img.format == TexelFormat::Float32 && img.layout == TexelLayout::RowMajor;
-  const ptrdiff_t in_place_stride = by_columns ? 4 * ptrdiff_t(img.width) : 4;
+  const ptrdiff_t in_place_stride = s.by_columns ? 4 * ptrdiff_t(img.width) : 4;
+  const bool counting = detail::active_counter != nullptr;
   thread_local LineScratch x;
   x.lines.clear();
   x.outer.clear();
@@ -220,17 +215,17 @@ void EwaFilter::line_sum(const Scan& s, simd::EwaBlockSum& r) const {
     line.d0 = float(double(i0) - ci);
     line.e = float(d_o);
     if (in_place && oi >= 0 && inside) {
-      line.texels = &img.texels[outer_part(oi) + inner_part(i0)].x;
+      line.texels = &img.texels[s.outer_part(oi) + s.inner_part(i0)].x;
       line.stride = in_place_stride;
     } else {
       const size_t at = x.copies.size();
       x.copies.resize(at + 4 * size_t(line.count), 0.0f);  // black texels stay 0
       if (oi >= 0) {
-        const size_t part = outer_part(oi);
+        const size_t part = s.outer_part(oi);
         for (int64_t i = i0; i <= i1; ++i) {
           const int64_t ii = inside ? i : wrap_index(i, s.n_inner, s.wrap_inner);
           if (ii < 0) continue;
-          const Texel t = img.texel(part + inner_part(ii));
+          const Texel t = img.texel(part + s.inner_part(ii));
           std::memcpy(&x.copies[at + 4 * size_t(i - i0)], &t, sizeof t);
         }
       }
@@ -239,11 +234,12 @@ void EwaFilter::line_sum(const Scan& s, simd::EwaBlockSum& r) const {
       x.copy_at.push_back({x.lines.size(), at});
     }
     x.lines.push_back(line);
-    x.outer.push_back(oi);
-    x.first.push_back(i0);
+    if (counting) {
+      x.outer.push_back(oi);
+      x.first.push_back(i0);
+    }
   }
   for (const auto& [l, at] : x.copy_at) x.lines[l].texels = x.copies.data() + at;
-  const bool counting = detail::active_counter != nullptr;
   simd::EwaLinesView v;
   v.lines = x.lines.data();
   v.n_lines = int32_t(x.lines.size());
@@ -271,7 +267,7 @@ void EwaFilter::line_sum(const Scan& s, simd::EwaBlockSum& r) const {
         if (!(*bits >> k & 1) || oi < 0) continue;
         const int64_t i = i0 + j + k;
         const int64_t ii = i >= 0 && i < s.n_inner ? i : wrap_index(i, s.n_inner, s.wrap_inner);
-        if (ii >= 0) note_read(img.address(outer_part(oi) + inner_part(ii)), img.texel_bytes());
+        if (ii >= 0) note_read(img.address(s.outer_part(oi) + s.inner_part(ii)), img.texel_bytes());
       }
   }
 }

@@ -82,6 +82,9 @@ class EwaFilter final : public TextureFilter {
     double box_texels;  // texels in the bounding box (with the reconstruction term), for the cap
     Wrap wrap_inner, wrap_outer;
     bool by_columns;
+    // A texel's index in the level is outer_part(line) + inner_part(position along it).
+    size_t outer_part(int64_t o) const { return by_columns ? img->col_part(o) : img->row_part(o); }
+    size_t inner_part(int64_t i) const { return by_columns ? img->row_part(i) : img->col_part(i); }
   };
   // The scan of `level` for the level-0 quadratic form e0 (symmetric 2x2: xx, xy, yy) about uv, whose
   // coordinates reduced by the wrap modes are `reduced`.
