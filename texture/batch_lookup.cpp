@@ -101,6 +101,7 @@ struct View {
     levels[size_t(p.count++)] = {reinterpret_cast<const float*>(img.texels.data()), img.width, img.height};
     return true;
   }
+  View() = default;
   explicit View(const Image& img, WrapMode wrap) {
     ok = repeat(wrap) && add(img);
   }
@@ -235,21 +236,59 @@ bool batch_has_kernel(const TextureFilter& filter, SimdPath path) {
   return view && view->ok;
 }
 
-void lookup_batch(const TextureFilter& filter, std::span<const Footprint> fps, std::span<Texel> out,
-                  SimdPath path) {
+// What a BatchLookup decided at construction.
+struct BatchLookup::Plan {
+  enum class Kind { Scalar, Sat, Aniso, Footprints };
+  const TextureFilter* filter = nullptr;
+  const Kernels* kernels = nullptr;
+  Kind kind = Kind::Scalar;
+  View view{};              // Aniso, Footprints; view.p.levels points into view.levels (the plan never moves)
+  simd::SatView sat{};      // Sat
+};
+
+BatchLookup::BatchLookup(const TextureFilter& filter, SimdPath path) {
+  if (!simd_path_supported(path))
+    throw Error("lookup_batch: SIMD path '" + std::string(to_string(path)) + "' is not supported by this CPU or build");
+  auto plan = std::make_unique<Plan>();
+  plan->filter = &filter;
+  plan->kernels = kernels(path);
+  const Kernels* k = plan->kernels;
+  if (const auto* s = dynamic_cast<const SatFilter*>(&filter); s && k) {
+    if (const auto sv = sat_view(*s)) {
+      plan->kind = Plan::Kind::Sat;
+      plan->sat = *sv;
+    }
+  } else if (auto view = k ? kernel_view(filter) : std::nullopt; view && view->ok) {
+    plan->view = *view;
+    plan->view.p = plan->view.pyramid();
+    plan->kind = dynamic_cast<const AnisoFilter*>(&filter) ? Plan::Kind::Aniso : Plan::Kind::Footprints;
+  }
+  plan_ = std::move(plan);
+}
+
+BatchLookup::~BatchLookup() = default;
+BatchLookup::BatchLookup(BatchLookup&&) noexcept = default;
+
+void BatchLookup::operator()(std::span<const Footprint> fps, std::span<Texel> out) const {
   if (out.size() != fps.size())
     throw Error("lookup_batch: " + std::to_string(fps.size()) + " footprints but room for " +
                 std::to_string(out.size()) + " results (expected equal sizes)");
-  if (!simd_path_supported(path))
-    throw Error("lookup_batch: SIMD path '" + std::string(to_string(path)) + "' is not supported by this CPU or build");
-  const Kernels* k = kernels(path);
-  if (const auto* s = dynamic_cast<const SatFilter*>(&filter); s && k && !fps.empty())
-    if (const auto sv = sat_view(*s)) return sat_batch(*s, *sv, *k, fps, out);
-  const auto view = k ? kernel_view(filter) : std::nullopt;
-  if (!view || !view->ok || fps.empty()) return scalar_loop(filter, fps, out);
-  const simd::PyramidView p = view->pyramid();
-  if (const auto* a = dynamic_cast<const AnisoFilter*>(&filter)) return aniso_batch(*a, p, *k, fps, out);
-  k->footprints(p, reinterpret_cast<const double*>(fps.data()), fps.size(), reinterpret_cast<float*>(out.data()));
+  const Plan& p = *plan_;
+  if (fps.empty()) return;
+  switch (p.kind) {
+    case Plan::Kind::Scalar: return scalar_loop(*p.filter, fps, out);
+    case Plan::Kind::Sat: return sat_batch(static_cast<const SatFilter&>(*p.filter), p.sat, *p.kernels, fps, out);
+    case Plan::Kind::Aniso:
+      return aniso_batch(static_cast<const AnisoFilter&>(*p.filter), p.view.p, *p.kernels, fps, out);
+    case Plan::Kind::Footprints:
+      return p.kernels->footprints(p.view.p, reinterpret_cast<const double*>(fps.data()), fps.size(),
+                                   reinterpret_cast<float*>(out.data()));
+  }
+}
+
+void lookup_batch(const TextureFilter& filter, std::span<const Footprint> fps, std::span<Texel> out,
+                  SimdPath path) {
+  BatchLookup(filter, path)(fps, out);
 }
 
 }  // namespace tt

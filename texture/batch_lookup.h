@@ -4,13 +4,10 @@
 //
 // Contract. out[i] is filter.lookup(fps[i]) for every i, within these bounds (tests/texture/
 // batch_lookup_test.cpp checks them on random and degenerate footprints for every path the CPU has):
-//   bilinear, aniso   bit for bit: the kernels repeat the scalar path's double and float operations in
-//                     its order (no fused multiply-add) and take aniso's probe plan from AnisoFilter.
-//   trilinear         within 2^-21 * max(1, |texel|) per channel: the kernel takes log2 of the squared
-//                     width by polynomial instead of std::log2 of the width; the lod moves by ~1e-15,
-//                     which can flip the float rounding of the blend weight t (one float ulp of t times
-//                     |coarse - fine|) or, at an integer lod, blend (k-1, k) with t = 1 - 1e-16 where the
-//                     scalar path reads k alone (both within a few float ulps of that level's value).
+//   bilinear, trilinear, aniso
+//                     bit for bit: the kernels repeat the scalar path's double and float operations in
+//                     its order (no fused multiply-add), trilinear's lod through the same polynomial log2
+//                     (lod.h, log2_series), and take aniso's probe plan from AnisoFilter.
 //   sat               within one float ulp of each channel (2^-22 * max(1, |texel|) is asserted): boxes
 //                     inside the table ([0, W] x [0, H] after footprint_rect, the scalar filter's rectangle)
 //                     interpolate the table at their four corners where the scalar path sums exact integer
@@ -33,6 +30,7 @@
 // active_simd_path() picks the widest once; the environment variable TT_SIMD=scalar|avx2|avx512 overrides
 // it (an unknown name or a path the CPU lacks throws Error at first use). Tests and benchmarks pass a path
 // explicitly to compare all of them in one process.
+#include <memory>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -51,6 +49,22 @@ SimdPath active_simd_path();              // the widest supported, or TT_SIMD
 // out.size() must equal fps.size() (else Error). A path the CPU lacks throws Error.
 void lookup_batch(const TextureFilter& filter, std::span<const Footprint> fps, std::span<Texel> out,
                   SimdPath path = active_simd_path());
+
+// lookup_batch with its decisions made once: which kernel, and the levels or table it reads. For callers
+// that filter many small batches of one filter (the renderer's 16-ray packets), where redoing the type
+// checks and the level views per call would cost more than the lookups. The filter must outlive it.
+class BatchLookup {
+ public:
+  explicit BatchLookup(const TextureFilter& filter, SimdPath path = active_simd_path());
+  ~BatchLookup();
+  BatchLookup(BatchLookup&&) noexcept;
+  // out[i] = lookup_batch(filter, fps, out, path)'s out[i], bit for bit.
+  void operator()(std::span<const Footprint> fps, std::span<Texel> out) const;
+
+ private:
+  struct Plan;
+  std::unique_ptr<const Plan> plan_;
+};
 
 // Whether lookup_batch runs `filter` through a SIMD kernel (false: the scalar loop), for `path`.
 bool batch_has_kernel(const TextureFilter& filter, SimdPath path = active_simd_path());

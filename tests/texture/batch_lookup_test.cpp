@@ -79,16 +79,12 @@ void expect_matches(const TextureFilter& filter, const std::vector<Footprint>& f
   }
 }
 
-// Tolerances, from the contract in texture/batch_lookup.h: bilinear and aniso repeat the scalar
-// arithmetic exactly (0); trilinear's polynomial log2 moves the lod by ~1e-15, which can flip the float
-// rounding of the blend weight (one float ulp of t, 2^-24, times |coarse - fine| <= 1) or swap an
-// integer lod k for (k-1, k) at t = 1 (two float roundings of the level's value): a few 2^-24,
-// bounded here by 8 * 2^-24 = 2^-21 relative to max(1, |value|). sat interpolates the table at the
-// corners where the scalar path sums integer boxes: the double means differ by ~1e-16 of the largest
-// entry over the box area (< 1e-12 of a value for 67 x 45), so the float results differ by at most one
-// rounding flip, one ulp (<= 2^-23 for |value| <= 1): 2^-22 leaves a factor 2.
+// Tolerances, from the contract in texture/batch_lookup.h: bilinear, trilinear and aniso repeat the
+// scalar arithmetic exactly (0; trilinear's lod is lod.h's log2_series in both). sat interpolates the
+// table at the corners where the scalar path sums integer boxes: the double means differ by ~1e-16 of the
+// largest entry over the box area (< 1e-12 of a value for 67 x 45), so the float results differ by at
+// most one rounding flip, one ulp (<= 2^-23 for |value| <= 1): 2^-22 leaves a factor 2.
 double tolerance(std::string_view filter) {
-  if (filter == "trilinear") return std::ldexp(1.0, -21);
   if (filter == "sat") return std::ldexp(1.0, -22);
   return 0.0;
 }

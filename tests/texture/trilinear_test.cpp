@@ -64,6 +64,27 @@ TEST(Lod, FromTheSquaredWidthIsLog2OfTheWidth) {
   EXPECT_EQ(footprint_lod({{0.5, 0.5}, {1.0 / 512, 0.0}, {0.0, 4.0 / 128}}, 512, 128), 2.0);
 }
 
+TEST(Lod, Log2SeriesIsWithinAFewRoundingsOfLog2) {
+  // The series' truncation is below 1e-18; what is left is rounding: the mantissa's ln through about ten
+  // operations on values below 0.35 (a few 2^-53 of 0.35 in all) and the final sum with the exponent
+  // (half an ulp of the result). 2^-52 (|log2 x| + 1) bounds both; powers of two are exact (s = 0).
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> e(-1000.0, 1000.0);
+  double worst = 0.0;
+  for (int i = 0; i < 100000; ++i) {
+    const double x = std::exp2(e(rng)), exact = std::log2(x);
+    const double err = std::abs(log2_series(x) - exact) / (std::abs(exact) + 1.0);
+    worst = std::max(worst, err);
+    ASSERT_LE(err, 0x1p-52) << x;
+  }
+  for (int k = -1020; k <= 1020; ++k) ASSERT_EQ(log2_series(std::ldexp(1.0, k)), double(k));
+  // Neighbours of the mantissa split at sqrt(2) and of 1 stay continuous.
+  for (double x : {1.4142135623730951, std::nextafter(1.4142135623730951, 2.0), std::nextafter(1.0, 2.0),
+                   std::nextafter(1.0, 0.0), std::nextafter(2.0, 0.0)})
+    EXPECT_NEAR(log2_series(x), std::log2(x), 0x1p-52) << x;
+  RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
 TEST(Trilinear, FastPathGivesTheGeneralPathsBits) {
   // Float32 levels under repeat wrap take a path of their own unless statistics are asked for; both must
   // give the same bits (the same operations in the same order), in both layouts, including footprints of

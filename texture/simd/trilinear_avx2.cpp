@@ -32,7 +32,6 @@ struct V {
   static D mul(D a, D b) { return _mm256_mul_pd(a, b); }
   static D div(D a, D b) { return _mm256_div_pd(a, b); }
   static D max(D a, D b) { return _mm256_max_pd(a, b); }
-  static D fma(D a, D b, D c) { return _mm256_fmadd_pd(a, b, c); }  // not where the scalar path rounds
   static D floor(D a) { return _mm256_round_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
   template <int P>
   static M cmp(D a, D b) { return _mm256_cmp_pd(a, b, P); }

@@ -32,7 +32,6 @@ struct V {
   static D mul(D a, D b) { return _mm512_mul_pd(a, b); }
   static D div(D a, D b) { return _mm512_div_pd(a, b); }
   static D max(D a, D b) { return _mm512_max_pd(a, b); }
-  static D fma(D a, D b, D c) { return _mm512_fmadd_pd(a, b, c); }  // not where the scalar path rounds
   static D floor(D a) { return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
   template <int P>
   static M cmp(D a, D b) { return _mm512_cmp_pd_mask(a, b, P); }

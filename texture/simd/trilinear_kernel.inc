@@ -11,7 +11,7 @@
 //      in the same order as the scalar code, so every index and weight has the scalar path's bits;
 //   2. filtering, one item at a time on its four channels: eight 16-byte texel loads and the same float
 //      lerps as the scalar path (no fused multiply-add: the kernels are built with -ffp-contract=off).
-// The only arithmetic that differs from the scalar path is the log2 of trilinear_footprints (below).
+// The log2 of the lod (below) is lod.h's log2_series, lane by lane, so every result is the scalar path's.
 
 constexpr int kBlock = 2 * V::kLanes;
 static_assert(kBlock <= 16, "Block arrays hold 16 items");
@@ -181,7 +181,8 @@ void finish(const tt::simd::PyramidView& p, const Block& b, int count, float* ou
 // ln m = 2 atanh(s), s = (m - 1) / (m + 1), |s| <= 0.1716, by its series through s^21 (a polynomial of
 // degree 10 in z = s^2, evaluated by Estrin's scheme to keep the dependency chain short). The truncation
 // (s^23 / 23 < 1e-18) is far below the rounding of the final sums: the result is within a few 1e-16 of
-// log2(x), against std::log2's correctly rounded one.
+// log2(x). Separate multiplies and adds, no fused ones: lod.h's log2_series repeats these operations in
+// this order, so the scalar trilinear lookup picks the same lod to the bit.
 D log2_normal(D x) {
   const Q bits = V::castpd_q(x);
   const D biased = V::castq_pd(V::or_q(V::srli52_q(bits), V::set1_q(0x4330000000000000LL)));  // 2^52 + exponent
@@ -193,13 +194,14 @@ D log2_normal(D x) {
   const D s = V::div(V::sub(m, V::set1(1.0)), V::add(m, V::set1(1.0)));
   const D z = V::mul(s, s), z2 = V::mul(z, z), z4 = V::mul(z2, z2), z8 = V::mul(z4, z4);
   auto c = [](int k) { return V::set1(1.0 / double(2 * k + 1)); };  // coefficient of z^k
-  auto pair = [&](int k) { return V::fma(c(k + 1), z, c(k)); };     // c_k + c_{k+1} z
-  const D p0 = V::fma(pair(2), z2, pair(0));                          // z^0 .. z^3
-  const D p1 = V::fma(pair(6), z2, pair(4));                          // z^4 .. z^7
-  const D p2 = V::fma(c(10), z2, pair(8));                            // z^8 .. z^10
-  const D poly = V::fma(p2, z8, V::fma(p1, z4, p0));
+  auto mul_add = [](D a, D b, D c) { return V::add(V::mul(a, b), c); };
+  auto pair = [&](int k) { return mul_add(c(k + 1), z, c(k)); };    // c_k + c_{k+1} z
+  const D p0 = mul_add(pair(2), z2, pair(0));                         // z^0 .. z^3
+  const D p1 = mul_add(pair(6), z2, pair(4));                         // z^4 .. z^7
+  const D p2 = mul_add(c(10), z2, pair(8));                           // z^8 .. z^10
+  const D poly = mul_add(p2, z8, mul_add(p1, z4, p0));
   const D ln_m = V::mul(V::add(s, s), poly);
-  return V::fma(ln_m, V::set1(1.4426950408889634), e);  // 1 / ln 2
+  return mul_add(ln_m, V::set1(1.4426950408889634), e);  // 1 / ln 2
 }
 
 // lod.h's lod for the footprint's axes (dx.u, dx.v, dy.u, dy.v): 0 for widths <= 1 texel (level 0
