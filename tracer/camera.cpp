@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "texture/error.h"
+#include "tracer/lane_kernels.h"
 
 namespace tt {
 
@@ -84,6 +85,34 @@ RayDifferential Camera::generate(double x, double y, double lx, double ly) const
   rd.dddx = normalized_derivative(toward, focus_ * dsdx);
   rd.dddy = normalized_derivative(toward, focus_ * dsdy);
   return rd;
+}
+
+void Camera::generate_lanes(const double* x, const double* y, const double* lx, const double* ly, int n,
+                            double scale, RayLanes& out) const {
+  if (type_ != CameraDesc::Type::Perspective || lens_radius_ > 0.0) {
+    for (int i = 0; i < n; ++i) {
+      RayDifferential r = generate(x[i], y[i], lx[i], ly[i]);
+      r.scale_differentials(scale);
+      out.set(i, r);
+    }
+    return;
+  }
+  // The pinhole branch of generate() in arrays (lane_kernels.h); lanes past n repeat lane 0.
+  lanes::Pinhole c{double(width_), double(height_), aspect_, half_h_, {}, {}, {}, {}, {}, {}};
+  for (int k = 0; k < 3; ++k) {
+    c.eye[k] = eye_[k];
+    c.forward[k] = forward_[k];
+    c.right[k] = right_[k];
+    c.up[k] = up_[k];
+    c.dsdx[k] = dsdx_[k];
+    c.dsdy[k] = dsdy_[k];
+  }
+  alignas(64) double px[kLanes], py[kLanes];
+  for (int i = 0; i < kLanes; ++i) {
+    px[i] = x[i < n ? i : 0];
+    py[i] = y[i < n ? i : 0];
+  }
+  lanes::kernels().pinhole(c, px, py, scale, out);
 }
 
 }  // namespace tt

@@ -23,6 +23,7 @@
 // filters from being asked for footprints far below a texel when the pixel average is already a good
 // low-pass; it is the same floor pbrt uses.
 #include "tracer/ray.h"
+#include "tracer/ray_lanes.h"
 #include "tracer/scene_description.h"
 
 namespace tt {
@@ -36,6 +37,11 @@ class Camera {
   // The ray through film point (x, y) (pixels) with lens sample (lx, ly) in [0, 1)^2 (ignored without
   // an aperture). Differentials are per pixel step, unscaled.
   RayDifferential generate(double x, double y, double lx = 0.5, double ly = 0.5) const;
+  // generate(x[i], y[i], lx[i], ly[i]) with its differentials scaled by `scale`, for i < n <= kLanes,
+  // into `out`: the pinhole camera in arrays (the same operations, so the same bits), the others ray by
+  // ray.
+  void generate_lanes(const double* x, const double* y, const double* lx, const double* ly, int n, double scale,
+                      RayLanes& out) const;
 
   bool has_lens() const { return lens_radius_ > 0.0 && type_ == CameraDesc::Type::Perspective; }
   int width() const { return width_; }

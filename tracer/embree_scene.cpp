@@ -10,6 +10,7 @@
 
 #include "texture/error.h"
 #include "texture/parallel.h"
+#include "tracer/lane_kernels.h"
 #include "tracer/ray_packet.h"
 
 namespace tt {
@@ -363,51 +364,125 @@ bool EmbreeScene::intersect(const Ray& ray, SurfaceHit& hit) const {
   return false;
 }
 
+namespace {
+
+// Barycentrics closer than this to an edge send a packet lane through intersect(). Embree's float
+// barycentrics are off by a few float ulps of the coordinates over the triangle's size (~1e-6 for the
+// scenes here, more at grazing angles), so a shared-edge tie needs both triangles' values within that
+// of 0; 1e-4 leaves a wide margin and sends about 1e-4 of a triangle's hits (a strip along each edge)
+// down the single path.
+constexpr double kEdgeMargin = 1e-4;
+
+// rays[0 .. lanes) through one rtcIntersect16 with the coherent flag, each lane as intersect()'s first
+// attempt would trace it; lanes past `lanes` are masked off.
+void trace16(RTCScene scene, const Ray* rays, int lanes, RTCRayHit16& rh) {
+  alignas(64) int valid[EmbreeScene::kPacket];
+  for (int i = 0; i < EmbreeScene::kPacket; ++i) {
+    valid[i] = i < lanes ? -1 : 0;
+    // Masked lanes still get a well-formed ray (Embree does not read them, but nothing undefined is
+    // left in the packet either).
+    const Ray& r = rays[std::min(i, lanes - 1)];
+    const RTCRayHit one = make_rayhit(r, float(std::max(r.tmin, 0.0)));
+    set_packet_lane(rh.ray, i, one.ray);
+    rh.ray.id[i] = unsigned(i);
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect16(valid, scene, &ctx, &rh);
+}
+
+}  // namespace
+
+bool EmbreeScene::finish_lane(const Ray& r, unsigned geom, unsigned prim, SurfaceHit& hit) const {
+  // A miss, a rejected float hit (the retry loop) or a possible edge tie: the single path decides. It
+  // writes every field when it finds a hit, so what refine left in `hit` does not show. (Misses too: near
+  // an edge the single kernel may hit where the packet's did not.)
+  if (geom == RTC_INVALID_GEOMETRY_ID) return intersect(r, hit);
+  double edge = 1.0;
+  if (refine(r, geom, prim, hit, &edge) && edge > kEdgeMargin) return true;
+  return intersect(r, hit);
+}
+
 void EmbreeScene::intersect_packet(const Ray* rays, int n, SurfaceHit* hits, bool* found) const {
-  // Barycentrics closer than this to an edge send the lane through intersect(). Embree's float
-  // barycentrics are off by a few float ulps of the coordinates over the triangle's size (~1e-6 for the
-  // scenes here, more at grazing angles), so a shared-edge tie needs both triangles' values within that
-  // of 0; 1e-4 leaves a wide margin and sends about 1e-4 of a triangle's hits (a strip along each edge)
-  // down the single path.
-  constexpr double kEdgeMargin = 1e-4;
   for (int base = 0; base < n; base += kPacket) {
     const int lanes = std::min(kPacket, n - base);
-    alignas(64) int valid[kPacket];
     alignas(64) RTCRayHit16 rh;
-    for (int i = 0; i < kPacket; ++i) {
-      valid[i] = i < lanes ? -1 : 0;
-      // Masked lanes still get a well-formed ray (Embree does not read them, but nothing undefined is
-      // left in the packet either).
-      const Ray& r = rays[base + std::min(i, lanes - 1)];
-      const RTCRayHit one = make_rayhit(r, float(std::max(r.tmin, 0.0)));  // intersect()'s first attempt
-      set_packet_lane(rh.ray, i, one.ray);
-      rh.ray.id[i] = unsigned(i);
-      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-    }
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    rtcIntersect16(valid, scene_, &ctx, &rh);
-    for (int i = 0; i < lanes; ++i) {
-      const Ray& r = rays[base + i];
-      SurfaceHit& hit = hits[base + i];
-      if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
-        found[base + i] = intersect(r, hit);
-        continue;
-      }
-      double edge = 1.0;
-      if (refine(r, rh.hit.geomID[i], rh.hit.primID[i], hit, &edge) && edge > kEdgeMargin) {
-        found[base + i] = true;
-        continue;
-      }
-      // A rejected float hit (the retry loop) or a possible edge tie: the single path decides. It writes
-      // every field when it finds a hit, so what refine left in `hit` does not show. (Misses above too:
-      // near an edge the single kernel may hit where the packet's did not.)
-      found[base + i] = intersect(r, hit);
-    }
+    trace16(scene_, rays + base, lanes, rh);
+    for (int i = 0; i < lanes; ++i)
+      found[base + i] = finish_lane(rays[base + i], rh.hit.geomID[i], rh.hit.primID[i], hits[base + i]);
   }
+}
+
+void EmbreeScene::intersect_lanes(const RayLanes& lanes, int n, HitLanes& out) const {
+  static_assert(kLanes == kPacket);
+  Ray rays[kLanes];
+  for (int i = 0; i < n; ++i) rays[i] = Ray{{lanes.o[0][i], lanes.o[1][i], lanes.o[2][i]},
+                                            {lanes.d[0][i], lanes.d[1][i], lanes.d[2][i]}, 0.0, 1e300};
+  alignas(64) RTCRayHit16 rh;
+  trace16(scene_, rays, n, rh);
+  const Mesh* mesh[kLanes];
+  unsigned prim[kLanes];
+  for (int i = 0; i < n; ++i) {
+    mesh[i] = nullptr;
+    prim[i] = rh.hit.primID[i];
+    const unsigned geom = rh.hit.geomID[i];
+    if (geom == RTC_INVALID_GEOMETRY_ID || geometries_[geom].mesh < 0) continue;
+    const Mesh& m = meshes_[geometries_[geom].mesh];
+    if (!m.bases.empty()) mesh[i] = &m;
+  }
+  bool framed[kLanes];
+  frame_lanes(lanes, n, mesh, prim, out, framed);
+  for (int i = 0; i < n; ++i) {
+    if (framed[i]) {
+      out.kind[i] = HitLanes::Kind::Frame;
+      continue;
+    }
+    const bool found = finish_lane(rays[i], rh.hit.geomID[i], rh.hit.primID[i], out.hit[i]);
+    out.kind[i] = found ? HitLanes::Kind::Hit : HitLanes::Kind::Miss;
+  }
+}
+
+void EmbreeScene::frame_lanes(const RayLanes& rays, int n, const Mesh* const* mesh, const unsigned* prim,
+                              HitLanes& out, bool* framed) const {
+  // Gather each candidate's triangle; other lanes, up to whole vectors, get zeros (det = 0 fails them).
+  lanes::Triangles tri;
+  for (int i = 0; i < (n + 3) / 4 * 4; ++i) {
+    const Mesh* m = i < n ? mesh[i] : nullptr;
+    const TriangleBasis* tb = m ? &m->bases[prim[i]] : nullptr;
+    const uint32_t* idx = m ? &m->indices[3 * size_t(prim[i])] : nullptr;
+    const bool normals = m && !m->normals.empty(), uvs = m && !m->uvs.empty();
+    for (int k = 0; k < 3; ++k) {
+      tri.p0[k][i] = m ? m->positions[idx[0]][k] : 0.0;
+      tri.e1[k][i] = tb ? tb->e1[k] : 0.0;
+      tri.e2[k][i] = tb ? tb->e2[k] : 0.0;
+      tri.ng[k][i] = tb ? tb->ng[k] : 0.0;
+      tri.dpdu[k][i] = tb ? tb->dpdu[k] : 0.0;
+      tri.dpdv[k][i] = tb ? tb->dpdv[k] : 0.0;
+      tri.n0[k][i] = normals ? m->normals[idx[0]][k] : 0.0;
+      tri.n1[k][i] = normals ? m->normals[idx[1]][k] : 0.0;
+      tri.n2[k][i] = normals ? m->normals[idx[2]][k] : 0.0;
+    }
+    for (int k = 0; k < 2; ++k) {
+      tri.t0[k][i] = uvs ? m->uvs[idx[0]][k] : 0.0;
+      tri.t1[k][i] = uvs ? m->uvs[idx[1]][k] : 0.0;
+      tri.t2[k][i] = uvs ? m->uvs[idx[2]][k] : 0.0;
+    }
+    tri.b1u[i] = tb ? tb->b1u : 0.0;
+    tri.b2u[i] = tb ? tb->b2u : 0.0;
+    tri.b1v[i] = tb ? tb->b1v : 0.0;
+    tri.b2v[i] = tb ? tb->b2v : 0.0;
+    tri.uv_valid[i] = tb && tb->uv_valid;
+    tri.candidate[i] = m != nullptr;
+    out.uv_valid[i] = tri.uv_valid[i];
+    if (i >= n) continue;
+    out.shape[i] = m ? m->shape : -1;
+    out.material[i] = m ? m->material : -1;
+  }
+  lanes::kernels().frame(rays, tri, n, kEdgeMargin, out, framed);
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {

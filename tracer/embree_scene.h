@@ -22,6 +22,7 @@
 #include <embree3/rtcore.h>
 
 #include "tracer/ray.h"
+#include "tracer/ray_lanes.h"
 #include "tracer/scene_description.h"
 #include "tracer/shapes_analytic.h"
 #include "tracer/surface_hit.h"
@@ -59,6 +60,11 @@ class EmbreeScene {
   // time).
   static constexpr int kPacket = 16;
   void intersect_packet(const Ray* rays, int n, SurfaceHit* hits, bool* found) const;
+  // intersect_packet for a block of n <= kLanes camera rays (ray_lanes.h; tmin 0, tmax 1e300): one
+  // rtcIntersect16, then the lanes whose hit intersect_packet would take from the refinement of a
+  // triangle with a stored basis are refined and framed in the arrays (Frame lanes), the rest by
+  // intersect_packet's per-lane code (Hit and Miss lanes). Every lane's hit has the bits of intersect().
+  void intersect_lanes(const RayLanes& rays, int n, HitLanes& out) const;
   // True when anything lies on the ray within (tmin, tmax).
   bool occluded(const Ray& ray) const;
 
@@ -99,6 +105,14 @@ class EmbreeScene {
   void add_analytic(const ShapeDesc& desc, int index);
   // `edge`, when given, receives min(b0, b1, b2) of a triangle hit (1 for analytic shapes).
   bool refine(const Ray& ray, unsigned geom, unsigned prim, SurfaceHit& hit, double* edge = nullptr) const;
+  // A packet lane's hit from Embree's (geom, prim) (geom invalid for a miss): the refinement when it is
+  // accepted and clear of edges, else intersect() (see intersect_packet).
+  bool finish_lane(const Ray& ray, unsigned geom, unsigned prim, SurfaceHit& hit) const;
+  // The Frame lanes of intersect_lanes: Moller-Trumbore and triangle_frame in arrays over lanes i < n;
+  // lane i is a candidate when mesh[i] is set (its triangle prim[i] has a stored basis). framed[i] says
+  // whether the lane passed every check refine and intersect_packet make.
+  void frame_lanes(const RayLanes& rays, int n, const Mesh* const* mesh, const unsigned* prim, HitLanes& out,
+                   bool* framed) const;
   void triangle_frame(const Mesh& m, unsigned prim, const TriangleBasis& basis, double t, double b1, double b2,
                       const Ray& ray, SurfaceHit& hit) const;
 

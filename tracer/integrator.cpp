@@ -45,10 +45,65 @@ glm::dvec3 Integrator::radiance_from(const RayDifferential& ray, const RayCone& 
   return finite_or_black(shade(ray, cone, *hit, 0, 1.0, first, rays));
 }
 
-glm::dvec3 Integrator::direct(const SurfaceHit& hit, const glm::dvec3& n, const glm::dvec3& ng,
+void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int n, const RayCone& cone,
+                                glm::dvec3* L, uint64_t& rays_traced) const {
+  Footprint fp[kLanes];
+  frame_footprints(rays, hits, n, fp);
+  // Lanes shaded here: Frame lanes on diffuse surfaces. Their textured ones are filtered texture by
+  // texture (a block nearly always sees one).
+  bool here[kLanes];
+  glm::dvec3 albedo[kLanes];
+  for (int i = 0; i < n; ++i) {
+    here[i] = hits.kind[i] == HitLanes::Kind::Frame &&
+              scene_.materials[hits.material[i]].kind == MaterialDesc::Kind::Diffuse;
+    if (here[i]) albedo[i] = scene_.materials[hits.material[i]].albedo;
+  }
+  bool pending[kLanes];
+  for (int i = 0; i < n; ++i) {
+    const int tex = here[i] ? scene_.materials[hits.material[i]].texture : -1;
+    pending[i] = tex >= 0 && textures_[tex];
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!pending[i]) continue;
+    const int tex = scene_.materials[hits.material[i]].texture;
+    int lane[kLanes], count = 0;
+    Footprint batch[kLanes];
+    for (int j = i; j < n; ++j) {
+      if (pending[j] && scene_.materials[hits.material[j]].texture == tex) {
+        lane[count] = j;
+        batch[count++] = fp[j];
+        pending[j] = false;
+      }
+    }
+    glm::dvec3 value[kLanes];
+    textures_[tex]->eval_batch(batch, count, value);
+    for (int k = 0; k < count; ++k) albedo[lane[k]] *= value[k];
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!here[i]) {
+      const SurfaceHit frame = hits.kind[i] == HitLanes::Kind::Frame ? hits.frame(i) : SurfaceHit{};
+      const SurfaceHit* hit = hits.kind[i] == HitLanes::Kind::Frame ? &frame
+                              : hits.kind[i] == HitLanes::Kind::Hit ? &hits.hit[i]
+                                                                     : nullptr;
+      L[i] = radiance_from(rays.get(i), cone, hit, nullptr, rays_traced);
+      continue;
+    }
+    // shade()'s diffuse branch: the sides the ray arrives from, then direct light.
+    ++rays_traced;
+    const glm::dvec3 d{rays.d[0][i], rays.d[1][i], rays.d[2][i]};
+    const glm::dvec3 hng{hits.ng[0][i], hits.ng[1][i], hits.ng[2][i]};
+    const glm::dvec3 hns{hits.ns[0][i], hits.ns[1][i], hits.ns[2][i]};
+    const glm::dvec3 ng = glm::dot(d, hng) > 0.0 ? -hng : hng;
+    const glm::dvec3 nrm = glm::dot(d, hns) > 0.0 ? -hns : hns;
+    const glm::dvec3 p{hits.p[0][i], hits.p[1][i], hits.p[2][i]};
+    L[i] = finite_or_black(direct(p, nrm, ng, albedo[i], rays_traced));
+  }
+}
+
+glm::dvec3 Integrator::direct(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& ng,
                               const glm::dvec3& albedo, uint64_t& rays) const {
   glm::dvec3 L(0.0);
-  const glm::dvec3 origin = hit.p + geometry_.shadow_offset() * ng;
+  const glm::dvec3 origin = p + geometry_.shadow_offset() * ng;
   for (const LightDesc& light : scene_.lights) {
     if (light.kind == LightDesc::Kind::Ambient) {
       L += albedo * light.intensity;
@@ -122,7 +177,7 @@ glm::dvec3 Integrator::shade(const RayDifferential& ray, const RayCone& cone, co
           first->aniso = info.aniso;
         }
       }
-      return direct(*hit, n, ng, albedo, rays);
+      return direct(hit->p, n, ng, albedo, rays);
     }
     case MaterialDesc::Kind::Mirror: {
       if (depth >= scene_.film.max_depth) return glm::dvec3(0.0);

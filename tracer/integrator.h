@@ -32,6 +32,7 @@
 #include "tracer/embree_scene.h"
 #include "tracer/ray.h"
 #include "tracer/ray_cone.h"
+#include "tracer/ray_lanes.h"
 #include "tracer/scene_description.h"
 #include "tracer/surface_texture.h"
 
@@ -67,6 +68,15 @@ class Integrator {
   glm::dvec3 radiance_from(const RayDifferential& ray, const RayCone& cone, const SurfaceHit* hit, FirstHit* first,
                            uint64_t& rays) const;
 
+  // radiance_from for each of a block's n camera rays and their first hits (ray_lanes.h, as
+  // EmbreeScene::intersect_lanes finds them), to the bit, into L[i]. Frame lanes on diffuse surfaces are
+  // shaded from the arrays: their footprints in one pass, each texture's lookups in one eval_batch;
+  // every other lane goes through radiance_from. For the differentials footprint without the reference
+  // mode and without first-hit records (lanes_apply()).
+  void radiance_lanes(const RayLanes& rays, const HitLanes& hits, int n, const RayCone& cone, glm::dvec3* L,
+                      uint64_t& rays_traced) const;
+  bool lanes_apply() const { return !reference_ && method_ == FootprintMethod::Differentials; }
+
   // The footprint the chosen method gives at `hit` for a ray arriving with `ray` and `cone`.
   Footprint footprint_at(const RayDifferential& ray, const RayCone& cone, const SurfaceHit& hit,
                          const HitDifferentials& diff) const;
@@ -78,7 +88,7 @@ class Integrator {
   glm::dvec3 shade(const RayDifferential& ray, const RayCone& cone, const SurfaceHit& hit, int depth, double weight,
                    FirstHit* first, uint64_t& rays) const;
   bool uses_cones() const { return !reference_ && method_ != FootprintMethod::Differentials; }
-  glm::dvec3 direct(const SurfaceHit& hit, const glm::dvec3& n, const glm::dvec3& ng, const glm::dvec3& albedo,
+  glm::dvec3 direct(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& ng, const glm::dvec3& albedo,
                     uint64_t& rays) const;
 
   const SceneDescription& scene_;

@@ -201,9 +201,13 @@ OutputImage Renderer::run(RenderStats* stats) const {
   std::atomic<long> nonfinite{0};
 
   const EmbreeScene& geometry = *built_->geometry;
+  // The packet path in arrays where it applies: no first-hit records to keep, the differentials footprint.
+  const bool arrays = opt.packets && !aovs && integrator.lanes_apply();
   tt::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& range) {
     uint64_t rays = 0;
     long bad = 0;
+    std::unique_ptr<RayLanes> ray_lanes = arrays ? std::make_unique<RayLanes>() : nullptr;
+    std::unique_ptr<HitLanes> hit_lanes = arrays ? std::make_unique<HitLanes>() : nullptr;
     auto camera_ray = [&](int x, int y, int s) {
       glm::dvec2 p = warp_to_pixel_filter(opt.pixel_filter,
                                           centred ? sampler.pixel_centre(x, y, s) : sampler.pixel(x, y, s));
@@ -262,6 +266,35 @@ OutputImage Renderer::run(RenderStats* stats) const {
         for (int by = y0; by < y1; by += kBlock) {
           for (int bx = x0; bx < x1; bx += kBlock) {
             const int w = std::min(kBlock, x1 - bx), h = std::min(kBlock, y1 - by), n = w * h;
+            if (arrays) {
+              // The same rays and shading as below in structures of arrays (ray_lanes.h).
+              glm::dvec3 sums[kBlock * kBlock];
+              std::fill(sums, sums + n, glm::dvec3(0.0));
+              for (int s = 0; s < opt.spp; ++s) {
+                double fx[kLanes], fy[kLanes], lx[kLanes], ly[kLanes];
+                for (int i = 0; i < n; ++i) {
+                  const int x = bx + i % w, y = by + i / w;
+                  const glm::dvec2 p = warp_to_pixel_filter(
+                      opt.pixel_filter, centred ? sampler.pixel_centre(x, y, s) : sampler.pixel(x, y, s));
+                  const glm::dvec2 l = lens ? sampler.lens(x, y, s) : glm::dvec2(0.5);
+                  fx[i] = x + p.x;
+                  fy[i] = y + p.y;
+                  lx[i] = l.x;
+                  ly[i] = l.y;
+                }
+                camera.generate_lanes(fx, fy, lx, ly, n, scale, *ray_lanes);
+                geometry.intersect_lanes(*ray_lanes, n, *hit_lanes);
+                glm::dvec3 L[kLanes];
+                integrator.radiance_lanes(*ray_lanes, *hit_lanes, n, cone, L, rays);
+                for (int i = 0; i < n; ++i) sums[i] += L[i];
+              }
+              for (int i = 0; i < n; ++i) {
+                PixelSum sum;
+                sum.L = sums[i];
+                store(bx + i % w, by + i / w, sum);
+              }
+              continue;
+            }
             PixelSum sums[kBlock * kBlock];
             RayDifferential ray[kBlock * kBlock];
             Ray primary[kBlock * kBlock];

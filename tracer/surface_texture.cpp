@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <span>
 
+#include "texture/batch_lookup.h"
 #include "texture/filter_registry.h"
 #include "texture/lod.h"
 #include "tracer/scene_textures.h"
@@ -26,6 +29,9 @@ class FilteredImage final : public SurfaceTexture {
     opt.ewa_radius = o.ewa_radius;
     opt.mip_filter = o.mip_filter;
     filter_ = make_filter(o.filter, std::move(tex), opt);
+    // lookup_batch gives lookup's bits for every filter but sat (batch_lookup.h).
+    batch_exact_ = o.filter != "sat";
+    batch_.emplace(*filter_);
   }
   size_t bytes() const override { return filter_->bytes(); }
   size_t base_bytes() const override { return base_bytes_; }
@@ -35,13 +41,27 @@ class FilteredImage final : public SurfaceTexture {
     Texel t = filter_->lookup(fp);
     return {t.r, t.g, t.b};
   }
+  void eval_batch(const Footprint* surface_fps, int n, glm::dvec3* out) const override {
+    if (!batch_exact_) return SurfaceTexture::eval_batch(surface_fps, n, out);
+    constexpr int kChunk = 64;
+    Footprint fps[kChunk];
+    Texel texels[kChunk];
+    for (int base = 0; base < n; base += kChunk) {
+      const int m = std::min(kChunk, n - base);
+      for (int i = 0; i < m; ++i) fps[i] = identity_ ? surface_fps[base + i] : apply_uv_transform(uv_, surface_fps[base + i]);
+      (*batch_)(std::span<const Footprint>(fps, size_t(m)), std::span<Texel>(texels, size_t(m)));
+      for (int i = 0; i < m; ++i) out[base + i] = {texels[i].r, texels[i].g, texels[i].b};
+    }
+  }
 
  private:
   UvTransform uv_;
   bool identity_;  // skips the transform's trigonometry per lookup in the common case
+  bool batch_exact_ = false;
   double w_, h_;
   size_t base_bytes_;
   std::unique_ptr<TextureFilter> filter_;
+  std::optional<BatchLookup> batch_;  // reads *filter_
 };
 
 class ProceduralChecker final : public SurfaceTexture {

@@ -32,6 +32,11 @@ class SurfaceTexture {
  public:
   virtual ~SurfaceTexture() = default;
   virtual glm::dvec3 eval(const Footprint& fp, TextureLookupInfo* info) const = 0;
+  // eval(fps[i], nullptr) for i < n, to the bit; image textures filter them in one lookup_batch
+  // (texture/batch_lookup.h) where that is exact.
+  virtual void eval_batch(const Footprint* fps, int n, glm::dvec3* out) const {
+    for (int i = 0; i < n; ++i) out[i] = eval(fps[i], nullptr);
+  }
   virtual size_t bytes() const = 0;       // the filter's structure (0 for the procedural checker)
   virtual size_t base_bytes() const = 0;  // level 0 alone (0 for the procedural checker)
 };

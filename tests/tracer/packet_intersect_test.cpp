@@ -18,6 +18,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "tests/support/same_bits.h"
 #include "tests/support/test_paths.h"
 #include "tracer/embree_scene.h"
 #include "tracer/scene_file.h"
@@ -27,15 +28,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool same(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
-bool same(const glm::dvec2& a, const glm::dvec2& b) { return same(a.x, b.x) && same(a.y, b.y); }
-bool same(const glm::dvec3& a, const glm::dvec3& b) { return same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z); }
-
-bool same(const SurfaceHit& a, const SurfaceHit& b) {
-  return same(a.t, b.t) && same(a.p, b.p) && same(a.ng, b.ng) && same(a.ns, b.ns) && same(a.uv, b.uv) &&
-         a.uv_valid == b.uv_valid && same(a.dpdu, b.dpdu) && same(a.dpdv, b.dpdv) && same(a.dndu, b.dndu) &&
-         same(a.dndv, b.dndv) && a.shape == b.shape && a.material == b.material;
-}
+using test::same;
 
 struct Counts {
   long lanes = 0, hits = 0, misses = 0, mismatches = 0;

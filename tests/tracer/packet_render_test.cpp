@@ -50,6 +50,37 @@ TEST(PacketRender, SameBitsAsTheSingleRayPathOnShippedScenes) {
   }
 }
 
+// Without AOVs the packet path keeps its rays and hits in arrays (ray_lanes.h) and filters each texture's
+// lookups of a block in one batch: the same bits again, for every shipped scene (the spider's OBJ, the
+// glTF transform test, the procedural checker included), with the filters whose batch runs a SIMD kernel
+// (bilinear, trilinear, aniso), one that falls back to lookup (ewa), and sat, whose batch is not exact
+// and so is not used, at 1 and 3 spp.
+TEST(PacketRender, SameBitsInArraysOnEveryShippedSceneAndFilter) {
+  for (const auto& entry : fs::directory_iterator(fs::path(test::source_dir()) / "scenes")) {
+    if (entry.path().extension() != ".json") continue;
+    const SceneDescription s = load_scene_file(entry.path().string());
+    for (const char* filter : {"trilinear", "bilinear", "aniso", "ewa", "sat"}) {
+      for (int spp : {1, 3}) {
+        RenderOptions o = small(s, 2);
+        o.aovs = {};
+        o.filter = filter;
+        o.spp = spp;
+        o.width = 37;
+        o.height = 26;
+        RenderStats single_stats, packet_stats;
+        o.packets = false;
+        const OutputImage single = render(s, o, &single_stats);
+        o.packets = true;
+        const OutputImage packet = render(s, o, &packet_stats);
+        long differing = 0;
+        for (size_t i = 0; i < single.data.size(); ++i) differing += single.data[i] != packet.data[i];
+        EXPECT_EQ(differing, 0) << entry.path().filename() << " " << filter << " " << spp << " spp";
+        EXPECT_EQ(single_stats.rays, packet_stats.rays) << entry.path().filename() << " " << filter;
+      }
+    }
+  }
+}
+
 // The footprint by ray cones and a crop window that starts off the block grid: the packet path takes the
 // window's own blocks, and the cone the camera starts is the same for every lane.
 TEST(PacketRender, SameBitsWithConesAndAnOddCrop) {

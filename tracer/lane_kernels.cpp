@@ -1,0 +1,24 @@
+// The lane kernels for baseline x86-64 (two doubles a vector), and the choice between builds.
+#include "tracer/lane_kernels.h"
+
+#include "texture/batch_lookup.h"
+#include "tracer/lane_math.h"
+
+namespace {
+#include "tracer/lane_kernels.inc"
+}  // namespace
+
+namespace tt::lanes {
+
+const Kernels kBaselineKernels = {pinhole, frame, footprints};
+
+const Kernels& kernels() {
+#if TT_X86_LANES
+  static const Kernels& chosen = active_simd_path() == SimdPath::Scalar ? kBaselineKernels : kAvx2Kernels;
+  return chosen;
+#else
+  return kBaselineKernels;
+#endif
+}
+
+}  // namespace tt::lanes
