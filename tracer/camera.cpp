@@ -40,13 +40,15 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
   } else {
     half_h_ = 0.5 * desc.ortho_height;
   }
+  two_over_w_ = 2.0 / width_;
+  two_over_h_ = 2.0 / height_;
   dsdx_ = right_ * (2.0 * aspect_ * half_h_ / width_);
   dsdy_ = up_ * (-2.0 * half_h_ / height_);
 }
 
 RayDifferential Camera::generate(double x, double y, double lx, double ly) const {
-  const double sx = (2.0 * x / width_ - 1.0) * aspect_ * half_h_;
-  const double sy = (1.0 - 2.0 * y / height_) * half_h_;
+  const double sx = (x * two_over_w_ - 1.0) * aspect_ * half_h_;
+  const double sy = (1.0 - y * two_over_h_) * half_h_;
   const glm::dvec3& dsdx = dsdx_;
   const glm::dvec3& dsdy = dsdy_;
   RayDifferential rd;
@@ -98,7 +100,7 @@ void Camera::generate_lanes(const double* x, const double* y, const double* lx, 
     return;
   }
   // The pinhole branch of generate() in arrays (lane_kernels.h); lanes past n repeat lane 0.
-  lanes::Pinhole c{double(width_), double(height_), aspect_, half_h_, {}, {}, {}, {}, {}, {}};
+  lanes::Pinhole c{two_over_w_, two_over_h_, aspect_, half_h_, {}, {}, {}, {}, {}, {}};
   for (int k = 0; k < 3; ++k) {
     c.eye[k] = eye_[k];
     c.forward[k] = forward_[k];

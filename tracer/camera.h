@@ -52,6 +52,7 @@ class Camera {
   glm::dvec3 eye_, forward_, right_, up_;
   double half_h_ = 1.0;       // tan(fov/2) or ortho_height / 2
   double aspect_ = 1.0;
+  double two_over_w_ = 1.0, two_over_h_ = 1.0;  // 2 / width, 2 / height: the film-to-screen scale
   double lens_radius_ = 0.0;
   double focus_ = 1.0;
   int width_, height_;

@@ -235,6 +235,8 @@ void EmbreeScene::add_mesh(Mesh m) {
     basis_triangles_ += triangles;
     m.bases.reserve(triangles);
     for (size_t prim = 0; prim < triangles; ++prim) m.bases.push_back(triangle_basis(m, unsigned(prim)));
+    m.lane_triangles.reserve(triangles);
+    for (size_t prim = 0; prim < triangles; ++prim) m.lane_triangles.push_back(lane_triangle(m, unsigned(prim)));
   }
   meshes_.push_back(std::move(m));
 }
@@ -446,43 +448,51 @@ void EmbreeScene::intersect_lanes(const RayLanes& lanes, int n, HitLanes& out) c
   }
 }
 
+lanes::LaneTriangle EmbreeScene::lane_triangle(const Mesh& m, unsigned prim) {
+  const TriangleBasis& tb = m.bases[prim];
+  const uint32_t* idx = &m.indices[3 * size_t(prim)];
+  lanes::LaneTriangle r{};
+  for (int k = 0; k < 3; ++k) {
+    r.p0[k] = m.positions[idx[0]][k];
+    r.e1[k] = tb.e1[k];
+    r.e2[k] = tb.e2[k];
+    r.ng[k] = tb.ng[k];
+    r.dpdu[k] = tb.dpdu[k];
+    r.dpdv[k] = tb.dpdv[k];
+    if (m.normals.empty()) continue;
+    r.n0[k] = m.normals[idx[0]][k];
+    r.n1[k] = m.normals[idx[1]][k];
+    r.n2[k] = m.normals[idx[2]][k];
+  }
+  for (int k = 0; k < 2 && !m.uvs.empty(); ++k) {
+    r.t0[k] = m.uvs[idx[0]][k];
+    r.t1[k] = m.uvs[idx[1]][k];
+    r.t2[k] = m.uvs[idx[2]][k];
+  }
+  r.b1u = tb.b1u;
+  r.b2u = tb.b2u;
+  r.b1v = tb.b1v;
+  r.b2v = tb.b2v;
+  r.uv_valid = tb.uv_valid;
+  return r;
+}
+
 void EmbreeScene::frame_lanes(const RayLanes& rays, int n, const Mesh* const* mesh, const unsigned* prim,
                               HitLanes& out, bool* framed) const {
-  // Gather each candidate's triangle; other lanes, up to whole vectors, get zeros (det = 0 fails them).
-  lanes::Triangles tri;
+  // Each candidate's record; other lanes, up to whole vectors, read zeros (det = 0 fails them).
+  static const lanes::LaneTriangle kNone{};
+  const lanes::LaneTriangle* tri[kLanes];
+  bool candidate[kLanes];
   for (int i = 0; i < (n + 3) / 4 * 4; ++i) {
     const Mesh* m = i < n ? mesh[i] : nullptr;
-    const TriangleBasis* tb = m ? &m->bases[prim[i]] : nullptr;
-    const uint32_t* idx = m ? &m->indices[3 * size_t(prim[i])] : nullptr;
-    const bool normals = m && !m->normals.empty(), uvs = m && !m->uvs.empty();
-    for (int k = 0; k < 3; ++k) {
-      tri.p0[k][i] = m ? m->positions[idx[0]][k] : 0.0;
-      tri.e1[k][i] = tb ? tb->e1[k] : 0.0;
-      tri.e2[k][i] = tb ? tb->e2[k] : 0.0;
-      tri.ng[k][i] = tb ? tb->ng[k] : 0.0;
-      tri.dpdu[k][i] = tb ? tb->dpdu[k] : 0.0;
-      tri.dpdv[k][i] = tb ? tb->dpdv[k] : 0.0;
-      tri.n0[k][i] = normals ? m->normals[idx[0]][k] : 0.0;
-      tri.n1[k][i] = normals ? m->normals[idx[1]][k] : 0.0;
-      tri.n2[k][i] = normals ? m->normals[idx[2]][k] : 0.0;
-    }
-    for (int k = 0; k < 2; ++k) {
-      tri.t0[k][i] = uvs ? m->uvs[idx[0]][k] : 0.0;
-      tri.t1[k][i] = uvs ? m->uvs[idx[1]][k] : 0.0;
-      tri.t2[k][i] = uvs ? m->uvs[idx[2]][k] : 0.0;
-    }
-    tri.b1u[i] = tb ? tb->b1u : 0.0;
-    tri.b2u[i] = tb ? tb->b2u : 0.0;
-    tri.b1v[i] = tb ? tb->b1v : 0.0;
-    tri.b2v[i] = tb ? tb->b2v : 0.0;
-    tri.uv_valid[i] = tb && tb->uv_valid;
-    tri.candidate[i] = m != nullptr;
-    out.uv_valid[i] = tri.uv_valid[i];
+    candidate[i] = m != nullptr;
+    tri[i] = m ? &m->lane_triangles[prim[i]] : &kNone;
     if (i >= n) continue;
+    out.uv_valid[i] = tri[i]->uv_valid;
     out.shape[i] = m ? m->shape : -1;
     out.material[i] = m ? m->material : -1;
   }
-  lanes::kernels().frame(rays, tri, n, kEdgeMargin, out, framed);
+  lanes::kernels().frame(rays, tri, candidate, n, kEdgeMargin, out, framed);
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {

@@ -22,6 +22,7 @@
 #include <embree3/rtcore.h>
 
 #include "tracer/ray.h"
+#include "tracer/lane_kernels.h"
 #include "tracer/ray_lanes.h"
 #include "tracer/scene_description.h"
 #include "tracer/shapes_analytic.h"
@@ -94,8 +95,12 @@ class EmbreeScene {
     // Every triangle's basis, worked out once when the scene's meshes are small enough (kBasisTriangles
     // in all); empty for the rest, whose hits compute it (the same function, so the same bits).
     std::vector<TriangleBasis> bases;
+    // The same triangles' records for the packet path's frame kernel (lane_kernels.h), from the same
+    // values: the basis, the first vertex, the normals and uvs.
+    std::vector<lanes::LaneTriangle> lane_triangles;
   };
   static TriangleBasis triangle_basis(const Mesh& m, unsigned prim);
+  static lanes::LaneTriangle lane_triangle(const Mesh& m, unsigned prim);  // after m.bases[prim]
   struct Geometry {
     int mesh = -1;      // index into meshes_, or
     int analytic = -1;  // index into analytic_

@@ -24,7 +24,17 @@ glm::dvec3 finite_or_black(const glm::dvec3& L) {
 Integrator::Integrator(const SceneDescription& scene, const EmbreeScene& geometry,
                        const std::vector<std::unique_ptr<SurfaceTexture>>& textures, FootprintMethod method,
                        bool reference)
-    : scene_(scene), geometry_(geometry), textures_(textures), method_(method), reference_(reference) {}
+    : scene_(scene), geometry_(geometry), textures_(textures), method_(method), reference_(reference) {
+  for (const MaterialDesc& m : scene.materials) {
+    const bool textured = m.texture >= 0 && size_t(m.texture) < textures.size() && textures[size_t(m.texture)];
+    shading_.push_back({m.kind == MaterialDesc::Kind::Diffuse, m.albedo, textured ? m.texture : -1});
+  }
+  ambient_only_ = true;
+  for (const LightDesc& light : scene.lights) {
+    ambient_only_ = ambient_only_ && light.kind == LightDesc::Kind::Ambient;
+    ambient_.push_back(light.intensity);
+  }
+}
 
 Footprint Integrator::footprint_at(const RayDifferential& ray, const RayCone& cone, const SurfaceHit& hit,
                                    const HitDifferentials& diff) const {
@@ -49,54 +59,50 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
                                 glm::dvec3* L, uint64_t& rays_traced) const {
   Footprint fp[kLanes];
   frame_footprints(rays, hits, n, fp);
-  // Lanes shaded here: Frame lanes on diffuse surfaces. Their textured ones are filtered texture by
-  // texture (a block nearly always sees one).
-  bool here[kLanes];
+  // Lanes shaded here: Frame lanes on diffuse surfaces (shade()'s diffuse branch). Their textured ones
+  // are filtered texture by texture (a block nearly always sees one); the rest go through radiance_from.
+  int here[kLanes], count = 0;
   glm::dvec3 albedo[kLanes];
   for (int i = 0; i < n; ++i) {
-    here[i] = hits.kind[i] == HitLanes::Kind::Frame &&
-              scene_.materials[hits.material[i]].kind == MaterialDesc::Kind::Diffuse;
-    if (here[i]) albedo[i] = scene_.materials[hits.material[i]].albedo;
-  }
-  bool pending[kLanes];
-  for (int i = 0; i < n; ++i) {
-    const int tex = here[i] ? scene_.materials[hits.material[i]].texture : -1;
-    pending[i] = tex >= 0 && textures_[tex];
-  }
-  for (int i = 0; i < n; ++i) {
-    if (!pending[i]) continue;
-    const int tex = scene_.materials[hits.material[i]].texture;
-    int lane[kLanes], count = 0;
-    Footprint batch[kLanes];
-    for (int j = i; j < n; ++j) {
-      if (pending[j] && scene_.materials[hits.material[j]].texture == tex) {
-        lane[count] = j;
-        batch[count++] = fp[j];
-        pending[j] = false;
-      }
-    }
-    glm::dvec3 value[kLanes];
-    textures_[tex]->eval_batch(batch, count, value);
-    for (int k = 0; k < count; ++k) albedo[lane[k]] *= value[k];
-  }
-  for (int i = 0; i < n; ++i) {
-    if (!here[i]) {
-      const SurfaceHit frame = hits.kind[i] == HitLanes::Kind::Frame ? hits.frame(i) : SurfaceHit{};
-      const SurfaceHit* hit = hits.kind[i] == HitLanes::Kind::Frame ? &frame
-                              : hits.kind[i] == HitLanes::Kind::Hit ? &hits.hit[i]
-                                                                     : nullptr;
+    const Shading* sh = hits.kind[i] == HitLanes::Kind::Frame ? &shading_[size_t(hits.material[i])] : nullptr;
+    if (!sh || !sh->diffuse) {
+      const SurfaceHit frame = sh ? hits.frame(i) : SurfaceHit{};
+      const SurfaceHit* hit = sh ? &frame : hits.kind[i] == HitLanes::Kind::Hit ? &hits.hit[i] : nullptr;
       L[i] = radiance_from(rays.get(i), cone, hit, nullptr, rays_traced);
       continue;
     }
-    // shade()'s diffuse branch: the sides the ray arrives from, then direct light.
+    here[count++] = i;
+    albedo[i] = sh->albedo;
+  }
+  for (int a = 0; a < count;) {
+    // The run of lanes from here[a] on with the same texture (or none).
+    const int tex = shading_[size_t(hits.material[here[a]])].texture;
+    int b = a;
+    Footprint batch[kLanes];
+    while (b < count && shading_[size_t(hits.material[here[b]])].texture == tex) batch[b - a] = fp[here[b]], ++b;
+    if (tex >= 0) {
+      glm::dvec3 value[kLanes];
+      textures_[size_t(tex)]->eval_batch(batch, b - a, value);
+      for (int k = a; k < b; ++k) albedo[here[k]] *= value[k - a];
+    }
+    a = b;
+  }
+  for (int k = 0; k < count; ++k) {
+    const int i = here[k];
     ++rays_traced;
     const glm::dvec3 d{rays.d[0][i], rays.d[1][i], rays.d[2][i]};
     const glm::dvec3 hng{hits.ng[0][i], hits.ng[1][i], hits.ng[2][i]};
     const glm::dvec3 hns{hits.ns[0][i], hits.ns[1][i], hits.ns[2][i]};
-    const glm::dvec3 ng = glm::dot(d, hng) > 0.0 ? -hng : hng;
     const glm::dvec3 nrm = glm::dot(d, hns) > 0.0 ? -hns : hns;
-    const glm::dvec3 p{hits.p[0][i], hits.p[1][i], hits.p[2][i]};
-    L[i] = finite_or_black(direct(p, nrm, ng, albedo[i], rays_traced));
+    if (ambient_only_) {
+      // direct() when every light is ambient: no shadow rays, the sides do not matter.
+      glm::dvec3 sum(0.0);
+      for (const glm::dvec3& a : ambient_) sum += albedo[i] * a;
+      L[i] = finite_or_black(sum);
+      continue;
+    }
+    const glm::dvec3 ng = glm::dot(d, hng) > 0.0 ? -hng : hng;
+    L[i] = finite_or_black(direct({hits.p[0][i], hits.p[1][i], hits.p[2][i]}, nrm, ng, albedo[i], rays_traced));
   }
 }
 

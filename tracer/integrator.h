@@ -91,6 +91,16 @@ class Integrator {
   glm::dvec3 direct(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& ng, const glm::dvec3& albedo,
                     uint64_t& rays) const;
 
+  // What radiance_lanes needs of each material, by index.
+  struct Shading {
+    bool diffuse;
+    glm::dvec3 albedo;
+    int texture;  // -1: untextured (or its texture is not built)
+  };
+  std::vector<Shading> shading_;
+  bool ambient_only_ = false;        // every light is ambient: direct() is a sum of albedo x intensity
+  std::vector<glm::dvec3> ambient_;  // the lights' intensities, in order (used when ambient_only_)
+
   const SceneDescription& scene_;
   const EmbreeScene& geometry_;
   const std::vector<std::unique_ptr<SurfaceTexture>>& textures_;

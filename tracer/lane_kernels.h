@@ -12,28 +12,29 @@ namespace tt::lanes {
 
 // What the pinhole camera needs (camera.h), as plain numbers.
 struct Pinhole {
-  double width, height, aspect, half_h;
+  double two_over_w, two_over_h, aspect, half_h;
   double eye[3], forward[3], right[3], up[3], dsdx[3], dsdy[3];
 };
 
-// The triangle each lane hit (zeros where a lane is no candidate), gathered from the mesh: its first
-// vertex, TriangleBasis, vertex normals and uvs (zeros when the mesh has none).
-struct Triangles {
-  alignas(64) double p0[3][kLanes], e1[3][kLanes], e2[3][kLanes];
-  alignas(64) double ng[3][kLanes], dpdu[3][kLanes], dpdv[3][kLanes];
-  alignas(64) double n0[3][kLanes], n1[3][kLanes], n2[3][kLanes];
-  alignas(64) double t0[2][kLanes], t1[2][kLanes], t2[2][kLanes];
-  alignas(64) double b1u[kLanes], b2u[kLanes], b1v[kLanes], b2v[kLanes];
-  bool uv_valid[kLanes], candidate[kLanes];
+// What the frame kernel reads of a triangle, in one record (EmbreeScene keeps one per triangle that has
+// a stored TriangleBasis): its first vertex, the basis, the vertex normals and uvs (zeros when the mesh
+// has none).
+struct LaneTriangle {
+  double p0[3], e1[3], e2[3], ng[3], dpdu[3], dpdv[3];
+  double n0[3], n1[3], n2[3];
+  double t0[2], t1[2], t2[2];
+  double b1u, b2u, b1v, b2v;
+  bool uv_valid;
 };
 
 struct Kernels {
   // Camera::generate for a pinhole at film points (x[i], y[i]), i < kLanes, differentials times `scale`.
   void (*pinhole)(const Pinhole& cam, const double* x, const double* y, double scale, RayLanes& out);
-  // Moller-Trumbore and triangle_frame for lanes i < n, into out's Frame arrays; framed[i] (i below n
-  // rounded up to whole vectors) when the lane is a candidate and passes refine's checks with all three
-  // barycentrics above edge_margin.
-  void (*frame)(const RayLanes& rays, const Triangles& tri, int n, double edge_margin, HitLanes& out, bool* framed);
+  // Moller-Trumbore and triangle_frame for lanes i < n against tri[i], into out's Frame arrays;
+  // framed[i] (i below n rounded up to whole vectors; tri[] and candidate[] that long) when candidate[i]
+  // and the lane passes refine's checks with all three barycentrics above edge_margin.
+  void (*frame)(const RayLanes& rays, const LaneTriangle* const* tri, const bool* candidate, int n,
+                double edge_margin, HitLanes& out, bool* framed);
   // The footprint's J of each lane i < n: compute_differentials then hit_footprint.
   void (*footprints)(const RayLanes& rays, const HitLanes& hits, int n, double (*dx)[kLanes], double (*dy)[kLanes]);
 };

@@ -12,12 +12,12 @@ using namespace tt::lanes;
 void pinhole(const Pinhole& c, const double* x, const double* y, double scale, RayLanes& out) {
   const DV s = splat(scale), zero = splat(0.0) * s;
   for (int g = 0; g < kLanes; g += kW) {
-    const DV sx = (splat(2.0) * load(x + g) / splat(c.width) - splat(1.0)) * splat(c.aspect) * splat(c.half_h);
-    const DV sy = (splat(1.0) - splat(2.0) * load(y + g) / splat(c.height)) * splat(c.half_h);
+    const DV sx = (load(x + g) * splat(c.two_over_w) - splat(1.0)) * splat(c.aspect) * splat(c.half_h);
+    const DV sy = (splat(1.0) - load(y + g) * splat(c.two_over_h)) * splat(c.half_h);
     DV D[3];
     for (int k = 0; k < 3; ++k) D[k] = splat(c.forward[k]) + sx * splat(c.right[k]) + sy * splat(c.up[k]);
     const DV dd = D[0] * D[0] + D[1] * D[1] + D[2] * D[2];
-    const DV len = lanes::sqrt(dd), inv = splat(1.0) / len;
+    const DV len = lanes::sqrt(dd), inv = splat(1.0) / len, inv3 = splat(1.0) / (dd * len);
     const DV ddx = D[0] * splat(c.dsdx[0]) + D[1] * splat(c.dsdx[1]) + D[2] * splat(c.dsdx[2]);
     const DV ddy = D[0] * splat(c.dsdy[0]) + D[1] * splat(c.dsdy[1]) + D[2] * splat(c.dsdy[2]);
     for (int k = 0; k < 3; ++k) {
@@ -25,8 +25,8 @@ void pinhole(const Pinhole& c, const double* x, const double* y, double scale, R
       store(out.d[k] + g, D[k] * inv);
       store(out.dodx[k] + g, zero);
       store(out.dody[k] + g, zero);
-      store(out.dddx[k] + g, (splat(c.dsdx[k]) * dd - D[k] * ddx) / (dd * len) * s);
-      store(out.dddy[k] + g, (splat(c.dsdy[k]) * dd - D[k] * ddy) / (dd * len) * s);
+      store(out.dddx[k] + g, (splat(c.dsdx[k]) * dd - D[k] * ddx) * inv3 * s);
+      store(out.dddy[k] + g, (splat(c.dsdy[k]) * dd - D[k] * ddy) * inv3 * s);
     }
   }
 }
@@ -34,12 +34,31 @@ void pinhole(const Pinhole& c, const double* x, const double* y, double scale, R
 // triangle_hit (Moller-Trumbore with s = o - p0, pv = d x e2, qv = s x e1 in glm::cross's order), refine's
 // checks for a camera ray (t in (0, 1e300)), intersect_packet's edge margin on all three barycentrics (a
 // NaN fails and the lane goes to the one-ray code, which is always allowed), then triangle_frame.
-void frame(const RayLanes& R, const Triangles& T, int n, double edge_margin, HitLanes& out, bool* framed) {
-  for (int g = 0; g < n; g += kW) {
+void frame(const RayLanes& R, const LaneTriangle* const* tri, const bool* candidate, int n, double edge_margin,
+           HitLanes& out, bool* framed) {
+  using T = LaneTriangle;
+  // One group of kW lanes; `uniform` (a compile-time flag) when they all hit one triangle, as most
+  // camera rays' neighbours do, so each field is one broadcast instead of kW loads.
+  auto group = [&](int g, auto uniform) {
     auto at = [g](const double(&a)[kLanes]) { return load(a + g); };
+    // A field of the lanes' triangles as one vector, loaded straight from the records: a component of
+    // an array member, or a number.
+    auto field = [&](auto member, int c) {
+      auto value = [&](const T& t) {
+        if constexpr (std::is_same_v<decltype(member), double T::*>) {
+          return t.*member;
+        } else {
+          return (t.*member)[c];
+        }
+      };
+      if constexpr (decltype(uniform)::value) return splat(value(*tri[g]));
+      DV v;
+      for (int k = 0; k < kW; ++k) v[k] = value(*tri[g + k]);
+      return v;
+    };
     const DV ox = at(R.o[0]), oy = at(R.o[1]), oz = at(R.o[2]), dx = at(R.d[0]), dy = at(R.d[1]), dz = at(R.d[2]);
-    const DV sx = ox - at(T.p0[0]), sy = oy - at(T.p0[1]), sz = oz - at(T.p0[2]);
-    const DV ax = at(T.e1[0]), ay = at(T.e1[1]), az = at(T.e1[2]), bx = at(T.e2[0]), by = at(T.e2[1]), bz = at(T.e2[2]);
+    const DV sx = ox - field(&T::p0, 0), sy = oy - field(&T::p0, 1), sz = oz - field(&T::p0, 2);
+    const DV ax = field(&T::e1, 0), ay = field(&T::e1, 1), az = field(&T::e1, 2), bx = field(&T::e2, 0), by = field(&T::e2, 1), bz = field(&T::e2, 2);
     const DV pvx = dy * bz - by * dz, pvy = dz * bx - bz * dx, pvz = dx * by - bx * dy;
     const DV det = ax * pvx + ay * pvy + az * pvz;
     const DV inv = splat(1.0) / det;
@@ -49,7 +68,7 @@ void frame(const RayLanes& R, const Triangles& T, int n, double edge_margin, Hit
     const DV t = (bx * qvx + by * qvy + bz * qvz) * inv;
     const DV b0 = splat(1.0) - b1 - b2;
     const DV margin = splat(edge_margin);
-    store_mask(framed + g, load_mask(T.candidate + g) & (det != splat(0.0)) & finite(det) & finite(t) &
+    store_mask(framed + g, load_mask(candidate + g) & (det != splat(0.0)) & finite(det) & finite(t) &
                                (t > splat(0.0)) & (t < splat(1e300)) & (b0 > margin) & (b1 > margin) & (b2 > margin));
     store(out.t + g, t);
     store(out.p[0] + g, ox + t * dx);
@@ -57,16 +76,16 @@ void frame(const RayLanes& R, const Triangles& T, int n, double edge_margin, Hit
     store(out.p[2] + g, oz + t * dz);
     // The interpolated normal where the mesh has normals and they do not cancel, else the geometric one.
     DV Ni[3], N[3], dN1[3], dN2[3], gn[3];
-    for (int k = 0; k < 3; ++k) Ni[k] = b0 * at(T.n0[k]) + b1 * at(T.n1[k]) + b2 * at(T.n2[k]);
+    for (int k = 0; k < 3; ++k) Ni[k] = b0 * field(&T::n0, k) + b1 * field(&T::n1, k) + b2 * field(&T::n2, k);
     const MV interpolated = Ni[0] * Ni[0] + Ni[1] * Ni[1] + Ni[2] * Ni[2] > splat(0.0);
     for (int k = 0; k < 3; ++k) {
-      gn[k] = at(T.ng[k]);
+      gn[k] = field(&T::ng, k);
       N[k] = select(interpolated, Ni[k], gn[k]);
-      dN1[k] = select(interpolated, at(T.n1[k]) - at(T.n0[k]), splat(0.0));
-      dN2[k] = select(interpolated, at(T.n2[k]) - at(T.n0[k]), splat(0.0));
+      dN1[k] = select(interpolated, field(&T::n1, k) - field(&T::n0, k), splat(0.0));
+      dN2[k] = select(interpolated, field(&T::n2, k) - field(&T::n0, k), splat(0.0));
     }
     const DV nn = N[0] * N[0] + N[1] * N[1] + N[2] * N[2];
-    const DV len = lanes::sqrt(nn), inv_len = splat(1.0) / len;
+    const DV len = lanes::sqrt(nn), inv_len = splat(1.0) / len, inv3 = splat(1.0) / (nn * len);
     DV ns[3];
     for (int k = 0; k < 3; ++k) ns[k] = N[k] * inv_len;
     const MV flip = ns[0] * gn[0] + ns[1] * gn[1] + ns[2] * gn[2] < splat(0.0);
@@ -74,18 +93,28 @@ void frame(const RayLanes& R, const Triangles& T, int n, double edge_margin, Hit
     const MV curved = (dN1[0] != z) | (dN1[1] != z) | (dN1[2] != z) | (dN2[0] != z) | (dN2[1] != z) | (dN2[2] != z);
     const DV d1 = N[0] * dN1[0] + N[1] * dN1[1] + N[2] * dN1[2];
     const DV d2 = N[0] * dN2[0] + N[1] * dN2[1] + N[2] * dN2[2];
-    const MV uv_valid = load_mask(T.uv_valid + g);
+    MV uv_valid;
+    for (int k = 0; k < kW; ++k) uv_valid[k] = -int64_t(tri[g + k]->uv_valid);
     for (int k = 0; k < 3; ++k) {
       store(out.ns[k] + g, ns[k]);
       store(out.ng[k] + g, select(flip, -gn[k], gn[k]));
-      store(out.dpdu[k] + g, at(T.dpdu[k]));
-      store(out.dpdv[k] + g, at(T.dpdv[k]));
-      const DV db1 = select(curved, (dN1[k] * nn - N[k] * d1) / (nn * len), dN1[k]);
-      const DV db2 = select(curved, (dN2[k] * nn - N[k] * d2) / (nn * len), dN2[k]);
-      store(out.dndu[k] + g, select(uv_valid, at(T.b1u) * db1 + at(T.b2u) * db2, db1));
-      store(out.dndv[k] + g, select(uv_valid, at(T.b1v) * db1 + at(T.b2v) * db2, db2));
+      store(out.dpdu[k] + g, field(&T::dpdu, k));
+      store(out.dpdv[k] + g, field(&T::dpdv, k));
+      const DV db1 = select(curved, (dN1[k] * nn - N[k] * d1) * inv3, dN1[k]);
+      const DV db2 = select(curved, (dN2[k] * nn - N[k] * d2) * inv3, dN2[k]);
+      store(out.dndu[k] + g, select(uv_valid, field(&T::b1u, 0) * db1 + field(&T::b2u, 0) * db2, db1));
+      store(out.dndv[k] + g, select(uv_valid, field(&T::b1v, 0) * db1 + field(&T::b2v, 0) * db2, db2));
     }
-    for (int k = 0; k < 2; ++k) store(out.uv[k] + g, b0 * at(T.t0[k]) + b1 * at(T.t1[k]) + b2 * at(T.t2[k]));
+    for (int k = 0; k < 2; ++k) store(out.uv[k] + g, b0 * field(&T::t0, k) + b1 * field(&T::t1, k) + b2 * field(&T::t2, k));
+  };
+  for (int g = 0; g < n; g += kW) {
+    bool same = true;
+    for (int k = 1; k < kW; ++k) same = same && tri[g + k] == tri[g];
+    if (same) {
+      group(g, std::true_type{});
+    } else {
+      group(g, std::false_type{});
+    }
   }
 }
 
@@ -98,26 +127,27 @@ void footprints(const RayLanes& r, const HitLanes& h, int n, double (*fdx)[kLane
     const DV nx = at(h.ng[0]), ny = at(h.ng[1]), nz = at(h.ng[2]), t = at(h.t);
     const DV nd = nx * dx + ny * dy + nz * dz;
     MV ok = lanes::abs(nd) >= splat(kGrazingCos);
+    const DV inv_nd = splat(1.0) / nd;
     // transfer(): moved = do/dx + t dd/dx, dt/dx = -(n . moved) / (n . d), dp/dx = moved + dt/dx d.
     const DV mx = at(r.dodx[0]) + t * at(r.dddx[0]), my = at(r.dodx[1]) + t * at(r.dddx[1]),
              mz = at(r.dodx[2]) + t * at(r.dddx[2]);
-    const DV tx = -(nx * mx + ny * my + nz * mz) / nd;
+    const DV tx = -(nx * mx + ny * my + nz * mz) * inv_nd;
     const DV px = mx + tx * dx, py = my + tx * dy, pz = mz + tx * dz;
     const DV ux = at(r.dody[0]) + t * at(r.dddy[0]), uy = at(r.dody[1]) + t * at(r.dddy[1]),
              uz = at(r.dody[2]) + t * at(r.dddy[2]);
-    const DV ty = -(nx * ux + ny * uy + nz * uz) / nd;
+    const DV ty = -(nx * ux + ny * uy + nz * uz) * inv_nd;
     const DV qx = ux + ty * dx, qy = uy + ty * dy, qz = uz + ty * dz;
     ok &= finite3(px, py, pz) & finite3(qx, qy, qz);
     // TangentToUv: the normal equations of [dp/du dp/dv].
     const DV au = at(h.dpdu[0]), av = at(h.dpdu[1]), aw = at(h.dpdu[2]);
     const DV bu = at(h.dpdv[0]), bv = at(h.dpdv[1]), bw = at(h.dpdv[2]);
     const DV a = au * au + av * av + aw * aw, b = au * bu + av * bv + aw * bw, c = bu * bu + bv * bv + bw * bw;
-    const DV det = a * c - b * b;
+    const DV det = a * c - b * b, inv_det = splat(1.0) / det;
     ok &= (a > splat(0.0)) & (c > splat(0.0)) & (det > splat(kSingular) * a * c);
     const DV rux = au * px + av * py + aw * pz, rvx = bu * px + bv * py + bw * pz;
     const DV ruy = au * qx + av * qy + aw * qz, rvy = bu * qx + bv * qy + bw * qz;
-    const DV sxu = (c * rux - b * rvx) / det, sxv = (a * rvx - b * rux) / det;
-    const DV syu = (c * ruy - b * rvy) / det, syv = (a * rvy - b * ruy) / det;
+    const DV sxu = (c * rux - b * rvx) * inv_det, sxv = (a * rvx - b * rux) * inv_det;
+    const DV syu = (c * ruy - b * rvy) * inv_det, syv = (a * rvy - b * ruy) * inv_det;
     const DV cap = splat(kMaxJacobian);
     auto bounded = [&](DV v) { return finite(v) & (lanes::abs(v) <= cap); };
     ok &= bounded(sxu) & bounded(sxv) & bounded(syu) & bounded(syv);

@@ -4,6 +4,8 @@
 #include "tracer/lane_kernels.h"
 #include "tracer/lane_math.h"
 
+#include <type_traits>
+
 namespace {
 #include "tracer/lane_kernels.inc"
 }  // namespace

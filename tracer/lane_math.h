@@ -25,7 +25,12 @@ typedef int64_t MV __attribute__((vector_size(8 * kW)));  // a comparison's mask
   return v;
 }
 [[gnu::always_inline]] inline void store(double* p, DV v) { __builtin_memcpy(p, &v, sizeof v); }
-[[gnu::always_inline]] inline DV splat(double x) { return DV{} + x; }
+// (Not DV{} + x: 0 + -0 is +0.)
+[[gnu::always_inline]] inline DV splat(double x) {
+  DV v;
+  for (int k = 0; k < kW; ++k) v[k] = x;
+  return v;
+}
 [[gnu::always_inline]] inline DV select(MV m, DV a, DV b) { return m ? a : b; }
 [[gnu::always_inline]] inline DV sqrt(DV x) {
   DV r;

@@ -55,9 +55,4 @@ EwaKernel ewa_kernel_for(PixelFilter f) {
   return {r * r / (2.0 * kGaussianPixelSigma * kGaussianPixelSigma), r};
 }
 
-glm::dvec2 warp_to_pixel_filter(PixelFilter f, glm::dvec2 u) {
-  if (f == PixelFilter::Box) return u;
-  return {0.5 + gaussian_pixel_offset(u.x), 0.5 + gaussian_pixel_offset(u.y)};
-}
-
 }  // namespace tt

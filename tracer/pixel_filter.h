@@ -33,13 +33,17 @@ std::string_view to_string(PixelFilter f);
 std::optional<PixelFilter> parse_pixel_filter(std::string_view name);
 inline constexpr const char* kPixelFilterNames = "box, gaussian";
 
+// The truncated Gaussian's inverse distribution on one axis: offset from the centre for u in [0, 1].
+double gaussian_pixel_offset(double u);
+
 // Where a sample at stratified position `u` in [0, 1)^2 lands, relative to the pixel's corner: `u` itself
 // for the box; for the Gaussian, 0.5 + F^-1(u) per axis with F the truncated Gaussian's distribution, so
 // the result lies in [0.5 - radius, 0.5 + radius] and u = (0.5, 0.5) lands on the centre.
-glm::dvec2 warp_to_pixel_filter(PixelFilter f, glm::dvec2 u);
-
-// The truncated Gaussian's inverse distribution on one axis: offset from the centre for u in [0, 1].
-double gaussian_pixel_offset(double u);
+// (Inline: the renderer asks per sample, and the box filter's warp is the identity.)
+inline glm::dvec2 warp_to_pixel_filter(PixelFilter f, glm::dvec2 u) {
+  if (f == PixelFilter::Box) return u;
+  return {0.5 + gaussian_pixel_offset(u.x), 0.5 + gaussian_pixel_offset(u.y)};
+}
 
 // The `ewa` kernel (texture/ewa_filter.h) a render uses unless told otherwise: for the box, the classic
 // alpha = 2 on the pixel-step ellipse (no Gaussian is a box; this one is the filter as published); for the

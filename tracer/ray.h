@@ -43,9 +43,10 @@ struct RayDifferential {
 
 // Derivative of D / |D| given the derivative dD of the unnormalised vector D.
 inline glm::dvec3 normalized_derivative(const glm::dvec3& D, const glm::dvec3& dD) {
-  double dd = glm::dot(D, D);
-  double len = std::sqrt(dd);
-  return (dD * dd - D * glm::dot(D, dD)) / (dd * len);
+  const double dd = glm::dot(D, D);
+  const double len = std::sqrt(dd);
+  const double inv = 1.0 / (dd * len);  // one division for the three components
+  return (dD * dd - D * glm::dot(D, dD)) * inv;
 }
 
 }  // namespace tt

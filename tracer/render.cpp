@@ -245,6 +245,16 @@ OutputImage Renderer::run(RenderStats* stats) const {
         }
       }
     };
+    // store() for an image of colour alone (the arrays path), without reading the pixel back.
+    auto store_colour = [&](int x, int y, const glm::dvec3& L) {
+      float* px = img.pixel(x - win.x0, y - win.y0);
+      const float v[3] = {float(L.x * inv_spp), float(L.y * inv_spp), float(L.z * inv_spp)};
+      for (int c = 0; c < 3; ++c) {
+        const bool finite = std::isfinite(v[c]);
+        px[c] = finite ? v[c] : 0.0f;
+        bad += !finite;
+      }
+    };
     for (int tile = range.begin(); tile != range.end(); ++tile) {
       const int x0 = win.x0 + (tile % tiles_x) * kTile, y0 = win.y0 + (tile / tiles_x) * kTile;
       const int x1 = std::min(x0 + kTile, win.x1), y1 = std::min(y0 + kTile, win.y1);
@@ -288,11 +298,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
                 integrator.radiance_lanes(*ray_lanes, *hit_lanes, n, cone, L, rays);
                 for (int i = 0; i < n; ++i) sums[i] += L[i];
               }
-              for (int i = 0; i < n; ++i) {
-                PixelSum sum;
-                sum.L = sums[i];
-                store(bx + i % w, by + i / w, sum);
-              }
+              for (int i = 0; i < n; ++i) store_colour(bx + i % w, by + i / w, sums[i]);
               continue;
             }
             PixelSum sums[kBlock * kBlock];

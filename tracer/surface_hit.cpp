@@ -12,10 +12,11 @@ bool finite_bounded(const glm::dvec2& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::abs(v.x) <= kMaxJacobian && std::abs(v.y) <= kMaxJacobian;
 }
 
-// dp/dx on the tangent plane at the hit for one pixel axis (the transfer above).
-glm::dvec3 transfer(const glm::dvec3& d, double t, const glm::dvec3& n, const glm::dvec3& dodx, const glm::dvec3& dddx) {
+// dp/dx on the tangent plane at the hit for one pixel axis (the transfer above); inv_nd = 1 / (n . d).
+glm::dvec3 transfer(const glm::dvec3& d, double t, const glm::dvec3& n, double inv_nd, const glm::dvec3& dodx,
+                    const glm::dvec3& dddx) {
   glm::dvec3 moved = dodx + t * dddx;
-  double dtdx = -glm::dot(n, moved) / glm::dot(n, d);
+  double dtdx = -glm::dot(n, moved) * inv_nd;
   return moved + dtdx * d;
 }
 
@@ -25,9 +26,11 @@ HitDifferentials compute_differentials(const RayDifferential& rd, const SurfaceH
   HitDifferentials out;
   if (!rd.has_differentials) return out;
   const glm::dvec3& d = rd.ray.d;
-  if (!(std::abs(glm::dot(hit.ng, d)) >= kGrazingCos)) return out;
-  glm::dvec3 dpdx = transfer(d, hit.t, hit.ng, rd.dodx, rd.dddx);
-  glm::dvec3 dpdy = transfer(d, hit.t, hit.ng, rd.dody, rd.dddy);
+  const double nd = glm::dot(hit.ng, d);
+  if (!(std::abs(nd) >= kGrazingCos)) return out;
+  const double inv_nd = 1.0 / nd;
+  glm::dvec3 dpdx = transfer(d, hit.t, hit.ng, inv_nd, rd.dodx, rd.dddx);
+  glm::dvec3 dpdy = transfer(d, hit.t, hit.ng, inv_nd, rd.dody, rd.dddy);
   if (!finite(dpdx) || !finite(dpdy)) return out;
 
   const TangentToUv solve(hit);

@@ -65,14 +65,15 @@ inline constexpr double kMaxJacobian = 1e8;
 // The least-squares map from a tangent vector v to its (du, dv): the solution of [dp/du dp/dv] x = v by
 // the 2x2 normal equations [a b; b c] x = (dp/du . v, dp/dv . v). Exact when v lies in the tangent plane.
 struct TangentToUv {
-  double a, b, c, det;
+  double a, b, c, det, inv_det;
   explicit TangentToUv(const SurfaceHit& h)
-      : a(dot3(h.dpdu, h.dpdu)), b(dot3(h.dpdu, h.dpdv)), c(dot3(h.dpdv, h.dpdv)), det(a * c - b * b), hit(&h) {}
+      : a(dot3(h.dpdu, h.dpdu)), b(dot3(h.dpdu, h.dpdv)), c(dot3(h.dpdv, h.dpdv)), det(a * c - b * b),
+        inv_det(1.0 / det), hit(&h) {}
   // False for a singular parameterisation (det below kSingular relative to a c, e.g. a sphere's pole).
   bool ok() const { return a > 0.0 && c > 0.0 && det > kSingular * a * c; }
   glm::dvec2 operator()(const glm::dvec3& v) const {
     const double ru = dot3(hit->dpdu, v), rv = dot3(hit->dpdv, v);
-    return {(c * ru - b * rv) / det, (a * rv - b * ru) / det};
+    return {(c * ru - b * rv) * inv_det, (a * rv - b * ru) * inv_det};
   }
 
  private:
