@@ -1,6 +1,7 @@
 #include "tracer/embree_scene.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -397,6 +398,36 @@ void trace16(RTCScene scene, const Ray* rays, int lanes, RTCRayHit16& rh) {
   rtcIntersect16(valid, scene, &ctx, &rh);
 }
 
+// trace16 for camera rays in lanes (tmin 0, tmax 1e300: make_rayhit's tnear 0 and tfar FLT_MAX), filled
+// field by field from the arrays.
+void trace16(RTCScene scene, const RayLanes& lanes, int n, RTCRayHit16& rh) {
+  static_assert(kLanes == EmbreeScene::kPacket);
+  alignas(64) int valid[kLanes];
+  for (int i = 0; i < kLanes; ++i) {
+    const int j = std::min(i, n - 1);  // masked lanes repeat the last ray
+    valid[i] = i < n ? -1 : 0;
+    rh.ray.org_x[i] = float(lanes.o[0][j]);
+    rh.ray.org_y[i] = float(lanes.o[1][j]);
+    rh.ray.org_z[i] = float(lanes.o[2][j]);
+    rh.ray.dir_x[i] = float(lanes.d[0][j]);
+    rh.ray.dir_y[i] = float(lanes.d[1][j]);
+    rh.ray.dir_z[i] = float(lanes.d[2][j]);
+    rh.ray.tnear[i] = 0.0f;
+    rh.ray.tfar[i] = std::numeric_limits<float>::max();
+    rh.ray.time[i] = 0.0f;
+    rh.ray.mask[i] = ~0u;
+    rh.ray.id[i] = unsigned(i);
+    rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect16(valid, scene, &ctx, &rh);
+}
+
 }  // namespace
 
 bool EmbreeScene::finish_lane(const Ray& r, unsigned geom, unsigned prim, SurfaceHit& hit) const {
@@ -420,12 +451,8 @@ void EmbreeScene::intersect_packet(const Ray* rays, int n, SurfaceHit* hits, boo
 }
 
 void EmbreeScene::intersect_lanes(const RayLanes& lanes, int n, HitLanes& out) const {
-  static_assert(kLanes == kPacket);
-  Ray rays[kLanes];
-  for (int i = 0; i < n; ++i) rays[i] = Ray{{lanes.o[0][i], lanes.o[1][i], lanes.o[2][i]},
-                                            {lanes.d[0][i], lanes.d[1][i], lanes.d[2][i]}, 0.0, 1e300};
   alignas(64) RTCRayHit16 rh;
-  trace16(scene_, rays, n, rh);
+  trace16(scene_, lanes, n, rh);
   const Mesh* mesh[kLanes];
   unsigned prim[kLanes];
   for (int i = 0; i < n; ++i) {
@@ -443,7 +470,8 @@ void EmbreeScene::intersect_lanes(const RayLanes& lanes, int n, HitLanes& out) c
       out.kind[i] = HitLanes::Kind::Frame;
       continue;
     }
-    const bool found = finish_lane(rays[i], rh.hit.geomID[i], rh.hit.primID[i], out.hit[i]);
+    const Ray ray{{lanes.o[0][i], lanes.o[1][i], lanes.o[2][i]}, {lanes.d[0][i], lanes.d[1][i], lanes.d[2][i]}, 0.0, 1e300};
+    const bool found = finish_lane(ray, rh.hit.geomID[i], rh.hit.primID[i], out.hit[i]);
     out.kind[i] = found ? HitLanes::Kind::Hit : HitLanes::Kind::Miss;
   }
 }
@@ -474,6 +502,11 @@ lanes::LaneTriangle EmbreeScene::lane_triangle(const Mesh& m, unsigned prim) {
   r.b1v = tb.b1v;
   r.b2v = tb.b2v;
   r.uv_valid = tb.uv_valid;
+  r.flat = true;
+  for (int k = 0; k < 3; ++k) {
+    const double d1 = r.n1[k] - r.n0[k], d2 = r.n2[k] - r.n0[k];
+    r.flat = r.flat && std::bit_cast<uint64_t>(d1) == 0 && std::bit_cast<uint64_t>(d2) == 0;
+  }
   return r;
 }
 

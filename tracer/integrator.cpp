@@ -91,9 +91,6 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
     const int i = here[k];
     ++rays_traced;
     const glm::dvec3 d{rays.d[0][i], rays.d[1][i], rays.d[2][i]};
-    const glm::dvec3 hng{hits.ng[0][i], hits.ng[1][i], hits.ng[2][i]};
-    const glm::dvec3 hns{hits.ns[0][i], hits.ns[1][i], hits.ns[2][i]};
-    const glm::dvec3 nrm = glm::dot(d, hns) > 0.0 ? -hns : hns;
     if (ambient_only_) {
       // direct() when every light is ambient: no shadow rays, the sides do not matter.
       glm::dvec3 sum(0.0);
@@ -101,6 +98,9 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
       L[i] = finite_or_black(sum);
       continue;
     }
+    const glm::dvec3 hng{hits.ng[0][i], hits.ng[1][i], hits.ng[2][i]};
+    const glm::dvec3 hns{hits.ns[0][i], hits.ns[1][i], hits.ns[2][i]};
+    const glm::dvec3 nrm = glm::dot(d, hns) > 0.0 ? -hns : hns;
     const glm::dvec3 ng = glm::dot(d, hng) > 0.0 ? -hng : hng;
     L[i] = finite_or_black(direct({hits.p[0][i], hits.p[1][i], hits.p[2][i]}, nrm, ng, albedo[i], rays_traced));
   }

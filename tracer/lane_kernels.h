@@ -25,6 +25,7 @@ struct LaneTriangle {
   double t0[2], t1[2], t2[2];
   double b1u, b2u, b1v, b2v;
   bool uv_valid;
+  bool flat;  // n1 - n0 and n2 - n0 are +0 in every component (the frame's normal derivatives are +0)
 };
 
 struct Kernels {

@@ -38,8 +38,10 @@ void frame(const RayLanes& R, const LaneTriangle* const* tri, const bool* candid
            HitLanes& out, bool* framed) {
   using T = LaneTriangle;
   // One group of kW lanes; `uniform` (a compile-time flag) when they all hit one triangle, as most
-  // camera rays' neighbours do, so each field is one broadcast instead of kW loads.
-  auto group = [&](int g, auto uniform) {
+  // camera rays' neighbours do, so each field is one broadcast instead of kW loads; `flat` when that
+  // triangle's normal differences are +0 (LaneTriangle::flat), so no lane is curved and the normal's
+  // derivatives along the edges are +0 without being computed.
+  auto group = [&](int g, auto uniform, auto flat) {
     auto at = [g](const double(&a)[kLanes]) { return load(a + g); };
     // A field of the lanes' triangles as one vector, loaded straight from the records: a component of
     // an array member, or a number.
@@ -85,14 +87,19 @@ void frame(const RayLanes& R, const LaneTriangle* const* tri, const bool* candid
       dN2[k] = select(interpolated, field(&T::n2, k) - field(&T::n0, k), splat(0.0));
     }
     const DV nn = N[0] * N[0] + N[1] * N[1] + N[2] * N[2];
-    const DV len = lanes::sqrt(nn), inv_len = splat(1.0) / len, inv3 = splat(1.0) / (nn * len);
+    const DV len = lanes::sqrt(nn), inv_len = splat(1.0) / len;
     DV ns[3];
     for (int k = 0; k < 3; ++k) ns[k] = N[k] * inv_len;
     const MV flip = ns[0] * gn[0] + ns[1] * gn[1] + ns[2] * gn[2] < splat(0.0);
     const DV z = splat(0.0);
-    const MV curved = (dN1[0] != z) | (dN1[1] != z) | (dN1[2] != z) | (dN2[0] != z) | (dN2[1] != z) | (dN2[2] != z);
-    const DV d1 = N[0] * dN1[0] + N[1] * dN1[1] + N[2] * dN1[2];
-    const DV d2 = N[0] * dN2[0] + N[1] * dN2[1] + N[2] * dN2[2];
+    MV curved{};
+    DV d1 = z, d2 = z, inv3 = z;
+    if constexpr (!decltype(flat)::value) {
+      curved = (dN1[0] != z) | (dN1[1] != z) | (dN1[2] != z) | (dN2[0] != z) | (dN2[1] != z) | (dN2[2] != z);
+      d1 = N[0] * dN1[0] + N[1] * dN1[1] + N[2] * dN1[2];
+      d2 = N[0] * dN2[0] + N[1] * dN2[1] + N[2] * dN2[2];
+      inv3 = splat(1.0) / (nn * len);
+    }
     MV uv_valid;
     for (int k = 0; k < kW; ++k) uv_valid[k] = -int64_t(tri[g + k]->uv_valid);
     for (int k = 0; k < 3; ++k) {
@@ -100,8 +107,11 @@ void frame(const RayLanes& R, const LaneTriangle* const* tri, const bool* candid
       store(out.ng[k] + g, select(flip, -gn[k], gn[k]));
       store(out.dpdu[k] + g, field(&T::dpdu, k));
       store(out.dpdv[k] + g, field(&T::dpdv, k));
-      const DV db1 = select(curved, (dN1[k] * nn - N[k] * d1) * inv3, dN1[k]);
-      const DV db2 = select(curved, (dN2[k] * nn - N[k] * d2) * inv3, dN2[k]);
+      DV db1 = z, db2 = z;  // flat: dN1 = dN2 = +0 and not curved
+      if constexpr (!decltype(flat)::value) {
+        db1 = select(curved, (dN1[k] * nn - N[k] * d1) * inv3, dN1[k]);
+        db2 = select(curved, (dN2[k] * nn - N[k] * d2) * inv3, dN2[k]);
+      }
       store(out.dndu[k] + g, select(uv_valid, field(&T::b1u, 0) * db1 + field(&T::b2u, 0) * db2, db1));
       store(out.dndv[k] + g, select(uv_valid, field(&T::b1v, 0) * db1 + field(&T::b2v, 0) * db2, db2));
     }
@@ -110,10 +120,12 @@ void frame(const RayLanes& R, const LaneTriangle* const* tri, const bool* candid
   for (int g = 0; g < n; g += kW) {
     bool same = true;
     for (int k = 1; k < kW; ++k) same = same && tri[g + k] == tri[g];
-    if (same) {
-      group(g, std::true_type{});
+    if (same && tri[g]->flat) {
+      group(g, std::true_type{}, std::true_type{});
+    } else if (same) {
+      group(g, std::true_type{}, std::false_type{});
     } else {
-      group(g, std::false_type{});
+      group(g, std::false_type{}, std::false_type{});
     }
   }
 }
