@@ -282,8 +282,8 @@ OutputImage Renderer::run(RenderStats* stats) const {
               std::fill(sums, sums + n, glm::dvec3(0.0));
               for (int s = 0; s < opt.spp; ++s) {
                 double fx[kLanes], fy[kLanes], lx[kLanes], ly[kLanes];
-                for (int i = 0; i < n; ++i) {
-                  const int x = bx + i % w, y = by + i / w;
+                // Lane i is pixel (bx + i % w, by + i / w), walked without dividing.
+                for (int i = 0, x = bx, y = by; i < n; ++i, x = x + 1 < bx + w ? x + 1 : bx, y += x == bx) {
                   const glm::dvec2 p = warp_to_pixel_filter(
                       opt.pixel_filter, centred ? sampler.pixel_centre(x, y, s) : sampler.pixel(x, y, s));
                   const glm::dvec2 l = lens ? sampler.lens(x, y, s) : glm::dvec2(0.5);
@@ -298,7 +298,8 @@ OutputImage Renderer::run(RenderStats* stats) const {
                 integrator.radiance_lanes(*ray_lanes, *hit_lanes, n, cone, L, rays);
                 for (int i = 0; i < n; ++i) sums[i] += L[i];
               }
-              for (int i = 0; i < n; ++i) store_colour(bx + i % w, by + i / w, sums[i]);
+              for (int i = 0, x = bx, y = by; i < n; ++i, x = x + 1 < bx + w ? x + 1 : bx, y += x == bx)
+                store_colour(x, y, sums[i]);
               continue;
             }
             PixelSum sums[kBlock * kBlock];

@@ -50,7 +50,14 @@ glm::dvec2 lens_sample(uint64_t seed, int x, int y, int s, int spp);
 class PixelSampler {
  public:
   PixelSampler(uint64_t seed, int spp);
-  glm::dvec2 pixel(int x, int y, int s) const { return stratified(x, y, s, pixel_); }
+  glm::dvec2 pixel(int x, int y, int s) const {
+    if (n_ == 1) {  // one sample a pixel: stratified()'s cell is the pixel, ((0 + j) / 1 = j), inline
+      SampleRng rng(pixel_.rng, x, y, s);
+      const double jx = rng.next();
+      return {jx, rng.next()};
+    }
+    return stratified(x, y, s, pixel_);
+  }
   // The centre of the stratum pixel(x, y, s) jitters inside (for renders whose texture footprints
   // already cover each sample's stratum; see RenderOptions::samples).
   glm::dvec2 pixel_centre(int x, int y, int s) const;
