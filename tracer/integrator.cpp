@@ -19,6 +19,15 @@ glm::dvec3 finite_or_black(const glm::dvec3& L) {
   return L;
 }
 
+// kLanes T left uninitialised (their default member initialisers would zero them on every block).
+template <typename T>
+struct Uninitialized {
+  union {
+    T v[kLanes];
+  };
+  Uninitialized() {}
+};
+
 }  // namespace
 
 Integrator::Integrator(const SceneDescription& scene, const EmbreeScene& geometry,
@@ -57,7 +66,8 @@ glm::dvec3 Integrator::radiance_from(const RayDifferential& ray, const RayCone& 
 
 void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int n, const RayCone& cone,
                                 glm::dvec3* L, uint64_t& rays_traced) const {
-  Footprint fp[kLanes];
+  Uninitialized<Footprint> fps;  // written by frame_footprints for every Frame lane, read only there
+  Footprint* fp = fps.v;
   frame_footprints(rays, hits, n, fp);
   // Lanes shaded here: Frame lanes on diffuse surfaces (shade()'s diffuse branch). Their textured ones
   // are filtered texture by texture (a block nearly always sees one); the rest go through radiance_from.
@@ -75,14 +85,24 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
     albedo[i] = sh->albedo;
   }
   for (int a = 0; a < count;) {
-    // The run of lanes from here[a] on with the same texture (or none).
+    // The run of lanes from here[a] on with the same texture (or none), its footprints in place when
+    // the run is lanes here[a], here[a] + 1, ... (the usual block: one surface, one texture).
     const int tex = shading_[size_t(hits.material[here[a]])].texture;
     int b = a;
-    Footprint batch[kLanes];
-    while (b < count && shading_[size_t(hits.material[here[b]])].texture == tex) batch[b - a] = fp[here[b]], ++b;
+    bool in_place = true;
+    while (b < count && shading_[size_t(hits.material[here[b]])].texture == tex) {
+      in_place = in_place && here[b] == here[a] + (b - a);
+      ++b;
+    }
     if (tex >= 0) {
+      Uninitialized<Footprint> batch;
+      const Footprint* run = &fp[here[a]];
+      if (!in_place) {
+        for (int k = a; k < b; ++k) batch.v[k - a] = fp[here[k]];
+        run = batch.v;
+      }
       glm::dvec3 value[kLanes];
-      textures_[size_t(tex)]->eval_batch(batch, b - a, value);
+      textures_[size_t(tex)]->eval_batch(run, b - a, value);
       for (int k = a; k < b; ++k) albedo[here[k]] *= value[k - a];
     }
     a = b;

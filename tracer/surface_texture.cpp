@@ -43,12 +43,16 @@ class FilteredImage final : public SurfaceTexture {
   }
   void eval_batch(const Footprint* surface_fps, int n, glm::dvec3* out) const override {
     if (!batch_exact_) return SurfaceTexture::eval_batch(surface_fps, n, out);
-    constexpr int kChunk = 64;
-    Footprint fps[kChunk];
+    constexpr int kChunk = 16;
+    Footprint transformed[kChunk];
     Texel texels[kChunk];
     for (int base = 0; base < n; base += kChunk) {
       const int m = std::min(kChunk, n - base);
-      for (int i = 0; i < m; ++i) fps[i] = identity_ ? surface_fps[base + i] : apply_uv_transform(uv_, surface_fps[base + i]);
+      const Footprint* fps = surface_fps + base;
+      if (!identity_) {
+        for (int i = 0; i < m; ++i) transformed[i] = apply_uv_transform(uv_, fps[i]);
+        fps = transformed;
+      }
       (*batch_)(std::span<const Footprint>(fps, size_t(m)), std::span<Texel>(texels, size_t(m)));
       for (int i = 0; i < m; ++i) out[base + i] = {texels[i].r, texels[i].g, texels[i].b};
     }
