@@ -453,8 +453,8 @@ void EmbreeScene::intersect_packet(const Ray* rays, int n, SurfaceHit* hits, boo
 void EmbreeScene::intersect_lanes(const RayLanes& lanes, int n, HitLanes& out) const {
   alignas(64) RTCRayHit16 rh;
   trace16(scene_, lanes, n, rh);
-  const Mesh* mesh[kLanes];
-  unsigned prim[kLanes];
+  const Mesh* mesh[kLanes] = {};
+  unsigned prim[kLanes] = {};
   for (int i = 0; i < n; ++i) {
     mesh[i] = nullptr;
     prim[i] = rh.hit.primID[i];
