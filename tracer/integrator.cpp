@@ -65,7 +65,7 @@ glm::dvec3 Integrator::radiance_from(const RayDifferential& ray, const RayCone& 
 }
 
 void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int n, const RayCone& cone,
-                                glm::dvec3* L, uint64_t& rays_traced) const {
+                                glm::dvec3* L, FirstHit* first, uint64_t& rays_traced) const {
   Uninitialized<Footprint> fps;  // written by frame_footprints for every Frame lane, read only there
   Footprint* fp = fps.v;
   frame_footprints(rays, hits, n, fp);
@@ -78,7 +78,7 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
     if (!sh || !sh->diffuse) {
       const SurfaceHit frame = sh ? hits.frame(i) : SurfaceHit{};
       const SurfaceHit* hit = sh ? &frame : hits.kind[i] == HitLanes::Kind::Hit ? &hits.hit[i] : nullptr;
-      L[i] = radiance_from(rays.get(i), cone, hit, nullptr, rays_traced);
+      L[i] = radiance_from(rays.get(i), cone, hit, first ? &first[i] : nullptr, rays_traced);
       continue;
     }
     here[count++] = i;
@@ -106,6 +106,28 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
       for (int k = a; k < b; ++k) albedo[here[k]] *= value[k - a];
     }
     a = b;
+  }
+  if (first) {
+    // shade()'s first-hit record.
+    for (int k = 0; k < count; ++k) {
+      const int i = here[k];
+      FirstHit& f = first[i];
+      f = FirstHit{};
+      f.hit = true;
+      f.depth = hits.t[i];
+      const glm::dvec3 d{rays.d[0][i], rays.d[1][i], rays.d[2][i]};
+      const glm::dvec3 hns{hits.ns[0][i], hits.ns[1][i], hits.ns[2][i]};
+      f.n = glm::dot(d, hns) > 0.0 ? -hns : hns;
+      f.uv = {hits.uv[0][i], hits.uv[1][i]};
+      f.dx = fp[i].dx;
+      f.dy = fp[i].dy;
+      f.aniso = footprint_info(fp[i], 1.0, 1.0).aniso;
+      const int tex = shading_[size_t(hits.material[i])].texture;
+      if (tex < 0) continue;
+      const TextureLookupInfo info = textures_[size_t(tex)]->lookup_info(fp[i]);
+      f.lod = info.lod;
+      f.aniso = info.aniso;
+    }
   }
   for (int k = 0; k < count; ++k) {
     const int i = here[k];

@@ -69,12 +69,12 @@ class Integrator {
                            uint64_t& rays) const;
 
   // radiance_from for each of a block's n camera rays and their first hits (ray_lanes.h, as
-  // EmbreeScene::intersect_lanes finds them), to the bit, into L[i]. Frame lanes on diffuse surfaces are
-  // shaded from the arrays: their footprints in one pass, each texture's lookups in one eval_batch;
-  // every other lane goes through radiance_from. For the differentials footprint without the reference
-  // mode and without first-hit records (lanes_apply()).
+  // EmbreeScene::intersect_lanes finds them), to the bit, into L[i] (and first[i] unless first is null).
+  // Frame lanes on diffuse surfaces are shaded from the arrays: their footprints in one pass, each
+  // texture's lookups in one eval_batch; every other lane goes through radiance_from. For the
+  // differentials footprint without the reference mode (lanes_apply()).
   void radiance_lanes(const RayLanes& rays, const HitLanes& hits, int n, const RayCone& cone, glm::dvec3* L,
-                      uint64_t& rays_traced) const;
+                      FirstHit* first, uint64_t& rays_traced) const;
   bool lanes_apply() const { return !reference_ && method_ == FootprintMethod::Differentials; }
 
   // The footprint the chosen method gives at `hit` for a ray arriving with `ray` and `cone`.

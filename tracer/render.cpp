@@ -201,13 +201,14 @@ OutputImage Renderer::run(RenderStats* stats) const {
   std::atomic<long> nonfinite{0};
 
   const EmbreeScene& geometry = *built_->geometry;
-  // The packet path in arrays where it applies: no first-hit records to keep, the differentials footprint.
-  const bool arrays = opt.packets && !aovs && integrator.lanes_apply();
+  // The packet path in arrays where it applies: the differentials footprint.
+  const bool arrays = opt.packets && integrator.lanes_apply();
   tt::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& range) {
     uint64_t rays = 0;
     long bad = 0;
     std::unique_ptr<RayLanes> ray_lanes = arrays ? std::make_unique<RayLanes>() : nullptr;
     std::unique_ptr<HitLanes> hit_lanes = arrays ? std::make_unique<HitLanes>() : nullptr;
+    std::vector<PixelSum> lane_sums(arrays && aovs ? kLanes : 0);  // the arrays path's sums with AOVs
     auto camera_ray = [&](int x, int y, int s) {
       glm::dvec2 p = warp_to_pixel_filter(opt.pixel_filter,
                                           centred ? sampler.pixel_centre(x, y, s) : sampler.pixel(x, y, s));
@@ -280,6 +281,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
               // The same rays and shading as below in structures of arrays (ray_lanes.h).
               glm::dvec3 sums[kBlock * kBlock];
               std::fill(sums, sums + n, glm::dvec3(0.0));
+              if (aovs) std::fill(lane_sums.begin(), lane_sums.begin() + n, PixelSum{});
               for (int s = 0; s < opt.spp; ++s) {
                 double fx[kLanes], fy[kLanes], lx[kLanes], ly[kLanes];
                 // Lane i is pixel (bx + i % w, by + i / w), walked without dividing.
@@ -295,11 +297,22 @@ OutputImage Renderer::run(RenderStats* stats) const {
                 camera.generate_lanes(fx, fy, lx, ly, n, scale, *ray_lanes);
                 geometry.intersect_lanes(*ray_lanes, n, *hit_lanes);
                 glm::dvec3 L[kLanes];
-                integrator.radiance_lanes(*ray_lanes, *hit_lanes, n, cone, L, rays);
-                for (int i = 0; i < n; ++i) sums[i] += L[i];
+                if (!aovs) {
+                  integrator.radiance_lanes(*ray_lanes, *hit_lanes, n, cone, L, nullptr, rays);
+                  for (int i = 0; i < n; ++i) sums[i] += L[i];
+                  continue;
+                }
+                FirstHit first[kLanes];
+                integrator.radiance_lanes(*ray_lanes, *hit_lanes, n, cone, L, first, rays);
+                for (int i = 0; i < n; ++i) add(lane_sums[size_t(i)], L[i], first[i]);
               }
-              for (int i = 0, x = bx, y = by; i < n; ++i, x = x + 1 < bx + w ? x + 1 : bx, y += x == bx)
-                store_colour(x, y, sums[i]);
+              for (int i = 0, x = bx, y = by; i < n; ++i, x = x + 1 < bx + w ? x + 1 : bx, y += x == bx) {
+                if (aovs) {
+                  store(x, y, lane_sums[size_t(i)]);
+                } else {
+                  store_colour(x, y, sums[i]);
+                }
+              }
               continue;
             }
             PixelSum sums[kBlock * kBlock];

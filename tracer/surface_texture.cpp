@@ -35,6 +35,9 @@ class FilteredImage final : public SurfaceTexture {
   }
   size_t bytes() const override { return filter_->bytes(); }
   size_t base_bytes() const override { return base_bytes_; }
+  TextureLookupInfo lookup_info(const Footprint& surface_fp) const override {
+    return footprint_info(identity_ ? surface_fp : apply_uv_transform(uv_, surface_fp), w_, h_);
+  }
   glm::dvec3 eval(const Footprint& surface_fp, TextureLookupInfo* info) const override {
     Footprint fp = identity_ ? surface_fp : apply_uv_transform(uv_, surface_fp);
     if (info) *info = footprint_info(fp, w_, h_);
@@ -71,6 +74,9 @@ class FilteredImage final : public SurfaceTexture {
 class ProceduralChecker final : public SurfaceTexture {
  public:
   ProceduralChecker(const TextureDesc& desc, bool point) : uv_(desc.uv), board_(checkerboard_of(desc)), point_(point) {}
+  TextureLookupInfo lookup_info(const Footprint& surface_fp) const override {
+    return footprint_info(apply_uv_transform(uv_, surface_fp), board_.checks(), board_.checks());
+  }
   glm::dvec3 eval(const Footprint& surface_fp, TextureLookupInfo* info) const override {
     Footprint fp = apply_uv_transform(uv_, surface_fp);
     if (info) *info = footprint_info(fp, board_.checks(), board_.checks());

@@ -32,6 +32,8 @@ class SurfaceTexture {
  public:
   virtual ~SurfaceTexture() = default;
   virtual glm::dvec3 eval(const Footprint& fp, TextureLookupInfo* info) const = 0;
+  // What eval(fp, &info) reports in info, without the lookup.
+  virtual TextureLookupInfo lookup_info(const Footprint& fp) const = 0;
   // eval(fps[i], nullptr) for i < n, to the bit; image textures filter them in one lookup_batch
   // (texture/batch_lookup.h) where that is exact.
   virtual void eval_batch(const Footprint* fps, int n, glm::dvec3* out) const {
