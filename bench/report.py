@@ -278,11 +278,16 @@ def ratio_section():
     r = medians("render_bench")
     if r:
         get = lambda n: r.get(n, {}).get("rays/s")  # noqa: E731
-        render1, render2 = get("BM_Render/threads:1/real_time"), get("BM_Render/threads:2/real_time")
         raw1 = get("BM_RawIntersect/threads:1/real_time")
-        if render1 and raw1:
-            lines += ["Renderer against raw `rtcIntersect1` on the same camera rays (`render_bench`, medians): "
-                      f"1 thread {render1 / 1e6:.2f} M rays/s against {raw1 / 1e6:.2f} M ({render1 / raw1:.0%}; target 50 %)"
+        for packets, what, target in ((1, "packets (the default)", "target 50 %"),
+                                      (0, "one ray at a time (`--no-packets`)", "the target is the default's")):
+            render1 = get(f"BM_Render/threads:1/packets:{packets}/real_time")
+            render2 = get(f"BM_Render/threads:2/packets:{packets}/real_time")
+            if not (render1 and raw1):
+                continue
+            lines += [f"Renderer, {what}, against raw `rtcIntersect1` on the same camera rays (`render_bench`, "
+                      f"medians): 1 thread {render1 / 1e6:.2f} M rays/s against {raw1 / 1e6:.2f} M "
+                      f"({render1 / raw1:.0%}; {target})"
                       + (f", 2-thread scaling {render2 / render1:.2f}x (target 1.8x)." if render2 else "."), ""]
     return lines
 
