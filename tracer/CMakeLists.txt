@@ -36,5 +36,5 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
 endif()  # elsewhere lane_kernels_avx2.cpp is a second baseline build, never picked
 # The one-ray code the kernels repeat, and the shading both paths share: no contraction there either.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/camera.cpp ${CMAKE_CURRENT_SOURCE_DIR}/embree_scene.cpp
-                            ${CMAKE_CURRENT_SOURCE_DIR}/surface_hit.cpp ${CMAKE_CURRENT_SOURCE_DIR}/integrator.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/surface_hit.cpp ${CMAKE_CURRENT_SOURCE_DIR}/integrator.cpp ${CMAKE_CURRENT_SOURCE_DIR}/integrator_stream.cpp
                             ${CMAKE_CURRENT_SOURCE_DIR}/ray_lanes.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

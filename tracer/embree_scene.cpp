@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -447,6 +448,21 @@ void EmbreeScene::intersect_packet(const Ray* rays, int n, SurfaceHit* hits, boo
     trace16(scene_, rays + base, lanes, rh);
     for (int i = 0; i < lanes; ++i)
       found[base + i] = finish_lane(rays[base + i], rh.hit.geomID[i], rh.hit.primID[i], hits[base + i]);
+  }
+}
+
+void EmbreeScene::intersect_stream(const Ray* rays, int n, SurfaceHit* hits, bool* found) const {
+  if (n <= 0) return;
+  thread_local std::vector<RTCRayHit> stream;
+  stream.resize(size_t(n));
+  for (int i = 0; i < n; ++i) stream[size_t(i)] = make_rayhit(rays[i], float(std::max(rays[i].tmin, 0.0)));
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  rtcIntersect1M(scene_, &ctx, stream.data(), unsigned(n), sizeof(RTCRayHit));
+  for (int i = 0; i < n; ++i) {
+    const RTCHit& h = stream[size_t(i)].hit;
+    found[i] = finish_lane(rays[i], h.geomID, h.primID, hits[i]);
   }
 }
 

@@ -66,6 +66,10 @@ class EmbreeScene {
   // triangle with a stored basis are refined and framed in the arrays (Frame lanes), the rest by
   // intersect_packet's per-lane code (Hit and Miss lanes). Every lane's hit has the bits of intersect().
   void intersect_lanes(const RayLanes& rays, int n, HitLanes& out) const;
+  // intersect_packet for incoherent rays of any number (the renderer's reflected and refracted rays): the
+  // same bits as intersect(), found through one rtcIntersect1M stream with the incoherent flag and
+  // finished lane by lane as intersect_packet finishes its lanes (and with its one caveat).
+  void intersect_stream(const Ray* rays, int n, SurfaceHit* hits, bool* found) const;
   // True when anything lies on the ray within (tmin, tmax).
   bool occluded(const Ray& ray) const;
 

@@ -13,12 +13,6 @@ namespace {
 
 double max_component(const glm::dvec3& v) { return std::max({v.x, v.y, v.z}); }
 
-// A last guard on a path's radiance; every step is written to stay finite.
-glm::dvec3 finite_or_black(const glm::dvec3& L) {
-  if (!(std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z))) return glm::dvec3(0.0);
-  return L;
-}
-
 // kLanes T left uninitialised (their default member initialisers would zero them on every block).
 template <typename T>
 struct Uninitialized {
@@ -73,16 +67,30 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
   // are filtered texture by texture (a block nearly always sees one); the rest go through radiance_from.
   int here[kLanes], count = 0;
   glm::dvec3 albedo[kLanes];
+  // The other lanes (mirror and glass hits, analytic shapes, misses) go through radiance_stream together.
+  int other[kLanes], others = 0;
+  Uninitialized<RayDifferential> other_rays;
+  Uninitialized<SurfaceHit> frames;
+  const SurfaceHit* other_hits[kLanes];
+  FirstHit* other_first[kLanes];
   for (int i = 0; i < n; ++i) {
     const Shading* sh = hits.kind[i] == HitLanes::Kind::Frame ? &shading_[size_t(hits.material[i])] : nullptr;
     if (!sh || !sh->diffuse) {
-      const SurfaceHit frame = sh ? hits.frame(i) : SurfaceHit{};
-      const SurfaceHit* hit = sh ? &frame : hits.kind[i] == HitLanes::Kind::Hit ? &hits.hit[i] : nullptr;
-      L[i] = radiance_from(rays.get(i), cone, hit, first ? &first[i] : nullptr, rays_traced);
+      const int k = others++;
+      other[k] = i;
+      other_rays.v[k] = rays.get(i);
+      if (sh) frames.v[k] = hits.frame(i);
+      other_hits[k] = sh ? &frames.v[k] : hits.kind[i] == HitLanes::Kind::Hit ? &hits.hit[i] : nullptr;
+      other_first[k] = first ? &first[i] : nullptr;
       continue;
     }
     here[count++] = i;
     albedo[i] = sh->albedo;
+  }
+  if (others > 0) {
+    glm::dvec3 value[kLanes];
+    radiance_stream(other_rays.v, other_hits, others, cone, value, other_first, rays_traced);
+    for (int k = 0; k < others; ++k) L[other[k]] = value[k];
   }
   for (int a = 0; a < count;) {
     // The run of lanes from here[a] on with the same texture (or none), its footprints in place when
@@ -192,8 +200,8 @@ glm::dvec3 Integrator::trace(const RayDifferential& ray, const RayCone& cone, in
   return shade(ray, cone, found, depth, weight, first, rays);
 }
 
-glm::dvec3 Integrator::shade(const RayDifferential& ray, const RayCone& cone, const SurfaceHit& found, int depth,
-                             double weight, FirstHit* first, uint64_t& rays) const {
+Integrator::Bounce Integrator::bounce(const RayDifferential& ray, const RayCone& cone, const SurfaceHit& found,
+                                      int depth, double weight, FirstHit* first) const {
   const SurfaceHit* hit = &found;
   HitDifferentials diff = compute_differentials(ray, *hit);
   const MaterialDesc& m = scene_.materials[hit->material];
@@ -214,36 +222,36 @@ glm::dvec3 Integrator::shade(const RayDifferential& ray, const RayCone& cone, co
     first->dy = fp.dy;
     first->aniso = footprint_info(fp, 1.0, 1.0).aniso;
   }
+  Bounce b;
   switch (m.kind) {
-    case MaterialDesc::Kind::Diffuse: {
-      glm::dvec3 albedo = m.albedo;
-      if (textured) {
-        TextureLookupInfo info;
-        albedo *= textures_[m.texture]->eval(fp, first ? &info : nullptr);
-        if (first) {
-          first->lod = info.lod;
-          first->aniso = info.aniso;
-        }
-      }
-      return direct(hit->p, n, ng, albedo, rays);
-    }
+    case MaterialDesc::Kind::Diffuse:
+      b.kind = Bounce::Kind::Diffuse;
+      b.p = hit->p;
+      b.n = n;
+      b.ng = ng;
+      b.albedo = m.albedo;
+      b.texture = textured ? m.texture : -1;
+      b.fp = fp;
+      return b;
     case MaterialDesc::Kind::Mirror: {
-      if (depth >= scene_.film.max_depth) return glm::dvec3(0.0);
+      if (depth >= scene_.film.max_depth) return b;
       double w = weight * max_component(m.reflectance);
-      if (w < kMinWeight) return glm::dvec3(0.0);
+      if (w < kMinWeight) return b;
       const RayCone rc = uses_cones() ? reflect_ray_cone(cone, hit->t, mean_curvature(*hit, ray.ray.d)) : cone;
-      return m.reflectance * trace(reflect_ray(ray, *hit, diff, geometry_.epsilon()), rc, depth + 1, w, nullptr, rays);
+      b.kind = Bounce::Kind::Product;
+      b.branch[b.branches++] = {reflect_ray(ray, *hit, diff, geometry_.epsilon()), rc, m.reflectance, w};
+      return b;
     }
     case MaterialDesc::Kind::Glass: {
-      if (depth >= scene_.film.max_depth) return glm::dvec3(0.0);
+      if (depth >= scene_.film.max_depth) return b;
       const double eta = back ? m.ior : 1.0 / m.ior;
       auto refracted = refract_ray(ray, *hit, diff, eta, geometry_.epsilon());
       const double F = refracted ? fresnel_dielectric(-glm::dot(ray.ray.d, n), eta) : 1.0;
-      glm::dvec3 L(0.0);
+      b.kind = Bounce::Kind::Sum;
       double wr = weight * F * max_component(m.reflectance);
       if (wr >= kMinWeight) {
         const RayCone rc = uses_cones() ? reflect_ray_cone(cone, hit->t, mean_curvature(*hit, ray.ray.d)) : cone;
-        L += (F * m.reflectance) * trace(reflect_ray(ray, *hit, diff, geometry_.epsilon()), rc, depth + 1, wr, nullptr, rays);
+        b.branch[b.branches++] = {reflect_ray(ray, *hit, diff, geometry_.epsilon()), rc, F * m.reflectance, wr};
       }
       double wt = weight * (1.0 - F) * max_component(m.transmittance);
       if (refracted && wt >= kMinWeight) {
@@ -252,7 +260,42 @@ glm::dvec3 Integrator::shade(const RayDifferential& ray, const RayCone& cone, co
           const double cos_i = std::abs(glm::dot(ray.ray.d, n)), cos_t = std::abs(glm::dot(refracted->ray.d, n));
           tc = refract_ray_cone(cone, hit->t, mean_curvature(*hit, ray.ray.d), eta, cos_i, cos_t);
         }
-        L += ((1.0 - F) * m.transmittance) * trace(*refracted, tc, depth + 1, wt, nullptr, rays);
+        b.branch[b.branches++] = {*refracted, tc, (1.0 - F) * m.transmittance, wt};
+      }
+      return b;
+    }
+  }
+  return b;
+}
+
+glm::dvec3 Integrator::diffuse(const Bounce& b, const glm::dvec3& texture, uint64_t& rays) const {
+  return direct(b.p, b.n, b.ng, b.texture >= 0 ? b.albedo * texture : b.albedo, rays);
+}
+
+glm::dvec3 Integrator::shade(const RayDifferential& ray, const RayCone& cone, const SurfaceHit& found, int depth,
+                             double weight, FirstHit* first, uint64_t& rays) const {
+  const Bounce b = bounce(ray, cone, found, depth, weight, first);
+  switch (b.kind) {
+    case Bounce::Kind::Black: return glm::dvec3(0.0);
+    case Bounce::Kind::Diffuse: {
+      if (b.texture < 0) return diffuse(b, glm::dvec3(1.0), rays);
+      TextureLookupInfo info;
+      const glm::dvec3 value = textures_[b.texture]->eval(b.fp, first ? &info : nullptr);
+      if (first) {
+        first->lod = info.lod;
+        first->aniso = info.aniso;
+      }
+      return diffuse(b, value, rays);
+    }
+    case Bounce::Kind::Product: {
+      const Bounce::Branch& r = b.branch[0];
+      return r.factor * trace(r.ray, r.cone, depth + 1, r.weight, nullptr, rays);
+    }
+    case Bounce::Kind::Sum: {
+      glm::dvec3 L(0.0);
+      for (int k = 0; k < b.branches; ++k) {
+        const Bounce::Branch& r = b.branch[k];
+        L += r.factor * trace(r.ray, r.cone, depth + 1, r.weight, nullptr, rays);
       }
       return L;
     }

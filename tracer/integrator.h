@@ -23,6 +23,7 @@
 // differentials) and every reflection and refraction updates. In reference mode there is no footprint at
 // all: every texture is read at level 0 (bilinear, the procedural checker at its point value), and the
 // pixel's many samples do the filtering.
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -39,6 +40,12 @@
 namespace tt {
 
 inline constexpr double kMinWeight = 1e-3;
+
+// A last guard on a path's radiance; every step is written to stay finite.
+inline glm::dvec3 finite_or_black(const glm::dvec3& L) {
+  if (!(std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z))) return glm::dvec3(0.0);
+  return L;
+}
 
 // What the first hit of a camera ray shows in the AOVs (all zero for a miss).
 struct FirstHit {
@@ -67,6 +74,14 @@ class Integrator {
   // same bits as radiance(ray, cone, first, rays), which traces it itself. Counts that ray in `rays`.
   glm::dvec3 radiance_from(const RayDifferential& ray, const RayCone& cone, const SurfaceHit* hit, FirstHit* first,
                            uint64_t& rays) const;
+  // radiance_from for n rays and their first hits (hits[i] null for a miss; first null, or first[i] null
+  // where not wanted), to the bit, breadth first: the reflected and refracted rays of every mirror and
+  // glass hit are traced level by level as streams (EmbreeScene::intersect_stream), each level's diffuse
+  // hits filter their textures in one eval_batch per texture, and the branches' radiance is combined from
+  // the deepest level up in the order shade() adds it. Shadow rays stay one at a time (rtcOccluded1: an
+  // occlusion answer has no refinement that would keep a packet's bits equal to the single ray's).
+  void radiance_stream(const RayDifferential* rays, const SurfaceHit* const* hits, int n, const RayCone& cone,
+                       glm::dvec3* L, FirstHit* const* first, uint64_t& rays_traced) const;
 
   // radiance_from for each of a block's n camera rays and their first hits (ray_lanes.h, as
   // EmbreeScene::intersect_lanes finds them), to the bit, into L[i] (and first[i] unless first is null).
@@ -82,6 +97,29 @@ class Integrator {
                          const HitDifferentials& diff) const;
 
  private:
+  struct StreamNode;  // integrator_stream.cpp
+  // One hit's part of shade() before any secondary ray is traced: a black result, a diffuse surface to
+  // light (its texture not yet read), or the mirror's one branch (Product: factor x L) or the glass's
+  // up to two (Sum: 0 + factor_r x L_r + factor_t x L_t, in that order).
+  struct Bounce {
+    enum class Kind { Black, Diffuse, Product, Sum } kind = Kind::Black;
+    glm::dvec3 p{0.0}, n{0.0}, ng{0.0}, albedo{0.0};  // Diffuse: direct() at p, n, ng
+    int texture = -1;                                 // Diffuse: albedo x texture(fp), unless -1
+    Footprint fp{};
+    struct Branch {
+      RayDifferential ray;
+      RayCone cone;
+      glm::dvec3 factor;
+      double weight;
+    };
+    int branches = 0;
+    Branch branch[2];
+  };
+  Bounce bounce(const RayDifferential& ray, const RayCone& cone, const SurfaceHit& hit, int depth, double weight,
+                FirstHit* first) const;
+  // A Diffuse bounce's radiance, given its texture's value (ignored when untextured).
+  glm::dvec3 diffuse(const Bounce& b, const glm::dvec3& texture, uint64_t& rays) const;
+
   glm::dvec3 trace(const RayDifferential& ray, const RayCone& cone, int depth, double weight, FirstHit* first,
                    uint64_t& rays) const;
   // What trace() returns once the ray's hit is known (the ray itself already counted).

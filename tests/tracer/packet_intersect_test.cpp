@@ -1,9 +1,9 @@
-// EmbreeScene::intersect_packet against intersect(), lane by lane and bit for bit, on the geometry of
+// EmbreeScene::intersect_packet and intersect_stream against intersect(), lane by lane and bit for bit, on the geometry of
 // every shipped scene: rays from the camera into the scene's box, rays from anywhere in the box in any
 // direction (misses among them), rays aimed at points on triangle edges, rays from the centres of spheres and cylinders (starting inside), and
 // secondary rays leaving a hit point with the epsilon tmin (the float traversal finds the surface they
-// start on, which the double refinement rejects: the retry path), in packets of 1 to 37 lanes (partial
-// packets, and more than one packet per call).
+// start on, which the double refinement rejects: the retry path), in calls of 1 to 37 rays (partial
+// packets, and more than one packet per call; streams of those sizes).
 //
 // The comparison is exact: the contract is the same bits, since the renderer's packet path must make the
 // same image as the single-ray path.
@@ -12,6 +12,7 @@
 #include <bit>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <random>
 #include <vector>
@@ -34,16 +35,19 @@ struct Counts {
   long lanes = 0, hits = 0, misses = 0, mismatches = 0;
 };
 
-// Traces `rays` through intersect_packet in packets of random sizes and compares each lane with
-// intersect(); returns the single path's hits (for the secondary rays) through `hits_out`.
-void compare(const EmbreeScene& geom, const std::vector<Ray>& rays, std::mt19937& rng, Counts& c,
+// intersect_packet or intersect_stream.
+using Batch = std::function<void(const EmbreeScene&, const Ray*, int, SurfaceHit*, bool*)>;
+
+// Traces `rays` through `batch` in calls of random sizes and compares each lane with intersect();
+// returns the single path's hits (for the secondary rays) through `hits_out`.
+void compare(const Batch& batch, const EmbreeScene& geom, const std::vector<Ray>& rays, std::mt19937& rng, Counts& c,
              const std::string& scene, const char* kind, std::vector<SurfaceHit>* hits_out = nullptr) {
   std::uniform_int_distribution<int> size(1, 37);
   for (size_t base = 0; base < rays.size();) {
     const int n = int(std::min<size_t>(size_t(size(rng)), rays.size() - base));
     std::vector<SurfaceHit> packet(n);
     std::unique_ptr<bool[]> found(new bool[n]);
-    geom.intersect_packet(rays.data() + base, n, packet.data(), found.get());
+    batch(geom, rays.data() + base, n, packet.data(), found.get());
     for (int i = 0; i < n; ++i) {
       SurfaceHit single;
       const bool hit = geom.intersect(rays[base + i], single);
@@ -69,7 +73,7 @@ glm::dvec3 random_direction(std::mt19937& rng) {
   }
 }
 
-TEST(PacketIntersect, EveryLaneIsTheSingleRayResultOnEveryShippedScene) {
+void every_lane_is_the_single_ray_result(const Batch& batch) {
   int scenes = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(test::source_dir()) / "scenes")) {
     if (entry.path().extension() != ".json") continue;
@@ -136,10 +140,10 @@ TEST(PacketIntersect, EveryLaneIsTheSingleRayResultOnEveryShippedScene) {
     Counts c;
     const std::string name = entry.path().filename().string();
     std::vector<SurfaceHit> first;
-    compare(geom, camera, rng, c, name, "camera", &first);
-    compare(geom, anywhere, rng, c, name, "anywhere");
-    compare(geom, inside, rng, c, name, "inside");
-    compare(geom, edges, rng, c, name, "edges");
+    compare(batch, geom, camera, rng, c, name, "camera", &first);
+    compare(batch, geom, anywhere, rng, c, name, "anywhere");
+    compare(batch, geom, inside, rng, c, name, "inside");
+    compare(batch, geom, edges, rng, c, name, "edges");
     for (const SurfaceHit& h : first) {
       Ray r;
       r.o = h.p;
@@ -149,7 +153,7 @@ TEST(PacketIntersect, EveryLaneIsTheSingleRayResultOnEveryShippedScene) {
       r.d = secondary.size() % 2 == 0 ? (glm::dot(d, h.ng) < 0.0 ? -d : d) : (glm::dot(d, h.ng) > 0.0 ? -d : d);
       secondary.push_back(r);
     }
-    compare(geom, secondary, rng, c, name, "secondary");
+    compare(batch, geom, secondary, rng, c, name, "secondary");
     EXPECT_EQ(c.mismatches, 0) << name;
     // Not vacuous: both outcomes were compared (every scene has geometry the camera sees and space around).
     EXPECT_GT(c.hits, 500) << name;
@@ -157,6 +161,16 @@ TEST(PacketIntersect, EveryLaneIsTheSingleRayResultOnEveryShippedScene) {
     ++scenes;
   }
   EXPECT_GE(scenes, 8);
+}
+
+TEST(PacketIntersect, EveryLaneIsTheSingleRayResultOnEveryShippedScene) {
+  every_lane_is_the_single_ray_result(
+      [](const EmbreeScene& g, const Ray* r, int n, SurfaceHit* h, bool* f) { g.intersect_packet(r, n, h, f); });
+}
+
+TEST(StreamIntersect, EveryRayIsTheSingleRayResultOnEveryShippedScene) {
+  every_lane_is_the_single_ray_result(
+      [](const EmbreeScene& g, const Ray* r, int n, SurfaceHit* h, bool* f) { g.intersect_stream(r, n, h, f); });
 }
 
 }  // namespace
