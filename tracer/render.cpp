@@ -326,12 +326,16 @@ OutputImage Renderer::run(RenderStats* stats) const {
                 primary[i] = ray[i].ray;
               }
               geometry.intersect_packet(primary, n, hit, found);
+              const SurfaceHit* hits[kBlock * kBlock];
+              FirstHit first[kBlock * kBlock];
+              FirstHit* first_of[kBlock * kBlock];
+              glm::dvec3 L[kBlock * kBlock];
               for (int i = 0; i < n; ++i) {
-                FirstHit first;
-                add(sums[i],
-                    integrator.radiance_from(ray[i], cone, found[i] ? &hit[i] : nullptr, aovs ? &first : nullptr, rays),
-                    first);
+                hits[i] = found[i] ? &hit[i] : nullptr;
+                first_of[i] = &first[i];
               }
+              integrator.radiance_stream(ray, hits, n, cone, L, aovs ? first_of : nullptr, rays);
+              for (int i = 0; i < n; ++i) add(sums[i], L[i], first[i]);
             }
             for (int i = 0; i < n; ++i) store(bx + i % w, by + i / w, sums[i]);
           }

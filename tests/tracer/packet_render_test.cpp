@@ -97,5 +97,23 @@ TEST(PacketRender, SameBitsWithConesAndAnOddCrop) {
   EXPECT_EQ(single.data, packet.data);
 }
 
+// The reference mode (level-0 bilinear, the checker's point value, no footprint) in packets: its blocks
+// take the per-lane path and radiance_stream, like the cones above.
+TEST(PacketRender, SameBitsInTheReferenceMode) {
+  for (const char* name : {"default.json", "glass-slab.json"}) {
+    const SceneDescription s = load_scene_file((fs::path(test::source_dir()) / "scenes" / name).string());
+    RenderOptions o = small(s, 2);
+    o.reference = true;
+    o.spp = 3;
+    o.packets = false;
+    RenderStats single_stats, packet_stats;
+    const OutputImage single = render(s, o, &single_stats);
+    o.packets = true;
+    const OutputImage packet = render(s, o, &packet_stats);
+    EXPECT_EQ(single.data, packet.data) << name;
+    EXPECT_EQ(single_stats.rays, packet_stats.rays) << name;
+  }
+}
+
 }  // namespace
 }  // namespace tt

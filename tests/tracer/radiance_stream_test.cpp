@@ -1,7 +1,8 @@
 // Integrator::radiance_stream (specular branches traced level by level as streams, diffuse hits filtered
 // in batches) against radiance_from one ray at a time, bit for bit in double precision: the radiance,
 // every field of the first-hit record and the number of rays traced. On every shipped scene with the
-// filters the packet render uses, camera rays at random film points, in calls of 1 to 37 rays (the
+// differentials footprint (trilinear, ewa), ray cones (trilinear, aniso) and the reference mode (which
+// the packet render sends through it too), camera rays at random film points, in calls of 1 to 37 rays (the
 // renderer's calls are at most 16; longer ones put several levels of many rays through the same walk).
 // Exact equality is the contract: the packet render must make the single-ray image, and comparing the
 // doubles here also catches differences that rounding to a float image would hide.
@@ -17,6 +18,7 @@
 #include "tracer/camera.h"
 #include "tracer/embree_scene.h"
 #include "tracer/integrator.h"
+#include "tracer/ray_cone.h"
 #include "tracer/scene_file.h"
 
 namespace tt {
@@ -46,14 +48,28 @@ TEST(RadianceStream, SameBitsAsOneRayAtATimeOnEveryShippedScene) {
     const EmbreeScene geom(s);
     const int width = 64, height = 40;
     const Camera camera(s.camera, width, height);
-    for (const char* filter : {"trilinear", "ewa"}) {
+    // The footprints: differentials with two filters, both kinds of ray cone, and the reference mode.
+    struct Setup {
+      const char* filter;
+      FootprintMethod method;
+      bool reference;
+    };
+    const RayCone camera_cone = camera_ray_cone(s.camera, height);
+    for (const Setup& setup : {Setup{"trilinear", FootprintMethod::Differentials, false},
+                               Setup{"ewa", FootprintMethod::Differentials, false},
+                               Setup{"trilinear", FootprintMethod::Cones, false},
+                               Setup{"aniso", FootprintMethod::ConesAniso, false},
+                               Setup{"bilinear", FootprintMethod::Differentials, true}}) {
+      const char* filter = setup.filter;
       std::vector<std::unique_ptr<SurfaceTexture>> textures(s.textures.size());
       SurfaceTextureOptions t;
       t.filter = filter;
+      t.point_sample = setup.reference;
       for (const MaterialDesc& m : s.materials)
         if (m.texture >= 0 && !textures[size_t(m.texture)])
           textures[size_t(m.texture)] = make_surface_texture(s.textures[size_t(m.texture)], t);
-      const Integrator integrator(s, geom, textures);
+      const Integrator integrator(s, geom, textures, setup.method, setup.reference);
+      const RayCone cone = setup.method == FootprintMethod::Differentials ? RayCone{} : camera_cone;
       std::mt19937 rng(77u + uint32_t(scenes));
       std::uniform_real_distribution<double> fx(0.0, width), fy(0.0, height);
       std::uniform_int_distribution<int> size(1, 37);
@@ -76,10 +92,10 @@ TEST(RadianceStream, SameBitsAsOneRayAtATimeOnEveryShippedScene) {
         std::vector<FirstHit*> first_ptr(count);
         for (int i = 0; i < n; ++i) first_ptr[size_t(i)] = &first[size_t(i)];
         std::vector<glm::dvec3> L(count);
-        integrator.radiance_stream(ray.data(), hits.data(), n, RayCone{}, L.data(), record ? first_ptr.data() : nullptr,
+        integrator.radiance_stream(ray.data(), hits.data(), n, cone, L.data(), record ? first_ptr.data() : nullptr,
                                    stream_rays);
         for (int i = 0; i < n; ++i, ++rays) {
-          const glm::dvec3 expected = integrator.radiance_from(ray[size_t(i)], RayCone{}, hits[size_t(i)],
+          const glm::dvec3 expected = integrator.radiance_from(ray[size_t(i)], cone, hits[size_t(i)],
                                                                record ? &expected_first[size_t(i)] : nullptr, single_rays);
           if (!same(expected, L[size_t(i)]) || !same(expected_first[size_t(i)], first[size_t(i)])) {
             if (++mismatches <= 5)
@@ -97,7 +113,7 @@ TEST(RadianceStream, SameBitsAsOneRayAtATimeOnEveryShippedScene) {
     ++scenes;
   }
   EXPECT_GE(scenes, 8);
-  EXPECT_GE(with_branches, 4);  // default, mirror-sphere, glass-slab, ... each with both filters
+  EXPECT_GE(with_branches, 10);  // default, mirror-sphere, glass-slab, ... each in every setup
 }
 
 }  // namespace
