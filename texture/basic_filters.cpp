@@ -52,11 +52,19 @@ inline __m128 lerp(__m128 a, __m128 b, __m128 t) { return _mm_add_ps(a, _mm_mul_
 // operations in its order (the same bits; tests/texture/texel_layout_test.cpp compares the two layouts and
 // texel_format_test float32 with the general path of the other formats), without the branches other
 // storages and wrap modes need. uv in [0, 1] puts x0 in [-1, W - 1], so each axis wraps by one compare.
+// floor(x) for x in [-1, 2^62]: truncation and one compare (std::floor is a long sequence in the baseline
+// x86-64 build, which has no SSE4.1 rounding instruction). The same value: x here is never -0 (see below).
+inline int64_t floor_to_index(double x) {
+  const auto t = int64_t(x);  // towards zero
+  return t - int64_t(double(t) > x);
+}
+
 template <TexelLayout L>
 inline __m128 bilinear_float32_repeat(const Image& img, glm::dvec2 reduced) {
+  // reduced in [0, 1], so x in [-0.5, W - 0.5], and x = -0 would need reduced.x * W = -0.5.
   const double x = reduced.x * img.width - 0.5, y = reduced.y * img.height - 0.5;
-  const double fx = std::floor(x), fy = std::floor(y);
-  const auto x0 = int64_t(fx), y0 = int64_t(fy);
+  const int64_t x0 = floor_to_index(x), y0 = floor_to_index(y);
+  const double fx = double(x0), fy = double(y0);
   const float tx = float(x - fx), ty = float(y - fy);
   const int64_t w = img.width, h = img.height;
   const int64_t xa = x0 < 0 ? w - 1 : x0, xb = x0 + 1 == w ? 0 : x0 + 1;
@@ -95,16 +103,22 @@ Texel trilinear_float32_repeat(const MipPyramid& p, const LevelBlend& b, glm::dv
 
 TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
     : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)),
-      wrap_(opt.wrap), fast_layout_(fast_path_layout(*pyramid_, wrap_)) {}
+      wrap_(opt.wrap), fast_layout_(fast_path_layout(*pyramid_, wrap_)), levels_(pyramid_->levels()) {}
 
 Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const {
-  const LevelBlend b = blend_levels(lod, pyramid_->levels());
-  const glm::dvec2 reduced = reduce_uv(uv, wrap_);
+  const LevelBlend b = blend_levels(lod, levels_);
   // The counting mode needs every read through note_read, and statistics the general path's bookkeeping.
   if (fast_layout_ && !stats && !detail::active_counter) [[likely]] {
+    // reduce_uv's repeat branch on both axes (the fast path's wrap), without the switch.
+    const glm::dvec2 reduced{reduce_coordinate(uv.x, Wrap::Repeat), reduce_coordinate(uv.y, Wrap::Repeat)};
     return *fast_layout_ == TexelLayout::RowMajor ? trilinear_float32_repeat<TexelLayout::RowMajor>(*pyramid_, b, reduced)
                                                   : trilinear_float32_repeat<TexelLayout::Tiled>(*pyramid_, b, reduced);
   }
+  return at_levels(b, reduce_uv(uv, wrap_), stats);
+}
+
+// Out of line, so the fast path above keeps its registers to itself.
+[[gnu::noinline]] Texel TrilinearFilter::at_levels(const LevelBlend& b, glm::dvec2 reduced, LookupStats* stats) const {
   Texel fine = sample_bilinear_reduced(pyramid_->level(b.fine), reduced, wrap_);
   if (b.t == 0.0) {
     if (stats) {

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "texture/filter.h"
+#include "texture/lod.h"
 #include "texture/texture.h"
 
 namespace tt {
@@ -66,10 +67,14 @@ class TrilinearFilter final : public TextureFilter {
   WrapMode wrap() const { return wrap_; }
 
  private:
+  // at_lod's general path: any storage, wrap and layout, counting mode and statistics.
+  Texel at_levels(const LevelBlend& b, glm::dvec2 reduced, LookupStats* stats) const;
+
   TexturePtr tex_;
   const MipPyramid* pyramid_;
   WrapMode wrap_;
   std::optional<TexelLayout> fast_layout_;  // every level float32 in this layout, repeat wrap: the fast path
+  int levels_;                              // pyramid_->levels(), kept (a division by sizeof(Image) a lookup)
 };
 
 }  // namespace tt
