@@ -377,6 +377,21 @@ namespace {
 // down the single path.
 constexpr double kEdgeMargin = 1e-4;
 
+// One rtcIntersect16 with the coherent flag of a packet whose rays are filled: each lane's id and hit are
+// set here, as both fills below need them.
+void intersect16(RTCScene scene, const int* valid, RTCRayHit16& rh) {
+  for (int i = 0; i < EmbreeScene::kPacket; ++i) {
+    rh.ray.id[i] = unsigned(i);
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect16(valid, scene, &ctx, &rh);
+}
+
 // rays[0 .. lanes) through one rtcIntersect16 with the coherent flag, each lane as intersect()'s first
 // attempt would trace it; lanes past `lanes` are masked off.
 void trace16(RTCScene scene, const Ray* rays, int lanes, RTCRayHit16& rh) {
@@ -388,15 +403,8 @@ void trace16(RTCScene scene, const Ray* rays, int lanes, RTCRayHit16& rh) {
     const Ray& r = rays[std::min(i, lanes - 1)];
     const RTCRayHit one = make_rayhit(r, float(std::max(r.tmin, 0.0)));
     set_packet_lane(rh.ray, i, one.ray);
-    rh.ray.id[i] = unsigned(i);
-    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
   }
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  rtcIntersect16(valid, scene, &ctx, &rh);
+  intersect16(scene, valid, rh);
 }
 
 // trace16 for camera rays in lanes (tmin 0, tmax 1e300: make_rayhit's tnear 0 and tfar FLT_MAX), filled
@@ -417,16 +425,9 @@ void trace16(RTCScene scene, const RayLanes& lanes, int n, RTCRayHit16& rh) {
     rh.ray.tfar[i] = std::numeric_limits<float>::max();
     rh.ray.time[i] = 0.0f;
     rh.ray.mask[i] = ~0u;
-    rh.ray.id[i] = unsigned(i);
     rh.ray.flags[i] = 0;
-    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
   }
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  rtcIntersect16(valid, scene, &ctx, &rh);
+  intersect16(scene, valid, rh);
 }
 
 }  // namespace
@@ -472,7 +473,6 @@ void EmbreeScene::intersect_lanes(const RayLanes& lanes, int n, HitLanes& out) c
   const Mesh* mesh[kLanes] = {};
   unsigned prim[kLanes] = {};
   for (int i = 0; i < n; ++i) {
-    mesh[i] = nullptr;
     prim[i] = rh.hit.primID[i];
     const unsigned geom = rh.hit.geomID[i];
     if (geom == RTC_INVALID_GEOMETRY_ID || geometries_[geom].mesh < 0) continue;
