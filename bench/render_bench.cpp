@@ -2,11 +2,11 @@
 //
 //   BM_Render/threads:T/packets:P  a 1-spp trilinear render of a textured plane filling the view (ambient
 //                            light only, so every ray is a camera ray), scene and texture built beforehand;
-//                            P = 1: camera rays in 4x4 packets (RenderOptions::packets), 0: one at a time
+//                            P = 1: camera rays in 8x8 blocks (RenderOptions::packets), 0: one at a time
 //   BM_RawIntersect/threads:T rtcIntersect1 on exactly those camera rays (the same pixel-sample positions),
 //                            tiled over TBB the same way, doing nothing with the hits
-//   BM_RawIntersect16/threads:T the same rays through rtcIntersect16 (coherent flag) in the render's 4x4
-//                            blocks, doing nothing with the hits
+//   BM_RawIntersect16/threads:T the same rays through rtcIntersect16 (coherent flag) in the render's
+//                            packets (8 x 8 blocks, two rows a packet), doing nothing with the hits
 // All report rays/s; the ratio BM_Render / BM_RawIntersect is worked out from the medians (docs/simd.md,
 // "Packets"). Targets: BM_Render >= 50% of BM_RawIntersect on one thread (>= 1.5x with packets, the
 // issue's aim), and BM_Render on two threads >= 1.8x one thread.
@@ -100,7 +100,7 @@ std::vector<RTCRay> camera_rays(const SceneDescription& s) {
 }
 
 constexpr int kTile = 16;  // the render's tiles
-constexpr int kBlock = 4;  // and its packets' blocks
+constexpr int kBlock = 8;  // and its blocks, of kBlock * kBlock / 16 packets
 
 // Runs trace_tile(ctx, x0, y0) over the render's tiles on TBB, timing whole passes over the image.
 template <typename TraceTile>
@@ -147,13 +147,16 @@ void BM_RawIntersect16(benchmark::State& state) {
   raw_bench(state, RTC_INTERSECT_CONTEXT_FLAG_COHERENT, [&](RTCIntersectContext& ctx, int x0, int y0) {
     for (int by = y0; by < y0 + kTile; by += kBlock) {
       for (int bx = x0; bx < x0 + kTile; bx += kBlock) {
-        alignas(64) RTCRayHit16 rh;
-        for (int i = 0; i < 16; ++i) {
-          set_packet_lane(rh.ray, i, rays[size_t(by + i / kBlock) * kW + bx + i % kBlock]);
-          rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        for (int base = 0; base < kBlock * kBlock; base += 16) {
+          alignas(64) RTCRayHit16 rh;
+          for (int i = 0; i < 16; ++i) {
+            const int lane = base + i;
+            set_packet_lane(rh.ray, i, rays[size_t(by + lane / kBlock) * kW + bx + lane % kBlock]);
+            rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+          }
+          rtcIntersect16(valid, scene.handle(), &ctx, &rh);
+          benchmark::DoNotOptimize(rh.hit.geomID[0]);
         }
-        rtcIntersect16(valid, scene.handle(), &ctx, &rh);
-        benchmark::DoNotOptimize(rh.hit.geomID[0]);
       }
     }
   });

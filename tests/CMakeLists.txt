@@ -17,6 +17,14 @@ endfunction()
 
 tt_test_suite(texture_tests texture texture OpenImageIO::OpenImageIO)
 tt_test_suite(tracer_tests tracer tracer_core)
+# The packet path's lane kernels come in three builds (tracer/lane_kernels.h) and a run takes the widest
+# the CPU has: its bit-for-bit tests run again under each narrower one (they skip where the CPU lacks it).
+if(TARGET tracer_tests)
+  foreach(path scalar avx2)
+    gtest_discover_tests(tracer_tests TEST_PREFIX "${path}:" TEST_FILTER "RayLanes.*:PacketRender.*"
+                         DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT TT_SIMD=${path})
+  endforeach()
+endif()
 tt_test_suite(cli_tests cli texture OpenImageIO::OpenImageIO)
 if(TARGET cli_tests)
   add_dependencies(cli_tests tracer)

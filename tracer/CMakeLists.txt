@@ -23,8 +23,8 @@ target_sources(tracer_core PRIVATE ${tt_schema_header})
 target_include_directories(tracer_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(tracer_core PRIVATE valijson)
 
-# The packet path's lane kernels (tracer/lane_kernels.h): the same source built for baseline x86-64 and
-# for AVX2, picked at run time. They must round exactly like the one-ray code they repeat: no fused
+# The packet path's lane kernels (tracer/lane_kernels.h): the same source built for baseline x86-64, for
+# AVX2 and for AVX-512 (the set texture/batch_lookup.h checks for), picked at run time. They must round exactly like the one-ray code they repeat: no fused
 # multiply-add (also under TT_NATIVE); without errno and trapping math, sqrt and selects stay vector code
 # (neither changes a value).
 set(tt_lane_flags "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
@@ -32,8 +32,10 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lane_kernels.cpp PROPERT
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lane_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS
                               "-mavx2;${tt_lane_flags}")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lane_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mavx2;${tt_lane_flags}")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lane_kernels.cpp PROPERTIES COMPILE_DEFINITIONS TT_X86_LANES=1)
-endif()  # elsewhere lane_kernels_avx2.cpp is a second baseline build, never picked
+endif()  # elsewhere the avx2 and avx512 files are more baseline builds, never picked
 # The one-ray code the kernels repeat, and the shading both paths share: no contraction there either.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/camera.cpp ${CMAKE_CURRENT_SOURCE_DIR}/embree_scene.cpp
                             ${CMAKE_CURRENT_SOURCE_DIR}/surface_hit.cpp ${CMAKE_CURRENT_SOURCE_DIR}/integrator.cpp ${CMAKE_CURRENT_SOURCE_DIR}/integrator_stream.cpp

@@ -251,7 +251,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--ref-cache", args->ref_cache, "folder of cached references")->capture_default_str();
   cmd->add_flag("--no-cache", args->no_cache, "render the reference even if it is cached, and do not store it");
   cmd->add_flag("--no-packets", args->no_packets,
-                "trace camera rays one at a time instead of in 4x4 packets (the same image; for measuring)");
+                "trace camera rays one at a time instead of in 8x8 blocks (the same image; for measuring)");
   cmd->add_option("--crop", args->crop,
                   "render only the window x0,y0,x1,y1 (x1, y1 exclusive) of the image, the same bits as the full "
                   "render's; writes an EXR part for `tracer merge` (references: not cached)");

@@ -407,13 +407,13 @@ void trace16(RTCScene scene, const Ray* rays, int lanes, RTCRayHit16& rh) {
   intersect16(scene, valid, rh);
 }
 
-// trace16 for camera rays in lanes (tmin 0, tmax 1e300: make_rayhit's tnear 0 and tfar FLT_MAX), filled
-// field by field from the arrays.
-void trace16(RTCScene scene, const RayLanes& lanes, int n, RTCRayHit16& rh) {
-  static_assert(kLanes == EmbreeScene::kPacket);
-  alignas(64) int valid[kLanes];
-  for (int i = 0; i < kLanes; ++i) {
-    const int j = std::min(i, n - 1);  // masked lanes repeat the last ray
+// trace16 for the camera rays in lanes base .. base + n - 1 (n <= kPacket; tmin 0, tmax 1e300:
+// make_rayhit's tnear 0 and tfar FLT_MAX), filled field by field from the arrays.
+void trace16(RTCScene scene, const RayLanes& lanes, int base, int n, RTCRayHit16& rh) {
+  static_assert(kLanes % EmbreeScene::kPacket == 0);
+  alignas(64) int valid[EmbreeScene::kPacket];
+  for (int i = 0; i < EmbreeScene::kPacket; ++i) {
+    const int j = base + std::min(i, n - 1);  // masked lanes repeat the last ray
     valid[i] = i < n ? -1 : 0;
     rh.ray.org_x[i] = float(lanes.o[0][j]);
     rh.ray.org_y[i] = float(lanes.o[1][j]);
@@ -468,16 +468,20 @@ void EmbreeScene::intersect_stream(const Ray* rays, int n, SurfaceHit* hits, boo
 }
 
 void EmbreeScene::intersect_lanes(const RayLanes& lanes, int n, HitLanes& out) const {
-  alignas(64) RTCRayHit16 rh;
-  trace16(scene_, lanes, n, rh);
   const Mesh* mesh[kLanes] = {};
-  unsigned prim[kLanes] = {};
-  for (int i = 0; i < n; ++i) {
-    prim[i] = rh.hit.primID[i];
-    const unsigned geom = rh.hit.geomID[i];
-    if (geom == RTC_INVALID_GEOMETRY_ID || geometries_[geom].mesh < 0) continue;
-    const Mesh& m = meshes_[geometries_[geom].mesh];
-    if (!m.bases.empty()) mesh[i] = &m;
+  unsigned prim[kLanes] = {}, geom[kLanes];
+  for (int base = 0; base < n; base += kPacket) {
+    const int count = std::min(kPacket, n - base);
+    alignas(64) RTCRayHit16 rh;
+    trace16(scene_, lanes, base, count, rh);
+    for (int k = 0; k < count; ++k) {
+      const int i = base + k;
+      prim[i] = rh.hit.primID[k];
+      geom[i] = rh.hit.geomID[k];
+      if (geom[i] == RTC_INVALID_GEOMETRY_ID || geometries_[geom[i]].mesh < 0) continue;
+      const Mesh& m = meshes_[geometries_[geom[i]].mesh];
+      if (!m.bases.empty()) mesh[i] = &m;
+    }
   }
   bool framed[kLanes];
   frame_lanes(lanes, n, mesh, prim, out, framed);
@@ -487,7 +491,7 @@ void EmbreeScene::intersect_lanes(const RayLanes& lanes, int n, HitLanes& out) c
       continue;
     }
     const Ray ray{{lanes.o[0][i], lanes.o[1][i], lanes.o[2][i]}, {lanes.d[0][i], lanes.d[1][i], lanes.d[2][i]}, 0.0, 1e300};
-    const bool found = finish_lane(ray, rh.hit.geomID[i], rh.hit.primID[i], out.hit[i]);
+    const bool found = finish_lane(ray, geom[i], prim[i], out.hit[i]);
     out.kind[i] = found ? HitLanes::Kind::Hit : HitLanes::Kind::Miss;
   }
 }
@@ -532,7 +536,7 @@ void EmbreeScene::frame_lanes(const RayLanes& rays, int n, const Mesh* const* me
   static const lanes::LaneTriangle kNone{};
   const lanes::LaneTriangle* tri[kLanes];
   bool candidate[kLanes];
-  for (int i = 0; i < (n + 3) / 4 * 4; ++i) {
+  for (int i = 0; i < (n + kMaxLaneWidth - 1) / kMaxLaneWidth * kMaxLaneWidth; ++i) {
     const Mesh* m = i < n ? mesh[i] : nullptr;
     candidate[i] = m != nullptr;
     tri[i] = m ? &m->lane_triangles[prim[i]] : &kNone;

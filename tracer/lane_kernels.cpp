@@ -12,11 +12,18 @@ namespace {
 
 namespace tt::lanes {
 
-const Kernels kBaselineKernels = {pinhole, frame, footprints};
+const Kernels kBaselineKernels = {pinhole, frame, footprints, TT_LANE_JITTER};
 
 const Kernels& kernels() {
 #if TT_X86_LANES
-  static const Kernels& chosen = active_simd_path() == SimdPath::Scalar ? kBaselineKernels : kAvx2Kernels;
+  static const Kernels& chosen = [] () -> const Kernels& {
+    switch (active_simd_path()) {
+      case SimdPath::Avx512: return kAvx512Kernels;
+      case SimdPath::Avx2: return kAvx2Kernels;
+      case SimdPath::Scalar: break;
+    }
+    return kBaselineKernels;
+  }();
   return chosen;
 #else
   return kBaselineKernels;

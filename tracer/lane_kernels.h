@@ -1,11 +1,12 @@
 #pragma once
-// The packet path's lane loops (ray_lanes.h) as kernels over plain arrays: the pinhole camera, the
-// refinement and frame of triangle hits, and the hits' footprints. Each repeats the one-ray code's
-// double operations in its order (Camera::generate, EmbreeScene's triangle_hit and triangle_frame,
-// compute_differentials with hit_footprint), every early return turned into a per-lane flag, so each
-// lane has the one-ray bits. The same source (lane_kernels.inc) is built for baseline x86-64 (two
-// doubles a vector) and for AVX2 (four); kernels() picks by the CPU (texture/batch_lookup.h's
-// active_simd_path(), so TT_SIMD=scalar forces the baseline build). Both give the same bits.
+// The packet path's lane loops (ray_lanes.h) as kernels over plain arrays: the pixel samples' jitter, the
+// pinhole camera, the refinement and frame of triangle hits, and the hits' footprints. Each repeats the
+// one-ray code's operations in its order (SampleRng, Camera::generate, EmbreeScene's triangle_hit and
+// triangle_frame, compute_differentials with hit_footprint), every early return turned into a per-lane
+// flag, so each lane has the one-ray bits. The same source (lane_kernels.inc) is built for baseline
+// x86-64 (two doubles a vector), for AVX2 (four) and for AVX-512 (eight); kernels() picks by the CPU
+// (texture/batch_lookup.h's active_simd_path(), so TT_SIMD=scalar or avx2 forces a narrower build). All
+// give the same bits; tests/CMakeLists.txt runs the lane tests under each.
 #include "tracer/ray_lanes.h"
 
 namespace tt::lanes {
@@ -38,11 +39,16 @@ struct Kernels {
                 double edge_margin, HitLanes& out, bool* framed);
   // The footprint's J of each lane i < n: compute_differentials then hit_footprint.
   void (*footprints)(const RayLanes& rays, const HitLanes& hits, int n, double (*dx)[kLanes], double (*dy)[kLanes]);
+  // The first two numbers of SampleRng(Premixed{seed}, x[i], y[i], s) (sampling.h) for every lane
+  // i < kLanes, into u0[i] and u1[i]. Null in the builds without 64-bit vector multiplies (the caller
+  // then hashes lane by lane).
+  void (*jitter)(uint64_t seed, const int* x, const int* y, int s, double* u0, double* u1);
 };
 
 const Kernels& kernels();
 
 extern const Kernels kBaselineKernels;
-extern const Kernels kAvx2Kernels;  // only where the build has it (TT_X86_LANES)
+extern const Kernels kAvx2Kernels;  // these two only where the build has them (TT_X86_LANES)
+extern const Kernels kAvx512Kernels;
 
 }  // namespace tt::lanes

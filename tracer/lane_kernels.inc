@@ -1,11 +1,13 @@
 // The lane kernels of lane_kernels.h, written once for every vector width (lane_math.h's kW). Included
-// by lane_kernels.cpp and lane_kernels_avx2.cpp inside an anonymous namespace; each then lists the three
-// in its Kernels table. Lanes are processed kW at a time up to n rounded up to whole vectors (the arrays
-// hold kLanes, a multiple of every kW); the extra lanes compute on whatever their slots hold and are
-// never read.
+// by lane_kernels.cpp, lane_kernels_avx2.cpp and lane_kernels_avx512.cpp inside an anonymous namespace;
+// each then lists the four in its Kernels table. Lanes are processed kW at a time up to n rounded up to
+// whole vectors (the arrays hold kLanes, a multiple of every kW); the extra lanes compute on whatever
+// their slots hold and are never read.
 
 using namespace tt;
 using namespace tt::lanes;
+
+static_assert(kW <= kMaxLaneWidth && kLanes % kW == 0);
 
 // Camera::generate's pinhole branch: D = w + sx r + sy u, d = D |D|^-1 (glm::normalize), dd/dx by
 // normalized_derivative (ray.h), do/dx = 0; each differential then times `scale`.
@@ -174,3 +176,23 @@ void footprints(const RayLanes& r, const HitLanes& h, int n, double (*fdx)[kLane
     store(fdy[1] + g, select(ok, select(uv, syv, zero), one));
   }
 }
+
+// SampleRng's state mix64(mix64(seed ^ (x | y << 32)) ^ s) and its next() twice, kW lanes at a time.
+// Only where AVX-512DQ multiplies 64-bit lanes: AVX2 and SSE2 emulate each multiply with three 32-bit
+// ones and shifts, which measured slower than the scalar hash (docs/simd.md), so their tables leave it out.
+#if defined(__AVX512DQ__)
+#define TT_LANE_JITTER jitter
+void jitter(uint64_t seed, const int* x, const int* y, int s, double* u0, double* u1) {
+  for (int g = 0; g < kLanes; g += kW) {
+    UV key;
+    for (int k = 0; k < kW; ++k) key[k] = uint64_t(uint32_t(x[g + k])) | uint64_t(uint32_t(y[g + k])) << 32;
+    UV state = lanes::mix64(lanes::mix64(splat_u(seed) ^ key) ^ splat_u(uint64_t(s)));
+    state = lanes::mix64(state);
+    store(u0 + g, unit_from_bits(state));
+    state = lanes::mix64(state);
+    store(u1 + g, unit_from_bits(state));
+  }
+}
+#else
+#define TT_LANE_JITTER nullptr
+#endif

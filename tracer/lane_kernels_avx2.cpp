@@ -12,6 +12,6 @@ namespace {
 
 namespace tt::lanes {
 
-const Kernels kAvx2Kernels = {pinhole, frame, footprints};
+const Kernels kAvx2Kernels = {pinhole, frame, footprints, TT_LANE_JITTER};
 
 }  // namespace tt::lanes

@@ -2,15 +2,18 @@
 // kW doubles at a time for the packet path's lane kernels (tracer/lane_kernels.inc), in GCC's vector
 // extensions: +, -, *, / and comparisons act lane by lane with IEEE rounding, so a loop written with them
 // gives every lane the bits of the same scalar expression (the kernels are built with -ffp-contract=off:
-// no multiply and add may fuse). kW is 4 where the file is compiled for AVX2, else 2 (SSE2 on baseline
-// x86-64). Comparisons give masks (all ones or zeros a lane); select() picks by them. Only builtins and
-// always-inline functions here: this header is compiled with AVX2 in one translation unit, and nothing
-// of it may reach baseline code as an out-of-line copy.
+// no multiply and add may fuse). kW is 8 where the file is compiled for AVX-512, 4 for AVX2, else 2 (SSE2
+// on baseline x86-64); ray_lanes.h's kMaxLaneWidth is the widest. Comparisons give masks (all ones or
+// zeros a lane); select() picks by them. Only builtins and always-inline functions here: this header is
+// compiled with AVX2 and with AVX-512 in their own translation units, and nothing of it may reach baseline
+// code as an out-of-line copy.
 #include <cstdint>
 
 namespace tt::lanes {
 
-#if defined(__AVX2__)
+#if defined(__AVX512F__)
+inline constexpr int kW = 8;
+#elif defined(__AVX2__)
 inline constexpr int kW = 4;
 #else
 inline constexpr int kW = 2;
@@ -18,6 +21,7 @@ inline constexpr int kW = 2;
 
 typedef double DV __attribute__((vector_size(8 * kW)));
 typedef int64_t MV __attribute__((vector_size(8 * kW)));  // a comparison's mask (the type GCC gives it)
+typedef uint64_t UV __attribute__((vector_size(8 * kW)));  // hash states (sampling.h's mix64, lane by lane)
 
 [[gnu::always_inline]] inline DV load(const double* p) {
   DV v;
@@ -54,6 +58,32 @@ typedef int64_t MV __attribute__((vector_size(8 * kW)));  // a comparison's mask
   MV m;
   for (int k = 0; k < kW; ++k) m[k] = -int64_t(in[k]);
   return m;
+}
+
+[[gnu::always_inline]] inline UV splat_u(uint64_t x) {
+  UV v;
+  for (int k = 0; k < kW; ++k) v[k] = x;
+  return v;
+}
+// sampling.h's mix64 lane by lane (wrapping 64-bit integer arithmetic, so the same bits).
+[[gnu::always_inline]] inline UV mix64(UV z) {
+  z += splat_u(0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * splat_u(0xbf58476d1ce4e5b9ull);
+  z = (z ^ (z >> 27)) * splat_u(0x94d049bb133111ebull);
+  return z ^ (z >> 31);
+}
+// double(z >> 11) * 2^-53 lane by lane, exactly (SampleRng::next): the 53 bits as a high 21 and a low 32,
+// each made a double by the 2^52 exponent trick (exact below 2^52), then hi 2^32 + lo, an integer
+// below 2^53 and so exact, then the power-of-two scale, exact too. No 64-bit integer conversion is
+// needed, which AVX2 and SSE2 lack.
+[[gnu::always_inline]] inline DV unit_from_bits(UV z) {
+  const UV bits = z >> 11, magic = splat_u(0x4330000000000000ull);
+  const UV hi = (bits >> 32) | magic, lo = (bits & splat_u(0xffffffffull)) | magic;
+  DV h, l;
+  __builtin_memcpy(&h, &hi, sizeof h);
+  __builtin_memcpy(&l, &lo, sizeof l);
+  const DV two52 = splat(0x1.0p52);
+  return ((h - two52) * splat(0x1.0p32) + (l - two52)) * splat(0x1.0p-53);
 }
 
 }  // namespace tt::lanes

@@ -2,7 +2,8 @@
 // A block of camera rays and their first hits as structures of arrays: the renderer's packet path for
 // the common case (render.cpp), where one ray at a time would spend most of its time moving structs.
 //
-// A block holds up to kLanes rays (the renderer's 4 x 4 pixel blocks, one rtcIntersect16 packet).
+// A block holds up to kLanes rays (the renderer's 8 x 8 pixel blocks, four rtcIntersect16 packets): enough
+// independent lanes that each kernel's chains of dependent divisions, square roots and multiplies overlap.
 // Every step over the lanes (camera, refinement of Embree's hit, the hit's frame, its differentials
 // and footprint) is a loop over plain arrays without branches, which the compiler turns into vector
 // code, and repeats the one-ray code's double operations in its order, so each lane gets the bits the
@@ -17,7 +18,11 @@
 
 namespace tt {
 
-inline constexpr int kLanes = 16;
+inline constexpr int kLanes = 64;
+// The widest vector the lane kernels use, in doubles (lane_math.h's kW for AVX-512): they process lanes
+// up to n rounded up to a multiple of it, so what they read must be set that far.
+inline constexpr int kMaxLaneWidth = 8;
+static_assert(kLanes % kMaxLaneWidth == 0);
 
 // Rays with their differentials (RayDifferential, lane by lane; tmin 0, tmax 1e300, differentials on).
 struct RayLanes {

@@ -21,9 +21,10 @@ namespace tt {
 namespace {
 
 constexpr int kTile = 16;
-// The packet path's blocks: kBlock^2 = EmbreeScene::kPacket camera rays, square for the tightest packet.
-constexpr int kBlock = 4;
-static_assert(kBlock * kBlock <= EmbreeScene::kPacket);
+// The packet path's blocks: kBlock^2 = kLanes camera rays (ray_lanes.h), traced as rtcIntersect16
+// packets of two rows each.
+constexpr int kBlock = 8;
+static_assert(kBlock * kBlock <= kLanes && kTile % kBlock == 0);
 
 struct AovGroup {
   std::string name;
@@ -217,6 +218,34 @@ OutputImage Renderer::run(RenderStats* stats) const {
       ray.scale_differentials(scale);
       return ray;
     };
+    // camera_ray()'s film and lens positions for sample s of a w-wide block of n pixels from (bx, by),
+    // lane i pixel (bx + i % w, by + i / w).
+    auto sample_block = [&](int bx, int by, int w, int n, int s, double* fx, double* fy, double* lx, double* ly) {
+      int xs[kLanes], ys[kLanes];
+      // Walked without dividing.
+      for (int i = 0, x = bx, y = by; i < n; ++i, x = x + 1 < bx + w ? x + 1 : bx, y += x == bx) {
+        xs[i] = x;
+        ys[i] = y;
+      }
+      if (!centred) sampler.pixel_lanes(xs, ys, n, s, fx, fy);
+      if (!centred && !lens && opt.pixel_filter == PixelFilter::Box) {  // the common case, without branches
+        for (int i = 0; i < n; ++i) {
+          fx[i] += xs[i];
+          fy[i] += ys[i];
+          lx[i] = ly[i] = 0.5;
+        }
+        return;
+      }
+      for (int i = 0; i < n; ++i) {
+        glm::dvec2 p = centred ? sampler.pixel_centre(xs[i], ys[i], s) : glm::dvec2(fx[i], fy[i]);
+        if (opt.pixel_filter != PixelFilter::Box) p = warp_to_pixel_filter(opt.pixel_filter, p);
+        const glm::dvec2 l = lens ? sampler.lens(xs[i], ys[i], s) : glm::dvec2(0.5);
+        fx[i] = xs[i] + p.x;
+        fy[i] = ys[i] + p.y;
+        lx[i] = l.x;
+        ly[i] = l.y;
+      }
+    };
     // One sample's radiance and first hit into its pixel's sums. Without AOVs the first hit is not
     // recorded (saves the footprint statistics per sample) and its values, all 0, are not summed.
     auto add = [&](PixelSum& sum, const glm::dvec3& L, const FirstHit& first) {
@@ -246,9 +275,8 @@ OutputImage Renderer::run(RenderStats* stats) const {
         }
       }
     };
-    // store() for an image of colour alone (the arrays path), without reading the pixel back.
-    auto store_colour = [&](int x, int y, const glm::dvec3& L) {
-      float* px = img.pixel(x - win.x0, y - win.y0);
+    // store() for an image of colour alone (the arrays path; 3 floats a pixel), without reading back.
+    auto store_colour = [&](float* px, const glm::dvec3& L) {
       const float v[3] = {float(L.x * inv_spp), float(L.y * inv_spp), float(L.z * inv_spp)};
       for (int c = 0; c < 3; ++c) {
         const bool finite = std::isfinite(v[c]);
@@ -272,7 +300,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
         }
       } else {
         // Blocks of kBlock x kBlock pixels (fewer at the window's edge), each sample index's camera rays
-        // traced as one packet, each lane then shaded by the scalar code. A pixel still sums its samples
+        // traced as rtcIntersect16 packets, each lane then shaded by the scalar code. A pixel still sums its samples
         // in sample order, so the image is the single-ray path's bits.
         for (int by = y0; by < y1; by += kBlock) {
           for (int bx = x0; bx < x1; bx += kBlock) {
@@ -284,16 +312,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
               if (aovs) std::fill(lane_sums.begin(), lane_sums.begin() + n, PixelSum{});
               for (int s = 0; s < opt.spp; ++s) {
                 double fx[kLanes], fy[kLanes], lx[kLanes], ly[kLanes];
-                // Lane i is pixel (bx + i % w, by + i / w), walked without dividing.
-                for (int i = 0, x = bx, y = by; i < n; ++i, x = x + 1 < bx + w ? x + 1 : bx, y += x == bx) {
-                  const glm::dvec2 p = warp_to_pixel_filter(
-                      opt.pixel_filter, centred ? sampler.pixel_centre(x, y, s) : sampler.pixel(x, y, s));
-                  const glm::dvec2 l = lens ? sampler.lens(x, y, s) : glm::dvec2(0.5);
-                  fx[i] = x + p.x;
-                  fy[i] = y + p.y;
-                  lx[i] = l.x;
-                  ly[i] = l.y;
-                }
+                sample_block(bx, by, w, n, s, fx, fy, lx, ly);
                 camera.generate_lanes(fx, fy, lx, ly, n, scale, *ray_lanes);
                 geometry.intersect_lanes(*ray_lanes, n, *hit_lanes);
                 glm::dvec3 L[kLanes];
@@ -306,11 +325,14 @@ OutputImage Renderer::run(RenderStats* stats) const {
                 integrator.radiance_lanes(*ray_lanes, *hit_lanes, n, cone, L, first, rays);
                 for (int i = 0; i < n; ++i) add(lane_sums[size_t(i)], L[i], first[i]);
               }
-              for (int i = 0, x = bx, y = by; i < n; ++i, x = x + 1 < bx + w ? x + 1 : bx, y += x == bx) {
-                if (aovs) {
-                  store(x, y, lane_sums[size_t(i)]);
-                } else {
-                  store_colour(x, y, sums[i]);
+              for (int r = 0, i = 0; r < h; ++r) {
+                float* px = img.pixel(bx - win.x0, by + r - win.y0);
+                for (int c = 0; c < w; ++c, ++i, px += 3) {
+                  if (aovs) {
+                    store(bx + c, by + r, lane_sums[size_t(i)]);
+                  } else {
+                    store_colour(px, sums[i]);
+                  }
                 }
               }
               continue;

@@ -59,8 +59,8 @@ struct RenderOptions {
   double ewa_alpha = 0.0;
   double ewa_radius = 0.0;
   int threads = 0;                        // 0: TBB's default
-  // Camera rays traced as packets of 4 x 4 pixels (EmbreeScene::intersect_packet) and then shaded one by
-  // one; off: each traced alone. The same image either way, bit for bit (tests/tracer/packet_render_test.cpp).
+  // Camera rays traced in blocks of 8 x 8 pixels (rtcIntersect16 packets of two rows; ray_lanes.h) and
+  // shaded block by block; off: each traced and shaded alone. The same image either way, bit for bit (tests/tracer/packet_render_test.cpp).
   bool packets = true;
   std::vector<std::string> aovs;          // AOV group names (see above), in output order
   // Only this window of the width x height image: the image is the window's size and its pixel (0, 0) is

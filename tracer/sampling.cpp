@@ -1,6 +1,9 @@
 #include "tracer/sampling.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "tracer/lane_kernels.h"
 
 namespace tt {
 namespace {
@@ -60,6 +63,28 @@ glm::dvec2 PixelSampler::stratified(int x, int y, int s, const Dimension& dim) c
   SampleRng rng(dim.rng, x, y, s);
   double jx = rng.next(), jy = rng.next();
   return stratum(s, spp_, n_, jx, jy, n_ > 0 ? 0 : pixel_key(dim.key, x, y));
+}
+
+void PixelSampler::pixel_lanes(const int* x, const int* y, int n, int s, double* px, double* py) const {
+  const auto jitter = lanes::kernels().jitter;
+  if (n_ != 1 || !jitter) {
+    for (int i = 0; i < n; ++i) {
+      const glm::dvec2 p = pixel(x[i], y[i], s);
+      px[i] = p.x;
+      py[i] = p.y;
+    }
+    return;
+  }
+  // The kernel hashes every lane; those past n repeat lane 0.
+  int lx[kLanes], ly[kLanes];
+  for (int i = 0; i < kLanes; ++i) {
+    lx[i] = x[i < n ? i : 0];
+    ly[i] = y[i < n ? i : 0];
+  }
+  double ux[kLanes], uy[kLanes];
+  jitter(pixel_.rng.value, lx, ly, s, ux, uy);
+  std::copy(ux, ux + n, px);
+  std::copy(uy, uy + n, py);
 }
 
 glm::dvec2 PixelSampler::pixel_centre(int x, int y, int s) const {

@@ -58,6 +58,9 @@ class PixelSampler {
     }
     return stratified(x, y, s, pixel_);
   }
+  // pixel(x[i], y[i], s) for lanes i < n (n <= kLanes of ray_lanes.h), into px[i] and py[i], the same
+  // bits: at one sample a pixel on AVX-512, every lane's hash in vectors (lane_kernels.h's jitter).
+  void pixel_lanes(const int* x, const int* y, int n, int s, double* px, double* py) const;
   // The centre of the stratum pixel(x, y, s) jitters inside (for renders whose texture footprints
   // already cover each sample's stratum; see RenderOptions::samples).
   glm::dvec2 pixel_centre(int x, int y, int s) const;

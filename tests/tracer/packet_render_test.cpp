@@ -1,7 +1,8 @@
-// The packet render path (RenderOptions::packets: camera rays in 4 x 4 packets, then shaded one by one)
-// makes the single-ray path's image bit for bit: every channel (colour and all AOVs) of several shipped
-// scenes, on 1 and 2 threads. The sizes are not multiples of the 4-pixel block or the 16-pixel tile (so
-// partial packets occur at the right and bottom edges), and 2 spp exercises the per-pixel sample order.
+// The packet render path (RenderOptions::packets: camera rays in 8 x 8 blocks, traced as rtcIntersect16
+// packets and shaded block by block) makes the single-ray path's image bit for bit: every channel (colour
+// and all AOVs) of several shipped scenes, on 1 and 2 threads. The sizes are not multiples of the 8-pixel
+// block or the 16-pixel tile (so partial blocks and packets occur at the right and bottom edges), and 2 spp
+// exercises the per-pixel sample order.
 // Exact equality is the contract: a pixel sums the same samples' same values in the same order.
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <string>
 
 
+#include "tests/support/simd_env.h"
 #include "tests/support/test_paths.h"
 #include "tracer/render.h"
 #include "tracer/scene_file.h"
@@ -28,6 +30,7 @@ RenderOptions small(const SceneDescription& s, int threads) {
 }
 
 TEST(PacketRender, SameBitsAsTheSingleRayPathOnShippedScenes) {
+  TT_SKIP_IF_SIMD_ENV_UNSUPPORTED();
   const char* scenes[] = {"default.json", "mirror-sphere.json", "tunnel.json", "glass-slab.json",
                           "gltf-box-textured.json", "checker-plane.json"};
   for (const char* name : scenes) {
@@ -56,6 +59,7 @@ TEST(PacketRender, SameBitsAsTheSingleRayPathOnShippedScenes) {
 // (bilinear, trilinear, aniso), one that falls back to lookup (ewa), and sat, whose batch is not exact
 // and so is not used, at 1 and 3 spp.
 TEST(PacketRender, SameBitsInArraysOnEveryShippedSceneAndFilter) {
+  TT_SKIP_IF_SIMD_ENV_UNSUPPORTED();
   for (const auto& entry : fs::directory_iterator(fs::path(test::source_dir()) / "scenes")) {
     if (entry.path().extension() != ".json") continue;
     const SceneDescription s = load_scene_file(entry.path().string());
@@ -84,6 +88,7 @@ TEST(PacketRender, SameBitsInArraysOnEveryShippedSceneAndFilter) {
 // The footprint by ray cones and a crop window that starts off the block grid: the packet path takes the
 // window's own blocks, and the cone the camera starts is the same for every lane.
 TEST(PacketRender, SameBitsWithConesAndAnOddCrop) {
+  TT_SKIP_IF_SIMD_ENV_UNSUPPORTED();
   const SceneDescription s = load_scene_file((fs::path(test::source_dir()) / "scenes" / "default.json").string());
   RenderOptions o = small(s, 2);
   o.width = 40;
@@ -100,6 +105,7 @@ TEST(PacketRender, SameBitsWithConesAndAnOddCrop) {
 // The reference mode (level-0 bilinear, the checker's point value, no footprint) in packets: its blocks
 // take the per-lane path and radiance_stream, like the cones above.
 TEST(PacketRender, SameBitsInTheReferenceMode) {
+  TT_SKIP_IF_SIMD_ENV_UNSUPPORTED();
   for (const char* name : {"default.json", "glass-slab.json"}) {
     const SceneDescription s = load_scene_file((fs::path(test::source_dir()) / "scenes" / name).string());
     RenderOptions o = small(s, 2);

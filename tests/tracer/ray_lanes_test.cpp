@@ -3,8 +3,8 @@
 // intersect_lanes against intersect(), on the geometry of every shipped scene, camera rays at random film
 // points and rays aimed at triangle edges), and the footprint (frame_footprints against
 // hit_footprint(compute_differentials)). Each for the kernels of every vector width the CPU runs
-// (TT_SIMD=scalar in the environment selects the baseline build; the default run takes AVX2 where
-// there is one). Exact equality is the contract: the packet render must make the single-ray image.
+// (tests/CMakeLists.txt runs these again under TT_SIMD=scalar and TT_SIMD=avx2; the default run takes
+// the widest the CPU has). Exact equality is the contract: the packet render must make the single-ray image.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -16,6 +16,7 @@
 #include <glm/geometric.hpp>
 
 #include "tests/support/same_bits.h"
+#include "tests/support/simd_env.h"
 #include "tests/support/test_paths.h"
 #include "tracer/camera.h"
 #include "tracer/embree_scene.h"
@@ -35,6 +36,7 @@ bool same(const RayDifferential& a, const RayDifferential& b) {
 }
 
 TEST(RayLanes, CameraLanesAreGenerateRayByRay) {
+  TT_SKIP_IF_SIMD_ENV_UNSUPPORTED();
   CameraDesc pinhole;
   pinhole.eye = {0.3, 1.7, 4.0};
   pinhole.look_at = {-0.2, 0.1, 0.0};
@@ -110,6 +112,7 @@ void compare(const EmbreeScene& geom, const std::vector<RayDifferential>& rays, 
 }
 
 TEST(RayLanes, HitsAndFootprintsAreTheOneRayResultsOnEveryShippedScene) {
+  TT_SKIP_IF_SIMD_ENV_UNSUPPORTED();
   Counts all;
   int scenes = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(test::source_dir()) / "scenes")) {

@@ -1,11 +1,17 @@
 // Pixel sample positions (tracer/sampling.h): stratified, jittered inside their strata, the same bits
-// from the per-call and the per-render interfaces, and the stratum centres of centred sampling.
+// from the per-call, the per-render and the lanes interfaces, and the stratum centres of centred sampling.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <climits>
+#include <cstdint>
+#include <random>
 #include <set>
 
+#include "tests/support/simd_env.h"
+#include "tracer/ray_lanes.h"
 #include "tracer/sampling.h"
 
 namespace tt {
@@ -73,6 +79,36 @@ TEST(Sampling, OneSampleIsCentredAtThePixelCentreAndJitteredAnywhere) {
   EXPECT_LT(left, 140);
   EXPECT_GT(low, 60);
   EXPECT_LT(low, 140);
+}
+
+// pixel_lanes against pixel() lane by lane, bit for bit (at one sample a pixel the vector hash of
+// lane_kernels.h, whose 64-bit multiplies and exact integer-to-double conversion must repeat SampleRng's),
+// for seeds with high bits set, coordinates up to INT_MAX (their uint32 casts fill the key's halves) and
+// every lane count.
+TEST(Sampling, PixelLanesArePixelLaneByLane) {
+  TT_SKIP_IF_SIMD_ENV_UNSUPPORTED();
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> coord(0, INT_MAX), small(0, 4000);
+  for (uint64_t seed : {uint64_t(0), uint64_t(7), uint64_t(0x8000000000000005ull), uint64_t(rng())}) {
+    for (int spp : {1, 4, 3}) {
+      const PixelSampler sampler(seed, spp);
+      for (int round = 0; round < 300; ++round) {
+        const int n = 1 + round % kLanes, s = round % spp;
+        int x[kLanes], y[kLanes];
+        for (int i = 0; i < n; ++i) {
+          x[i] = round % 2 ? coord(rng) : small(rng);
+          y[i] = round % 3 ? coord(rng) : small(rng);
+        }
+        double px[kLanes], py[kLanes];
+        sampler.pixel_lanes(x, y, n, s, px, py);
+        for (int i = 0; i < n; ++i) {
+          const glm::dvec2 one = sampler.pixel(x[i], y[i], s);
+          ASSERT_EQ(std::bit_cast<uint64_t>(one.x), std::bit_cast<uint64_t>(px[i])) << "lane " << i << " of " << n;
+          ASSERT_EQ(std::bit_cast<uint64_t>(one.y), std::bit_cast<uint64_t>(py[i])) << "lane " << i << " of " << n;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
