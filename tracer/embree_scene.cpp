@@ -269,6 +269,14 @@ EmbreeScene::TriangleBasis EmbreeScene::triangle_basis(const Mesh& m, unsigned p
   // Barycentric parameterisation first (always regular for a non-degenerate triangle) ...
   tb.dpdu = tb.e1;
   tb.dpdv = tb.e2;
+  const glm::dvec3 zero(0.0);
+  const glm::dvec3& n0 = m.normals.empty() ? zero : m.normals[i0];
+  const glm::dvec3& n1 = m.normals.empty() ? zero : m.normals[i1];
+  const glm::dvec3& n2 = m.normals.empty() ? zero : m.normals[i2];
+  tb.flat = true;
+  for (int k = 0; k < 3; ++k)
+    tb.flat = tb.flat && std::bit_cast<uint64_t>(n1[k] - n0[k]) == 0 && std::bit_cast<uint64_t>(n2[k] - n0[k]) == 0;
+  tb.ns = glm::normalize(glm::dot(n0, n0) > 0.0 ? n0 : tb.ng);
   if (m.uvs.empty()) return tb;
   // ... then to uv: (u, v) = t0 + b1 (t1 - t0) + b2 (t2 - t0) is the 2x2 map A; d/du = A^-1 applied to
   // the barycentric derivatives (the triangle-edge solution in the header, written once for p and n).
@@ -298,7 +306,7 @@ void EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, const TriangleBas
   hit.material = m.material;
   hit.ng = tb.ng;
   glm::dvec3 N = hit.ng, dN1{0.0}, dN2{0.0};  // interpolated normal and its change along p0->p1, p0->p2
-  if (!m.normals.empty()) {
+  if (!tb.flat && !m.normals.empty()) {  // (flat: dN1 = dN2 = +0, as the differences are)
     const glm::dvec3 &n0 = m.normals[i0], &n1 = m.normals[i1], &n2 = m.normals[i2];
     glm::dvec3 Ni = b0 * n0 + b1 * n1 + b2 * n2;
     if (glm::dot(Ni, Ni) > 0.0) {
@@ -307,7 +315,7 @@ void EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, const TriangleBas
       dN2 = n2 - n0;
     }
   }
-  hit.ns = glm::normalize(N);
+  hit.ns = tb.flat ? tb.ns : glm::normalize(N);
   if (glm::dot(hit.ns, hit.ng) < 0.0) hit.ng = -hit.ng;  // the authored normals say which side is outside
   const bool curved = dN1 != glm::dvec3(0.0) || dN2 != glm::dvec3(0.0);
   glm::dvec3 dndb1 = curved ? normalized_derivative(N, dN1) : dN1;
@@ -522,11 +530,8 @@ lanes::LaneTriangle EmbreeScene::lane_triangle(const Mesh& m, unsigned prim) {
   r.b1v = tb.b1v;
   r.b2v = tb.b2v;
   r.uv_valid = tb.uv_valid;
-  r.flat = true;
-  for (int k = 0; k < 3; ++k) {
-    const double d1 = r.n1[k] - r.n0[k], d2 = r.n2[k] - r.n0[k];
-    r.flat = r.flat && std::bit_cast<uint64_t>(d1) == 0 && std::bit_cast<uint64_t>(d2) == 0;
-  }
+  r.flat = tb.flat;
+  for (int k = 0; k < 3; ++k) r.ns[k] = tb.ns[k];
   return r;
 }
 

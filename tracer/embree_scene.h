@@ -90,6 +90,12 @@ class EmbreeScene {
     bool uv_valid = false;    // the uvs are there and not degenerate
     double b1u = 0.0, b2u = 0.0, b1v = 0.0, b2v = 0.0;  // d(b1, b2) / d(u, v) when uv_valid
     glm::dvec3 dpdu, dpdv;    // dp/du, dp/dv (d p / d(b1, b2) when !uv_valid)
+    // Whether the shading normal is one vector over the whole triangle: no authored normals, or n1 - n0
+    // and n2 - n0 are +0 in every component. Then the frame takes ns, normalize(n0) (normalize(ng) where
+    // n0 is zero or absent), instead of normalizing b0 n0 + b1 n1 + b2 n2 per hit, which is n0 only to
+    // rounding and costs a square root and a division.
+    bool flat = false;
+    glm::dvec3 ns{0.0};
   };
   struct Mesh {
     std::vector<glm::dvec3> positions, normals;

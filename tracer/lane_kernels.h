@@ -25,8 +25,10 @@ struct LaneTriangle {
   double n0[3], n1[3], n2[3];
   double t0[2], t1[2], t2[2];
   double b1u, b2u, b1v, b2v;
+  double ns[3];  // the shading normal where flat
   bool uv_valid;
-  bool flat;  // n1 - n0 and n2 - n0 are +0 in every component (the frame's normal derivatives are +0)
+  bool flat;  // n1 - n0 and n2 - n0 are +0 in every component (the frame's normal derivatives are +0 and
+              // its shading normal is ns; EmbreeScene's TriangleBasis::flat)
 };
 
 struct Kernels {

@@ -78,20 +78,28 @@ void frame(const RayLanes& R, const LaneTriangle* const* tri, const bool* candid
     store(out.p[0] + g, ox + t * dx);
     store(out.p[1] + g, oy + t * dy);
     store(out.p[2] + g, oz + t * dz);
-    // The interpolated normal where the mesh has normals and they do not cancel, else the geometric one.
-    DV Ni[3], N[3], dN1[3], dN2[3], gn[3];
-    for (int k = 0; k < 3; ++k) Ni[k] = b0 * field(&T::n0, k) + b1 * field(&T::n1, k) + b2 * field(&T::n2, k);
-    const MV interpolated = Ni[0] * Ni[0] + Ni[1] * Ni[1] + Ni[2] * Ni[2] > splat(0.0);
-    for (int k = 0; k < 3; ++k) {
-      gn[k] = field(&T::ng, k);
-      N[k] = select(interpolated, Ni[k], gn[k]);
-      dN1[k] = select(interpolated, field(&T::n1, k) - field(&T::n0, k), splat(0.0));
-      dN2[k] = select(interpolated, field(&T::n2, k) - field(&T::n0, k), splat(0.0));
+    // The interpolated normal where the mesh has normals and they do not cancel, else the geometric one;
+    // a flat triangle's stored unit normal instead (then the normal's derivatives are +0).
+    DV N[3], dN1[3], dN2[3], gn[3], ns[3], nn{}, len{};
+    for (int k = 0; k < 3; ++k) gn[k] = field(&T::ng, k);
+    if constexpr (decltype(flat)::value) {
+      for (int k = 0; k < 3; ++k) ns[k] = field(&T::ns, k);
+    } else {
+      DV Ni[3];
+      for (int k = 0; k < 3; ++k) Ni[k] = b0 * field(&T::n0, k) + b1 * field(&T::n1, k) + b2 * field(&T::n2, k);
+      const MV interpolated = Ni[0] * Ni[0] + Ni[1] * Ni[1] + Ni[2] * Ni[2] > splat(0.0);
+      for (int k = 0; k < 3; ++k) {
+        N[k] = select(interpolated, Ni[k], gn[k]);
+        dN1[k] = select(interpolated, field(&T::n1, k) - field(&T::n0, k), splat(0.0));
+        dN2[k] = select(interpolated, field(&T::n2, k) - field(&T::n0, k), splat(0.0));
+      }
+      nn = N[0] * N[0] + N[1] * N[1] + N[2] * N[2];
+      len = lanes::sqrt(nn);
+      const DV inv_len = splat(1.0) / len;
+      MV flat_lane;  // (a group of several triangles may mix flat and curved ones)
+      for (int k = 0; k < kW; ++k) flat_lane[k] = -int64_t(tri[g + k]->flat);
+      for (int k = 0; k < 3; ++k) ns[k] = select(flat_lane, field(&T::ns, k), N[k] * inv_len);
     }
-    const DV nn = N[0] * N[0] + N[1] * N[1] + N[2] * N[2];
-    const DV len = lanes::sqrt(nn), inv_len = splat(1.0) / len;
-    DV ns[3];
-    for (int k = 0; k < 3; ++k) ns[k] = N[k] * inv_len;
     const MV flip = ns[0] * gn[0] + ns[1] * gn[1] + ns[2] * gn[2] < splat(0.0);
     const DV z = splat(0.0);
     MV curved{};
