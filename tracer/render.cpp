@@ -8,6 +8,7 @@
 #include <optional>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 
 #include "texture/error.h"
@@ -204,12 +205,22 @@ OutputImage Renderer::run(RenderStats* stats) const {
   const EmbreeScene& geometry = *built_->geometry;
   // The packet path in arrays where it applies: the differentials footprint.
   const bool arrays = opt.packets && integrator.lanes_apply();
+  // Its blocks' arrays, one set a thread for the whole frame: made per range of tiles they were ~40 KB
+  // allocated and zeroed each time TBB split the work.
+  struct LaneScratch {
+    RayLanes rays;
+    HitLanes hits;
+    std::vector<PixelSum> sums = std::vector<PixelSum>(kLanes);  // with AOVs
+  };
+  tbb::enumerable_thread_specific<std::unique_ptr<LaneScratch>> lane_scratch;
   tt::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& range) {
     uint64_t rays = 0;
     long bad = 0;
-    std::unique_ptr<RayLanes> ray_lanes = arrays ? std::make_unique<RayLanes>() : nullptr;
-    std::unique_ptr<HitLanes> hit_lanes = arrays ? std::make_unique<HitLanes>() : nullptr;
-    std::vector<PixelSum> lane_sums(arrays && aovs ? kLanes : 0);  // the arrays path's sums with AOVs
+    std::unique_ptr<LaneScratch>& scratch = lane_scratch.local();
+    if (arrays && !scratch) scratch = std::make_unique<LaneScratch>();
+    RayLanes* ray_lanes = arrays ? &scratch->rays : nullptr;
+    HitLanes* hit_lanes = arrays ? &scratch->hits : nullptr;
+    std::vector<PixelSum>* lane_sums = arrays ? &scratch->sums : nullptr;
     auto camera_ray = [&](int x, int y, int s) {
       glm::dvec2 p = warp_to_pixel_filter(opt.pixel_filter,
                                           centred ? sampler.pixel_centre(x, y, s) : sampler.pixel(x, y, s));
@@ -309,7 +320,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
               // The same rays and shading as below in structures of arrays (ray_lanes.h).
               glm::dvec3 sums[kBlock * kBlock];
               std::fill(sums, sums + n, glm::dvec3(0.0));
-              if (aovs) std::fill(lane_sums.begin(), lane_sums.begin() + n, PixelSum{});
+              if (aovs) std::fill(lane_sums->begin(), lane_sums->begin() + n, PixelSum{});
               for (int s = 0; s < opt.spp; ++s) {
                 double fx[kLanes], fy[kLanes], lx[kLanes], ly[kLanes];
                 sample_block(bx, by, w, n, s, fx, fy, lx, ly);
@@ -323,13 +334,13 @@ OutputImage Renderer::run(RenderStats* stats) const {
                 }
                 FirstHit first[kLanes];
                 integrator.radiance_lanes(*ray_lanes, *hit_lanes, n, cone, L, first, rays);
-                for (int i = 0; i < n; ++i) add(lane_sums[size_t(i)], L[i], first[i]);
+                for (int i = 0; i < n; ++i) add((*lane_sums)[size_t(i)], L[i], first[i]);
               }
               for (int r = 0, i = 0; r < h; ++r) {
                 float* px = img.pixel(bx - win.x0, by + r - win.y0);
                 for (int c = 0; c < w; ++c, ++i, px += 3) {
                   if (aovs) {
-                    store(bx + c, by + r, lane_sums[size_t(i)]);
+                    store(bx + c, by + r, (*lane_sums)[size_t(i)]);
                   } else {
                     store_colour(px, sums[i]);
                   }
