@@ -137,17 +137,22 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
       f.aniso = info.aniso;
     }
   }
+  if (ambient_only_) {
+    // direct() when every light is ambient: no shadow rays, the sides do not matter. (The count is added
+    // once: incremented through the reference, lane after lane waited on the store before.)
+    rays_traced += uint64_t(count);
+    for (int k = 0; k < count; ++k) {
+      const int i = here[k];
+      glm::dvec3 sum(0.0);
+      for (const glm::dvec3& a : ambient_) sum += albedo[i] * a;
+      L[i] = finite_or_black(sum);
+    }
+    return;
+  }
   for (int k = 0; k < count; ++k) {
     const int i = here[k];
     ++rays_traced;
     const glm::dvec3 d{rays.d[0][i], rays.d[1][i], rays.d[2][i]};
-    if (ambient_only_) {
-      // direct() when every light is ambient: no shadow rays, the sides do not matter.
-      glm::dvec3 sum(0.0);
-      for (const glm::dvec3& a : ambient_) sum += albedo[i] * a;
-      L[i] = finite_or_black(sum);
-      continue;
-    }
     const glm::dvec3 hng{hits.ng[0][i], hits.ng[1][i], hits.ng[2][i]};
     const glm::dvec3 hns{hits.ns[0][i], hits.ns[1][i], hits.ns[2][i]};
     const glm::dvec3 nrm = glm::dot(d, hns) > 0.0 ? -hns : hns;
