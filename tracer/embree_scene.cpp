@@ -419,16 +419,25 @@ void trace16(RTCScene scene, const Ray* rays, int lanes, RTCRayHit16& rh) {
 // make_rayhit's tnear 0 and tfar FLT_MAX), filled field by field from the arrays.
 void trace16(RTCScene scene, const RayLanes& lanes, int base, int n, RTCRayHit16& rh) {
   static_assert(kLanes % EmbreeScene::kPacket == 0);
-  alignas(64) int valid[EmbreeScene::kPacket];
-  for (int i = 0; i < EmbreeScene::kPacket; ++i) {
-    const int j = base + std::min(i, n - 1);  // masked lanes repeat the last ray
+  constexpr int kP = EmbreeScene::kPacket;
+  alignas(64) int valid[kP];
+  // Field by field, so that a full packet's conversions are plain loops the compiler turns into vector
+  // code; in a partial one the masked lanes repeat the last ray.
+  auto fill = [&](float* to, const double* from) {
+    if (n == kP) {
+      for (int i = 0; i < kP; ++i) to[i] = float(from[base + i]);
+    } else {
+      for (int i = 0; i < kP; ++i) to[i] = float(from[base + std::min(i, n - 1)]);
+    }
+  };
+  fill(rh.ray.org_x, lanes.o[0]);
+  fill(rh.ray.org_y, lanes.o[1]);
+  fill(rh.ray.org_z, lanes.o[2]);
+  fill(rh.ray.dir_x, lanes.d[0]);
+  fill(rh.ray.dir_y, lanes.d[1]);
+  fill(rh.ray.dir_z, lanes.d[2]);
+  for (int i = 0; i < kP; ++i) {
     valid[i] = i < n ? -1 : 0;
-    rh.ray.org_x[i] = float(lanes.o[0][j]);
-    rh.ray.org_y[i] = float(lanes.o[1][j]);
-    rh.ray.org_z[i] = float(lanes.o[2][j]);
-    rh.ray.dir_x[i] = float(lanes.d[0][j]);
-    rh.ray.dir_y[i] = float(lanes.d[1][j]);
-    rh.ray.dir_z[i] = float(lanes.d[2][j]);
     rh.ray.tnear[i] = 0.0f;
     rh.ray.tfar[i] = std::numeric_limits<float>::max();
     rh.ray.time[i] = 0.0f;
