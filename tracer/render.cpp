@@ -206,7 +206,8 @@ OutputImage Renderer::run(RenderStats* stats) const {
   // The packet path in arrays where it applies: the differentials footprint.
   const bool arrays = opt.packets && integrator.lanes_apply();
   // Its blocks' arrays, one set a thread for the whole frame: made per range of tiles they were ~40 KB
-  // allocated and zeroed each time TBB split the work.
+  // allocated and zeroed each time TBB split the work. Nothing inside a tile runs TBB work, so a thread
+  // never holds two ranges at once (a nested parallel loop here would need its own scratch).
   struct LaneScratch {
     RayLanes rays;
     HitLanes hits;
