@@ -48,16 +48,17 @@ namespace {
 inline __m128 load(const Texel& t) { return _mm_loadu_ps(&t.x); }
 inline __m128 lerp(__m128 a, __m128 b, __m128 t) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), t)); }
 
-// Bilinear at reduced uv on a float32 level of layout L under repeat wrap: sample_bilinear_reduced's
-// operations in its order (the same bits; tests/texture/texel_layout_test.cpp compares the two layouts and
-// texel_format_test float32 with the general path of the other formats), without the branches other
-// storages and wrap modes need. uv in [0, 1] puts x0 in [-1, W - 1], so each axis wraps by one compare.
 // floor(x) for x in [-1, 2^62]: truncation and one compare (std::floor is a long sequence in the baseline
 // x86-64 build, which has no SSE4.1 rounding instruction). The same value: x here is never -0 (see below).
 inline int64_t floor_to_index(double x) {
   const auto t = int64_t(x);  // towards zero
   return t - int64_t(double(t) > x);
 }
+
+// Bilinear at reduced uv on a float32 level of layout L under repeat wrap: sample_bilinear_reduced's
+// operations in its order (the same bits; tests/texture/texel_layout_test.cpp compares the two layouts and
+// texel_format_test float32 with the general path of the other formats), without the branches other
+// storages and wrap modes need. uv in [0, 1] puts x0 in [-1, W - 1], so each axis wraps by one compare.
 
 template <TexelLayout L>
 inline __m128 bilinear_float32_repeat(const Image& img, glm::dvec2 reduced) {

@@ -62,9 +62,9 @@ class EmbreeScene {
   static constexpr int kPacket = 16;
   void intersect_packet(const Ray* rays, int n, SurfaceHit* hits, bool* found) const;
   // intersect_packet for a block of n <= kLanes camera rays (ray_lanes.h; tmin 0, tmax 1e300): an
-  // rtcIntersect16 per kPacket lanes, then the lanes whose hit intersect_packet would take from the refinement of a
-  // triangle with a stored basis are refined and framed in the arrays (Frame lanes), the rest by
-  // intersect_packet's per-lane code (Hit and Miss lanes). Every lane's hit has the bits of intersect().
+  // rtcIntersect16 per kPacket lanes, then the lanes whose hit intersect_packet would take from the
+  // refinement of a triangle with a stored basis are refined and framed in the arrays (Frame lanes), the
+  // rest by intersect_packet's per-lane code (Hit and Miss lanes). Every lane's hit has the bits of intersect().
   void intersect_lanes(const RayLanes& rays, int n, HitLanes& out) const;
   // intersect_packet for incoherent rays of any number (the renderer's reflected and refracted rays): the
   // same bits as intersect(), found through one rtcIntersect1M stream with the incoherent flag and

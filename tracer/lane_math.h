@@ -72,18 +72,10 @@ typedef uint64_t UV __attribute__((vector_size(8 * kW)));  // hash states (sampl
   z = (z ^ (z >> 27)) * splat_u(0x94d049bb133111ebull);
   return z ^ (z >> 31);
 }
-// double(z >> 11) * 2^-53 lane by lane, exactly (SampleRng::next): the 53 bits as a high 21 and a low 32,
-// each made a double by the 2^52 exponent trick (exact below 2^52), then hi 2^32 + lo, an integer
-// below 2^53 and so exact, then the power-of-two scale, exact too. No 64-bit integer conversion is
-// needed, which AVX2 and SSE2 lack.
+// double(z >> 11) * 2^-53 lane by lane (SampleRng::next): 53 bits convert exactly and the power-of-two
+// scale is exact. (Used where AVX-512DQ converts 64-bit lanes in one instruction; see jitter.)
 [[gnu::always_inline]] inline DV unit_from_bits(UV z) {
-  const UV bits = z >> 11, magic = splat_u(0x4330000000000000ull);
-  const UV hi = (bits >> 32) | magic, lo = (bits & splat_u(0xffffffffull)) | magic;
-  DV h, l;
-  __builtin_memcpy(&h, &hi, sizeof h);
-  __builtin_memcpy(&l, &lo, sizeof l);
-  const DV two52 = splat(0x1.0p52);
-  return ((h - two52) * splat(0x1.0p32) + (l - two52)) * splat(0x1.0p-53);
+  return __builtin_convertvector(z >> 11, DV) * splat(0x1.0p-53);
 }
 
 }  // namespace tt::lanes

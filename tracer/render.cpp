@@ -211,7 +211,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
   struct LaneScratch {
     RayLanes rays;
     HitLanes hits;
-    std::vector<PixelSum> sums = std::vector<PixelSum>(kLanes);  // with AOVs
+    PixelSum sums[kLanes];  // with AOVs
   };
   tbb::enumerable_thread_specific<std::unique_ptr<LaneScratch>> lane_scratch;
   tt::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& range) {
@@ -221,7 +221,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
     if (arrays && !scratch) scratch = std::make_unique<LaneScratch>();
     RayLanes* ray_lanes = arrays ? &scratch->rays : nullptr;
     HitLanes* hit_lanes = arrays ? &scratch->hits : nullptr;
-    std::vector<PixelSum>* lane_sums = arrays ? &scratch->sums : nullptr;
+    PixelSum* lane_sums = arrays ? scratch->sums : nullptr;
     auto camera_ray = [&](int x, int y, int s) {
       glm::dvec2 p = warp_to_pixel_filter(opt.pixel_filter,
                                           centred ? sampler.pixel_centre(x, y, s) : sampler.pixel(x, y, s));
@@ -240,17 +240,9 @@ OutputImage Renderer::run(RenderStats* stats) const {
         ys[i] = y;
       }
       if (!centred) sampler.pixel_lanes(xs, ys, n, s, fx, fy);
-      if (!centred && !lens && opt.pixel_filter == PixelFilter::Box) {  // the common case, without branches
-        for (int i = 0; i < n; ++i) {
-          fx[i] += xs[i];
-          fy[i] += ys[i];
-          lx[i] = ly[i] = 0.5;
-        }
-        return;
-      }
       for (int i = 0; i < n; ++i) {
-        glm::dvec2 p = centred ? sampler.pixel_centre(xs[i], ys[i], s) : glm::dvec2(fx[i], fy[i]);
-        if (opt.pixel_filter != PixelFilter::Box) p = warp_to_pixel_filter(opt.pixel_filter, p);
+        const glm::dvec2 p = warp_to_pixel_filter(
+            opt.pixel_filter, centred ? sampler.pixel_centre(xs[i], ys[i], s) : glm::dvec2(fx[i], fy[i]));
         const glm::dvec2 l = lens ? sampler.lens(xs[i], ys[i], s) : glm::dvec2(0.5);
         fx[i] = xs[i] + p.x;
         fy[i] = ys[i] + p.y;
@@ -312,8 +304,8 @@ OutputImage Renderer::run(RenderStats* stats) const {
         }
       } else {
         // Blocks of kBlock x kBlock pixels (fewer at the window's edge), each sample index's camera rays
-        // traced as rtcIntersect16 packets, each lane then shaded by the scalar code. A pixel still sums its samples
-        // in sample order, so the image is the single-ray path's bits.
+        // traced as rtcIntersect16 packets, each lane then shaded by the scalar code. A pixel still sums its
+        // samples in sample order, so the image is the single-ray path's bits.
         for (int by = y0; by < y1; by += kBlock) {
           for (int bx = x0; bx < x1; bx += kBlock) {
             const int w = std::min(kBlock, x1 - bx), h = std::min(kBlock, y1 - by), n = w * h;
@@ -321,7 +313,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
               // The same rays and shading as below in structures of arrays (ray_lanes.h).
               glm::dvec3 sums[kBlock * kBlock];
               std::fill(sums, sums + n, glm::dvec3(0.0));
-              if (aovs) std::fill(lane_sums->begin(), lane_sums->begin() + n, PixelSum{});
+              if (aovs) std::fill(lane_sums, lane_sums + n, PixelSum{});
               for (int s = 0; s < opt.spp; ++s) {
                 double fx[kLanes], fy[kLanes], lx[kLanes], ly[kLanes];
                 sample_block(bx, by, w, n, s, fx, fy, lx, ly);
@@ -335,13 +327,13 @@ OutputImage Renderer::run(RenderStats* stats) const {
                 }
                 FirstHit first[kLanes];
                 integrator.radiance_lanes(*ray_lanes, *hit_lanes, n, cone, L, first, rays);
-                for (int i = 0; i < n; ++i) add((*lane_sums)[size_t(i)], L[i], first[i]);
+                for (int i = 0; i < n; ++i) add(lane_sums[i], L[i], first[i]);
               }
               for (int r = 0, i = 0; r < h; ++r) {
                 float* px = img.pixel(bx - win.x0, by + r - win.y0);
                 for (int c = 0; c < w; ++c, ++i, px += 3) {
                   if (aovs) {
-                    store(bx + c, by + r, (*lane_sums)[size_t(i)]);
+                    store(bx + c, by + r, lane_sums[i]);
                   } else {
                     store_colour(px, sums[i]);
                   }

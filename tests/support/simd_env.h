@@ -1,7 +1,8 @@
 #pragma once
-// For tests that tests/CMakeLists.txt runs again (or that may be run by hand) under TT_SIMD=scalar and TT_SIMD=avx2 (the narrower
-// kernel builds the default run does not take): whether TT_SIMD names a path this CPU lacks, in which
-// case the first kernel call would throw (texture/batch_lookup.h) and the test skips instead.
+// For tests that tests/CMakeLists.txt runs again under TT_SIMD=scalar and TT_SIMD=avx2 (the narrower kernel
+// builds the default run does not take), or that are run by hand under any TT_SIMD: whether it names a
+// path this CPU lacks, in which case the first kernel call would throw (texture/batch_lookup.h) and the
+// test skips instead.
 #include <cstdlib>
 #include <string>
 
