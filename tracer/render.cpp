@@ -239,15 +239,36 @@ OutputImage Renderer::run(RenderStats* stats) const {
         xs[i] = x;
         ys[i] = y;
       }
-      if (!centred) sampler.pixel_lanes(xs, ys, n, s, fx, fy);
+      // One loop a decision, so that the usual case (jittered, box filter, pinhole) is three plain loops.
+      if (centred) {
+        for (int i = 0; i < n; ++i) {
+          const glm::dvec2 p = sampler.pixel_centre(xs[i], ys[i], s);
+          fx[i] = p.x;
+          fy[i] = p.y;
+        }
+      } else {
+        sampler.pixel_lanes(xs, ys, n, s, fx, fy);
+      }
+      if (opt.pixel_filter != PixelFilter::Box) {
+        for (int i = 0; i < n; ++i) {
+          const glm::dvec2 p = warp_to_pixel_filter(opt.pixel_filter, {fx[i], fy[i]});
+          fx[i] = p.x;
+          fy[i] = p.y;
+        }
+      }
       for (int i = 0; i < n; ++i) {
-        const glm::dvec2 p = warp_to_pixel_filter(
-            opt.pixel_filter, centred ? sampler.pixel_centre(xs[i], ys[i], s) : glm::dvec2(fx[i], fy[i]));
-        const glm::dvec2 l = lens ? sampler.lens(xs[i], ys[i], s) : glm::dvec2(0.5);
-        fx[i] = xs[i] + p.x;
-        fy[i] = ys[i] + p.y;
-        lx[i] = l.x;
-        ly[i] = l.y;
+        fx[i] += xs[i];
+        fy[i] += ys[i];
+      }
+      if (lens) {
+        for (int i = 0; i < n; ++i) {
+          const glm::dvec2 l = sampler.lens(xs[i], ys[i], s);
+          lx[i] = l.x;
+          ly[i] = l.y;
+        }
+      } else {
+        std::fill(lx, lx + n, 0.5);
+        std::fill(ly, ly + n, 0.5);
       }
     };
     // One sample's radiance and first hit into its pixel's sums. Without AOVs the first hit is not
