@@ -24,6 +24,7 @@ static_assert(sizeof(Texel) == 4 * sizeof(float));
 
 struct Kernels {
   void (*footprints)(const simd::PyramidView&, const double*, size_t, float*);
+  void (*fields)(const simd::PyramidView&, const simd::FootprintFields&, size_t, float*);
   void (*at_lod)(const simd::PyramidView&, const double*, const double*, const double*, size_t, float*);
   void (*sat)(const simd::SatView&, const double*, const double*, const double*, const double*, size_t, float*);
 };
@@ -31,9 +32,10 @@ struct Kernels {
 const Kernels* kernels(SimdPath path) {
 #if TT_X86_KERNELS
   // sat's kernel works on one item's 4 channels (256 bits): the same for both paths.
-  static const Kernels avx2{simd::trilinear_footprints_avx2, simd::trilinear_at_lod_avx2, simd::sat_boxes_avx2};
-  static const Kernels avx512{simd::trilinear_footprints_avx512, simd::trilinear_at_lod_avx512,
-                              simd::sat_boxes_avx2};
+  static const Kernels avx2{simd::trilinear_footprints_avx2, simd::trilinear_fields_avx2, simd::trilinear_at_lod_avx2,
+                            simd::sat_boxes_avx2};
+  static const Kernels avx512{simd::trilinear_footprints_avx512, simd::trilinear_fields_avx512,
+                              simd::trilinear_at_lod_avx512, simd::sat_boxes_avx2};
   if (path == SimdPath::Avx2) return &avx2;
   if (path == SimdPath::Avx512) return &avx512;
 #else
@@ -283,6 +285,26 @@ void BatchLookup::operator()(std::span<const Footprint> fps, std::span<Texel> ou
     case Plan::Kind::Footprints:
       return p.kernels->footprints(p.view.p, reinterpret_cast<const double*>(fps.data()), fps.size(),
                                    reinterpret_cast<float*>(out.data()));
+  }
+}
+
+void BatchLookup::operator()(const FootprintColumns& fps, size_t n, std::span<Texel> out) const {
+  if (out.size() != n)
+    throw Error("lookup_batch: " + std::to_string(n) + " footprints but room for " + std::to_string(out.size()) +
+                " results (expected equal sizes)");
+  const Plan& p = *plan_;
+  if (n == 0) return;
+  if (p.kind == Plan::Kind::Footprints) {
+    const simd::FootprintFields f{{fps.u, fps.v, fps.dudx, fps.dvdx, fps.dudy, fps.dvdy}};
+    return p.kernels->fields(p.view.p, f, n, reinterpret_cast<float*>(out.data()));
+  }
+  // The other plans read whole footprints: gathered a chunk at a time.
+  constexpr size_t kChunk = 64;
+  std::array<Footprint, kChunk> chunk;
+  for (size_t first = 0; first < n; first += kChunk) {
+    const size_t m = std::min(kChunk, n - first);
+    for (size_t i = 0; i < m; ++i) chunk[i] = fps[first + i];
+    (*this)(std::span<const Footprint>(chunk.data(), m), out.subspan(first, m));
   }
 }
 

@@ -60,6 +60,9 @@ class BatchLookup {
   BatchLookup(BatchLookup&&) noexcept;
   // out[i] = lookup_batch(filter, fps, out, path)'s out[i], bit for bit.
   void operator()(std::span<const Footprint> fps, std::span<Texel> out) const;
+  // The same for n footprints held field by field (out.size() must be n): out[i] is the operator above's
+  // result for fps[i], bit for bit. Trilinear and bilinear kernels read the fields in place.
+  void operator()(const FootprintColumns& fps, size_t n, std::span<Texel> out) const;
 
  private:
   struct Plan;

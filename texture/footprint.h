@@ -10,6 +10,8 @@
 //
 // Degenerate footprints are ordinary input: J zero (magnification), NaN or infinite (grazing or missed
 // differentials) and enormous (beyond the coarsest level). Every filter returns a finite colour for them.
+#include <cstddef>
+
 #include <glm/vec2.hpp>
 
 namespace tt {
@@ -18,6 +20,23 @@ struct Footprint {
   glm::dvec2 uv{0.0};
   glm::dvec2 dx{0.0};  // (du/dx, dv/dx)
   glm::dvec2 dy{0.0};  // (du/dy, dv/dy)
+};
+
+// Footprints field by field, for code that holds them as structures of arrays (the renderer's ray
+// lanes): item i is {{u[i], v[i]}, {dudx[i], dvdx[i]}, {dudy[i], dvdy[i]}}. A view: it owns nothing.
+struct FootprintColumns {
+  const double* u = nullptr;
+  const double* v = nullptr;
+  const double* dudx = nullptr;
+  const double* dvdx = nullptr;
+  const double* dudy = nullptr;
+  const double* dvdy = nullptr;
+
+  Footprint operator[](size_t i) const { return {{u[i], v[i]}, {dudx[i], dvdx[i]}, {dudy[i], dvdy[i]}}; }
+  // The view of items offset, offset + 1, ...
+  FootprintColumns from(size_t offset) const {
+    return {u + offset, v + offset, dudx + offset, dvdx + offset, dudy + offset, dvdy + offset};
+  }
 };
 
 }  // namespace tt

@@ -60,9 +60,9 @@ glm::dvec3 Integrator::radiance_from(const RayDifferential& ray, const RayCone& 
 
 void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int n, const RayCone& cone,
                                 glm::dvec3* L, FirstHit* first, uint64_t& rays_traced) const {
-  Uninitialized<Footprint> fps;  // written by frame_footprints for every Frame lane, read only there
-  Footprint* fp = fps.v;
-  frame_footprints(rays, hits, n, fp);
+  FootprintLanes derivatives;  // left uninitialised: written for every Frame lane, read only there
+  frame_footprint_lanes(rays, hits, n, derivatives);
+  const FootprintColumns fp = footprint_columns(hits, derivatives);
   // Lanes shaded here: Frame lanes on diffuse surfaces (shade()'s diffuse branch). Their textured ones
   // are filtered texture by texture (a block nearly always sees one); the rest go through radiance_from.
   int here[kLanes], count = 0;
@@ -103,14 +103,14 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
       ++b;
     }
     if (tex >= 0) {
-      Uninitialized<Footprint> batch;
-      const Footprint* run = &fp[here[a]];
-      if (!in_place) {
-        for (int k = a; k < b; ++k) batch.v[k - a] = fp[here[k]];
-        run = batch.v;
-      }
       glm::dvec3 value[kLanes];
-      textures_[size_t(tex)]->eval_batch(run, b - a, value);
+      if (in_place) {
+        textures_[size_t(tex)]->eval_columns(fp.from(size_t(here[a])), b - a, value);
+      } else {
+        Uninitialized<Footprint> batch;
+        for (int k = a; k < b; ++k) batch.v[k - a] = fp[size_t(here[k])];
+        textures_[size_t(tex)]->eval_batch(batch.v, b - a, value);
+      }
       for (int k = a; k < b; ++k) albedo[here[k]] *= value[k - a];
     }
     a = b;
@@ -127,12 +127,13 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
       const glm::dvec3 hns{hits.ns[0][i], hits.ns[1][i], hits.ns[2][i]};
       f.n = glm::dot(d, hns) > 0.0 ? -hns : hns;
       f.uv = {hits.uv[0][i], hits.uv[1][i]};
-      f.dx = fp[i].dx;
-      f.dy = fp[i].dy;
-      f.aniso = footprint_info(fp[i], 1.0, 1.0).aniso;
+      const Footprint fpi = fp[size_t(i)];
+      f.dx = fpi.dx;
+      f.dy = fpi.dy;
+      f.aniso = footprint_info(fpi, 1.0, 1.0).aniso;
       const int tex = shading_[size_t(hits.material[i])].texture;
       if (tex < 0) continue;
-      const TextureLookupInfo info = textures_[size_t(tex)]->lookup_info(fp[i]);
+      const TextureLookupInfo info = textures_[size_t(tex)]->lookup_info(fpi);
       f.lod = info.lod;
       f.aniso = info.aniso;
     }

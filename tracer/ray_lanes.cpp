@@ -52,15 +52,20 @@ SurfaceHit HitLanes::frame(int i) const {
 // compute_differentials and hit_footprint (surface_hit.cpp) with every early return turned into a
 // validity flag: the valid lanes compute exactly what the one-ray code computes, the others take the
 // fallback J = identity, as there.
+void frame_footprint_lanes(const RayLanes& r, const HitLanes& h, int n, FootprintLanes& out) {
+  lanes::kernels().footprints(r, h, n, out.dx, out.dy);
+}
+
+FootprintColumns footprint_columns(const HitLanes& h, const FootprintLanes& d) {
+  return {h.uv[0], h.uv[1], d.dx[0], d.dx[1], d.dy[0], d.dy[1]};
+}
+
 void frame_footprints(const RayLanes& r, const HitLanes& h, int n, Footprint* out) {
-  alignas(64) double fdx[2][kLanes], fdy[2][kLanes];
-  lanes::kernels().footprints(r, h, n, fdx, fdy);
-  for (int i = 0; i < n; ++i) {
-    if (h.kind[i] != HitLanes::Kind::Frame) continue;
-    out[i].uv = {h.uv[0][i], h.uv[1][i]};
-    out[i].dx = {fdx[0][i], fdx[1][i]};
-    out[i].dy = {fdy[0][i], fdy[1][i]};
-  }
+  FootprintLanes d;
+  frame_footprint_lanes(r, h, n, d);
+  const FootprintColumns c = footprint_columns(h, d);
+  for (int i = 0; i < n; ++i)
+    if (h.kind[i] == HitLanes::Kind::Frame) out[i] = c[size_t(i)];
 }
 
 }  // namespace tt

@@ -60,6 +60,16 @@ class FilteredImage final : public SurfaceTexture {
       for (int i = 0; i < m; ++i) out[base + i] = {texels[i].r, texels[i].g, texels[i].b};
     }
   }
+  void eval_columns(const FootprintColumns& fps, int n, glm::dvec3* out) const override {
+    if (!batch_exact_ || !identity_) return SurfaceTexture::eval_columns(fps, n, out);
+    constexpr int kChunk = 64;
+    Texel texels[kChunk];
+    for (int base = 0; base < n; base += kChunk) {
+      const int m = std::min(kChunk, n - base);
+      (*batch_)(fps.from(size_t(base)), size_t(m), std::span<Texel>(texels, size_t(m)));
+      for (int i = 0; i < m; ++i) out[base + i] = {texels[i].r, texels[i].g, texels[i].b};
+    }
+  }
 
  private:
   UvTransform uv_;
@@ -92,6 +102,16 @@ class ProceduralChecker final : public SurfaceTexture {
 };
 
 }  // namespace
+
+void SurfaceTexture::eval_columns(const FootprintColumns& fps, int n, glm::dvec3* out) const {
+  constexpr int kChunk = 16;
+  Footprint chunk[kChunk];
+  for (int base = 0; base < n; base += kChunk) {
+    const int m = std::min(kChunk, n - base);
+    for (int i = 0; i < m; ++i) chunk[i] = fps[size_t(base + i)];
+    eval_batch(chunk, m, out + base);
+  }
+}
 
 TextureLookupInfo footprint_info(const Footprint& fp, double w, double h) {
   TextureLookupInfo info;

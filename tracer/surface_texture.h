@@ -39,6 +39,9 @@ class SurfaceTexture {
   virtual void eval_batch(const Footprint* fps, int n, glm::dvec3* out) const {
     for (int i = 0; i < n; ++i) out[i] = eval(fps[i], nullptr);
   }
+  // eval_batch for footprints held field by field (fps[i], i < n), to the bit; image textures without a uv
+  // transform hand the fields to the batched trilinear and bilinear kernels as they are.
+  virtual void eval_columns(const FootprintColumns& fps, int n, glm::dvec3* out) const;
   virtual size_t bytes() const = 0;       // the filter's structure (0 for the procedural checker)
   virtual size_t base_bytes() const = 0;  // level 0 alone (0 for the procedural checker)
 };

@@ -111,6 +111,37 @@ TEST_P(BatchLookup, MatchesScalarLookup) {
   }
 }
 
+// The footprints field by field (the renderer's lanes) give the interleaved batch's bits: whole blocks
+// read in place from any offset (unaligned), the partial last one padded, other filters gathered.
+TEST_P(BatchLookup, ColumnsGiveTheInterleavedBits) {
+  const SimdPath path = GetParam();
+  if (!simd_path_supported(path)) GTEST_SKIP() << to_string(path) << " not available on this CPU";
+  const std::vector<Footprint> fps = footprints();
+  std::vector<double> field[6];
+  for (const Footprint& f : fps) {
+    const double v[6] = {f.uv.x, f.uv.y, f.dx.x, f.dx.y, f.dy.x, f.dy.y};
+    for (int k = 0; k < 6; ++k) field[k].push_back(v[k]);
+  }
+  const FootprintColumns all{field[0].data(), field[1].data(), field[2].data(),
+                             field[3].data(), field[4].data(), field[5].data()};
+  const TexturePtr tex = noise();
+  for (const char* name : {"bilinear", "trilinear", "aniso", "sat", "ewa"}) {
+    const auto filter = make_filter(name, tex, FilterOptions{});
+    const tt::BatchLookup batch(*filter, path);
+    for (size_t offset : {size_t(0), size_t(3)}) {
+      for (size_t n : {size_t(0), size_t(1), size_t(7), size_t(16), size_t(17), size_t(64), fps.size() - offset}) {
+        std::vector<Texel> by_columns(n, Texel(-7.0f)), interleaved(n, Texel(-9.0f));
+        batch(all.from(offset), n, by_columns);
+        batch(std::span<const Footprint>(fps.data() + offset, n), interleaved);
+        for (size_t i = 0; i < n; ++i)
+          ASSERT_EQ(by_columns[i], interleaved[i]) << name << " offset " << offset << " n=" << n << " item " << i;
+      }
+    }
+    std::vector<Texel> two(2);
+    EXPECT_THROW(batch(all, 3, two), Error) << name;
+  }
+}
+
 // One-level and one-texel-wide textures: the pyramid's 1-texel levels, wrap at width 1, a single level.
 TEST_P(BatchLookup, MatchesScalarLookupOnTinyTextures) {
   const SimdPath path = GetParam();

@@ -33,6 +33,14 @@ struct PyramidView {
 void trilinear_footprints_avx2(const PyramidView& p, const double* fps, size_t n, float* out);
 void trilinear_footprints_avx512(const PyramidView& p, const double* fps, size_t n, float* out);
 
+// The same from footprints field by field: field[f][i] is field f of item i, in tt::Footprint's order
+// (u, v, du/dx, dv/dx, du/dy, dv/dy). Bit for bit the results of the interleaved entry.
+struct FootprintFields {
+  const double* field[6];
+};
+void trilinear_fields_avx2(const PyramidView& p, const FootprintFields& fps, size_t n, float* out);
+void trilinear_fields_avx512(const PyramidView& p, const FootprintFields& fps, size_t n, float* out);
+
 // Trilinear at an explicit level per item (u[i], v[i], lod[i]): TrilinearFilter::at_lod, bit for bit.
 void trilinear_at_lod_avx2(const PyramidView& p, const double* u, const double* v, const double* lod, size_t n,
                            float* out);

@@ -76,6 +76,10 @@ void trilinear_footprints_avx512(const PyramidView& p, const double* fps, size_t
   footprints(p, fps, n, out);
 }
 
+void trilinear_fields_avx512(const PyramidView& p, const FootprintFields& fps, size_t n, float* out) {
+  fields(p, fps, n, out);
+}
+
 void trilinear_at_lod_avx512(const PyramidView& p, const double* u, const double* v, const double* lod, size_t n,
                              float* out) {
   at_lod(p, u, v, lod, n, out);

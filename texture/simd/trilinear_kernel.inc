@@ -220,11 +220,28 @@ D lod_from_axes(const tt::simd::PyramidView& p, double top_w2, D dxu, D dxv, D d
   return V::select(low, V::set1(0.0), V::select(high, top, lod));
 }
 
+// (2^(count - 1))^2, the coarsest level's width squared.
+double top_width2(const tt::simd::PyramidView& p) {
+  double top_w2 = 1.0;
+  for (int k = 1; k < p.count; ++k) top_w2 *= 4.0;
+  return top_w2;
+}
+
+// One block of m <= kBlock footprints, field f of item k at f[field][k] (kBlock readable items a field).
+void footprint_block(const tt::simd::PyramidView& p, double top_w2, const double* const* f, int m, Block& b,
+                     float* out) {
+  for (int o = 0; o < kBlock; o += V::kLanes) {
+    const D lod = lod_from_axes(p, top_w2, V::load(f[2] + o), V::load(f[3] + o), V::load(f[4] + o), V::load(f[5] + o));
+    setup_lanes(p, V::load(f[0] + o), V::load(f[1] + o), lod, b, o);
+  }
+  finish(p, b, m, out);
+}
+
 void footprints(const tt::simd::PyramidView& p, const double* fps, size_t n, float* out) {
   Block b;
   alignas(64) double soa[6][kBlock];  // the block's footprints field by field (zeros past the end)
-  double top_w2 = 1.0;
-  for (int k = 1; k < p.count; ++k) top_w2 *= 4.0;
+  const double* fields[6] = {soa[0], soa[1], soa[2], soa[3], soa[4], soa[5]};
+  const double top_w2 = top_width2(p);
   for (size_t i = 0; i < n; i += kBlock) {
     const int m = int(n - i < size_t(kBlock) ? n - i : size_t(kBlock));
     const double* src = fps + 6 * i;
@@ -235,12 +252,30 @@ void footprints(const tt::simd::PyramidView& p, const double* fps, size_t n, flo
       for (int k = 0; k < kBlock; ++k)
         for (int f = 0; f < 6; ++f) soa[f][k] = k < m ? src[6 * k + f] : 0.0;
     }
-    for (int o = 0; o < kBlock; o += V::kLanes) {
-      const D lod = lod_from_axes(p, top_w2, V::load(soa[2] + o), V::load(soa[3] + o), V::load(soa[4] + o), V::load(soa[5] + o));
-      setup_lanes(p, V::load(soa[0] + o), V::load(soa[1] + o), lod, b, o);
-    }
-    finish(p, b, m, out + 4 * i);
+    footprint_block(p, top_w2, fields, m, b, out + 4 * i);
   }
+}
+
+// footprints() reading the fields in place: whole blocks straight from the caller's arrays, the last
+// partial one through a zero-padded copy (the vectors read kBlock items).
+void fields(const tt::simd::PyramidView& p, const tt::simd::FootprintFields& fps, size_t n, float* out) {
+  Block b;
+  const double top_w2 = top_width2(p);
+  size_t i = 0;
+  for (; i + kBlock <= n; i += kBlock) {
+    const double* f[6];
+    for (int k = 0; k < 6; ++k) f[k] = fps.field[k] + i;
+    footprint_block(p, top_w2, f, kBlock, b, out + 4 * i);
+  }
+  if (i == n) return;
+  const int m = int(n - i);
+  alignas(64) double pad[6][kBlock];
+  const double* f[6];
+  for (int k = 0; k < 6; ++k) {
+    for (int j = 0; j < kBlock; ++j) pad[k][j] = j < m ? fps.field[k][i + j] : 0.0;
+    f[k] = pad[k];
+  }
+  footprint_block(p, top_w2, f, m, b, out + 4 * i);
 }
 
 void at_lod(const tt::simd::PyramidView& p, const double* u, const double* v, const double* lod, size_t n,
