@@ -44,6 +44,15 @@ OutputImage make_output_image(int width, int height, std::vector<std::string> ch
   return img;
 }
 
+OutputImage make_unwritten_output_image(int width, int height, std::vector<std::string> channels) {
+  OutputImage img;
+  img.width = width;
+  img.height = height;
+  img.channels = std::move(channels);
+  img.data.resize(size_t(width) * size_t(height) * img.channels.size());  // UninitializedAllocator: no fill
+  return img;
+}
+
 namespace {
 
 enum class Format { Unknown, Exr, Png };
@@ -88,7 +97,7 @@ void check_consistent(const std::string& path, const OutputImage& img) {
 }
 
 // The last guard against non-finite values reaching a file: zero them, and say how many there were.
-const std::vector<float>& finite_data(const std::string& path, const OutputImage& img, std::vector<float>& copy) {
+const ImageValues& finite_data(const std::string& path, const OutputImage& img, ImageValues& copy) {
   size_t bad = 0;
   for (float v : img.data) bad += std::isfinite(v) ? 0 : 1;
   if (bad == 0) return img.data;
@@ -126,7 +135,7 @@ Imath::Box2i data_window_of(const std::string& path, const OutputImage& img, con
 }
 
 void write_exr(const std::string& final_path, const std::string& file, const OutputImage& img,
-               const std::vector<float>& data, const ImageWriteOptions& options) {
+               const ImageValues& data, const ImageWriteOptions& options) {
   const Imath::Box2i dw = data_window_of(final_path, img, options);
   const Imath::Box2i display = options.display_width > 0
                                    ? Imath::Box2i({0, 0}, {options.display_width - 1, options.display_height - 1})
@@ -163,7 +172,7 @@ void write_exr(const std::string& final_path, const std::string& file, const Out
 uint8_t to_byte(float v) { return uint8_t(std::floor(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f)); }
 
 void write_png(const std::string& final_path, const std::string& file, const OutputImage& img,
-               const std::vector<float>& data) {
+               const ImageValues& data) {
   const int rgb[3] = {img.channel("R"), img.channel("G"), img.channel("B")};
   if (rgb[0] < 0 || rgb[1] < 0 || rgb[2] < 0)
     throw Error(final_path + ": a PNG needs channels R, G and B; the image has none of at least one of them");
@@ -309,8 +318,8 @@ void write_image(const std::string& path, const OutputImage& img, const ImageWri
   if (!fs::is_directory(dir, ec)) throw Error(path + ": output folder '" + dir.string() + "' does not exist");
   if (fs::is_directory(path, ec)) throw Error(path + ": output path is a folder, expected a file name");
 
-  std::vector<float> copy;
-  const std::vector<float>& data = finite_data(path, img, copy);
+  ImageValues copy;
+  const ImageValues& data = finite_data(path, img, copy);
   const fs::path tmp = temporary_name(dir / fs::path(path).filename());
   try {
     if (format == Format::Exr) write_exr(path, tmp.string(), img, data, options);

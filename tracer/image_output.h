@@ -15,6 +15,7 @@
 //
 // A write never leaves a half-written file under the final name: it goes to a temporary file in the same
 // folder, which is renamed over the final name only when complete and removed on any failure.
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -24,10 +25,34 @@
 
 namespace tt {
 
+// std::allocator, except that value-initialisation (resize, the size constructor) leaves the elements
+// unwritten. The renderer writes every value of its image from the tiles, in parallel: a serial zero fill
+// before them measured 0.1-0.2 ms of a 5 ms frame on 2 threads (the fill's cache lines then move to the
+// core whose tile writes them), 2-4 % of the render's 2-thread scaling.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <class U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using ImageValues = std::vector<float, UninitializedAllocator<float>>;
+
 struct OutputImage {
   int width = 0, height = 0;
   std::vector<std::string> channels;  // e.g. {"R","G","B","A","uv.u","uv.v","depth","N.x",...}
-  std::vector<float> data;            // width * height * channels.size(), pixel by pixel
+  ImageValues data;                   // width * height * channels.size(), pixel by pixel
 
   float* pixel(int x, int y) { return data.data() + offset(x, y); }
   const float* pixel(int x, int y) const { return data.data() + offset(x, y); }
@@ -39,6 +64,8 @@ struct OutputImage {
 
 // A width x height image with the given channels, every value `fill`.
 OutputImage make_output_image(int width, int height, std::vector<std::string> channels, float fill = 0.0f);
+// The same with its values left unwritten, for a caller that writes every one (the renderer's tiles).
+OutputImage make_unwritten_output_image(int width, int height, std::vector<std::string> channels);
 
 // Per-channel storage choice for EXR. Half (16-bit float) keeps ~3 decimal digits and overflows above
 // 65504, so it suits colour but not depth or uv; the default is float32 everywhere.

@@ -190,7 +190,8 @@ OutputImage Renderer::run(RenderStats* stats) const {
       if (g.name == name)
         for (size_t c = 0; c < g.channels.size(); ++c) offsets.push_back(value_offset(name) + int(c));
   const PixelWindow win = opt.crop.value_or(PixelWindow{0, 0, opt.width, opt.height});
-  OutputImage img = make_output_image(win.width(), win.height(), channels);
+  // Every value is written by its tile (store, store_colour), in parallel.
+  OutputImage img = make_unwritten_output_image(win.width(), win.height(), channels);
   const int tiles_x = (win.width() + kTile - 1) / kTile, tiles_y = (win.height() + kTile - 1) / kTile;
   const double scale = spp_footprint_scale(opt.spp), inv_scale = 1.0 / scale, inv_spp = 1.0 / opt.spp;
   RayCone cone = camera_ray_cone(scene_.camera, opt.height);  // per sample, like the differentials

@@ -114,7 +114,7 @@ TEST(ImageOutput, ExrWithoutRecordedOrderPutsColourFirst) {
   }
   const OutputImage back = read_image(path);
   EXPECT_EQ(back.channels, (std::vector<std::string>{"R", "G", "B", "Z"}));
-  EXPECT_EQ(back.data, (std::vector<float>{1.0f, 2.0f, 4.0f, 3.0f}));
+  EXPECT_EQ(back.data, (ImageValues{1.0f, 2.0f, 4.0f, 3.0f}));
 }
 
 TEST(ImageOutput, PngEncodesSrgbWithRounding) {

@@ -1,8 +1,12 @@
 // The film: determinism across thread counts, finite AOVs everywhere, and what the AOVs hold.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
+
+#include "tracer/image_output.h"
 
 #include "tests/tracer/scene_builders.h"
 #include "texture/error.h"
@@ -108,6 +112,35 @@ TEST(Render, NoNonFiniteValueInAnyChannel) {
   s.camera.eye = {0, 0.01, 5};
   s.camera.look_at = {0, 0, 0};
   expect_all_finite(render(s, small(s, 32, 16, 1)), "orthographic");
+}
+
+// The render leaves its image's values unwritten until the tiles write them (make_unwritten_output_image),
+// so every value must be written: partial tiles and blocks (45 x 30, a crop from odd corners), colour
+// alone (the packet path's store_colour) and with AOVs, packets on and off. An image of the same size
+// full of a sentinel is freed just before each render: the allocator hands that memory back for the same
+// size, so a value no tile writes shows up as the sentinel. (A finite one: the film turns non-finite
+// values into 0 after writing them, which would hide a NaN.)
+TEST(Render, WritesEveryValueOfItsImage) {
+  SceneDescription s = busy_scene();
+  for (const bool packets : {true, false}) {
+    for (const bool aovs : {false, true}) {
+      for (const bool crop : {false, true}) {
+        RenderOptions o = small(s, 45, 30, 1);
+        o.packets = packets;
+        if (!aovs) o.aovs = {};
+        if (crop) o.crop = PixelWindow{3, 5, 37, 29};
+        const int w = crop ? 34 : 45, h = crop ? 24 : 30;
+        const std::string what = std::string(packets ? "packets" : "one ray") + (aovs ? ", AOVs" : ", colour") +
+                                 (crop ? ", crop" : "");
+        constexpr float kSentinel = -7.25e29f;
+        { OutputImage poison = make_output_image(w, h, render_channels(o), kSentinel); }
+        const OutputImage img = render(s, o);
+        ASSERT_EQ(img.data.size(), size_t(w) * size_t(h) * render_channels(o).size()) << what;
+        EXPECT_EQ(std::count(img.data.begin(), img.data.end(), kSentinel), 0) << what;
+        expect_all_finite(img, what);
+      }
+    }
+  }
 }
 
 // The AOVs of a textured plane facing the camera: depth is the distance along the ray (the plane at

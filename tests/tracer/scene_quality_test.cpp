@@ -79,7 +79,7 @@ TEST_P(SceneQuality, EveryFilterAgainstTheReference) {
   const OutputImage ref = render(s, ref_opt);
 
   std::map<std::string, double> psnr;
-  std::map<std::string, std::vector<float>> pixels;
+  std::map<std::string, ImageValues> pixels;
   for (const FilterEntry& f : filter_catalog()) {
     RenderOptions o = small(s);
     o.spp = 1;

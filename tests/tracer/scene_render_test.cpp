@@ -86,7 +86,7 @@ TEST(SceneRender, FootprintMethodReachesTheTexture) {
   o.spp = 1;
   o.filter = "ewa";
   o.aovs = {};
-  std::vector<std::vector<float>> images;
+  std::vector<ImageValues> images;
   for (FootprintMethod m : {FootprintMethod::Differentials, FootprintMethod::Cones, FootprintMethod::ConesAniso}) {
     o.footprint = m;
     images.push_back(render(s, o).data);
