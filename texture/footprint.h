@@ -24,6 +24,8 @@ struct Footprint {
 
 // Footprints field by field, for code that holds them as structures of arrays (the renderer's ray
 // lanes): item i is {{u[i], v[i]}, {dudx[i], dvdx[i]}, {dudy[i], dvdy[i]}}. A view: it owns nothing.
+// Its members are defined out of line (footprint.cpp): this header reaches translation units built with
+// AVX, where an inline copy could stand in for the baseline one.
 struct FootprintColumns {
   const double* u = nullptr;
   const double* v = nullptr;
@@ -32,11 +34,9 @@ struct FootprintColumns {
   const double* dudy = nullptr;
   const double* dvdy = nullptr;
 
-  Footprint operator[](size_t i) const { return {{u[i], v[i]}, {dudx[i], dvdx[i]}, {dudy[i], dvdy[i]}}; }
+  Footprint operator[](size_t i) const;
   // The view of items offset, offset + 1, ...
-  FootprintColumns from(size_t offset) const {
-    return {u + offset, v + offset, dudx + offset, dvdx + offset, dudy + offset, dvdy + offset};
-  }
+  FootprintColumns from(size_t offset) const;
 };
 
 }  // namespace tt

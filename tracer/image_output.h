@@ -26,9 +26,9 @@
 namespace tt {
 
 // std::allocator, except that value-initialisation (resize, the size constructor) leaves the elements
-// unwritten. The renderer writes every value of its image from the tiles, in parallel: a serial zero fill
-// before them measured 0.1-0.2 ms of a 5 ms frame on 2 threads (the fill's cache lines then move to the
-// core whose tile writes them), 2-4 % of the render's 2-thread scaling.
+// unwritten. The renderer writes every value of its image from the tiles, in parallel, so each core
+// touches its own values first; a serial zero fill before them was most of a small frame's serial time
+// on 2 threads (docs/simd.md, "Three more steps").
 template <class T>
 struct UninitializedAllocator : std::allocator<T> {
   template <class U>
@@ -52,7 +52,9 @@ using ImageValues = std::vector<float, UninitializedAllocator<float>>;
 struct OutputImage {
   int width = 0, height = 0;
   std::vector<std::string> channels;  // e.g. {"R","G","B","A","uv.u","uv.v","depth","N.x",...}
-  ImageValues data;                   // width * height * channels.size(), pixel by pixel
+  // width * height * channels.size(), pixel by pixel. ImageValues: a resize leaves new values unwritten
+  // (garbage, not zeros); make_output_image fills them.
+  ImageValues data;
 
   float* pixel(int x, int y) { return data.data() + offset(x, y); }
   const float* pixel(int x, int y) const { return data.data() + offset(x, y); }

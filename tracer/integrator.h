@@ -86,7 +86,8 @@ class Integrator {
   // radiance_from for each of a block's n camera rays and their first hits (ray_lanes.h, as
   // EmbreeScene::intersect_lanes finds them), to the bit, into L[i] (and first[i] unless first is null).
   // Frame lanes on diffuse surfaces are shaded from the arrays: their footprints in one pass, each
-  // texture's lookups in one eval_batch; every other lane goes through radiance_from. For the
+  // texture's lookups in one eval_columns (the footprints' fields read in place; a run of lanes that is
+  // not contiguous gathered for eval_batch); every other lane goes through radiance_from. For the
   // differentials footprint without the reference mode (lanes_apply()).
   void radiance_lanes(const RayLanes& rays, const HitLanes& hits, int n, const RayCone& cone, glm::dvec3* L,
                       FirstHit* first, uint64_t& rays_traced) const;

@@ -75,7 +75,10 @@ void PixelSampler::pixel_lanes(const int* x, const int* y, int n, int s, double*
     }
     return;
   }
-  if (n == kLanes) return jitter(pixel_.rng.value, x, y, s, px, py);
+  if (n == kLanes) {
+    jitter(pixel_.rng.value, x, y, s, px, py);  // straight into the caller's kLanes entries
+    return;
+  }
   // The kernel hashes every lane; those past n repeat lane 0.
   int lx[kLanes], ly[kLanes];
   for (int i = 0; i < kLanes; ++i) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -133,8 +134,9 @@ TEST_P(BatchLookup, ColumnsGiveTheInterleavedBits) {
         std::vector<Texel> by_columns(n, Texel(-7.0f)), interleaved(n, Texel(-9.0f));
         batch(all.from(offset), n, by_columns);
         batch(std::span<const Footprint>(fps.data() + offset, n), interleaved);
-        for (size_t i = 0; i < n; ++i)
-          ASSERT_EQ(by_columns[i], interleaved[i]) << name << " offset " << offset << " n=" << n << " item " << i;
+        for (size_t i = 0; i < n; ++i)  // bits, not ==: -0 and +0 must not pass for each other
+          ASSERT_EQ(std::memcmp(&by_columns[i], &interleaved[i], sizeof(Texel)), 0)
+              << name << " offset " << offset << " n=" << n << " item " << i;
       }
     }
     std::vector<Texel> two(2);

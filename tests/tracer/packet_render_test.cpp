@@ -102,6 +102,33 @@ TEST(PacketRender, SameBitsWithConesAndAnOddCrop) {
   EXPECT_EQ(single.data, packet.data);
 }
 
+// The block's sample positions are set in one loop a decision (render.cpp, sample_block): the Gaussian
+// pixel filter's warp, centred samples and a thin lens each take their own loop. Every combination, with
+// AOVs and without (the arrays path), against the single-ray path.
+TEST(PacketRender, SameBitsWithTheGaussianFilterCentredSamplesAndALens) {
+  TT_SKIP_IF_SIMD_ENV_UNSUPPORTED();
+  SceneDescription s = load_scene_file((fs::path(test::source_dir()) / "scenes" / "default.json").string());
+  s.camera.aperture = 0.05;
+  s.camera.focus_distance = 4.0;
+  for (const PixelFilter filter : {PixelFilter::Box, PixelFilter::Gaussian}) {
+    for (const PixelSamples samples : {PixelSamples::Jittered, PixelSamples::Centred}) {
+      for (const bool aovs : {false, true}) {
+        RenderOptions o = small(s, 2);
+        o.pixel_filter = filter;
+        o.samples = samples;
+        if (!aovs) o.aovs = {};
+        o.packets = false;
+        const OutputImage single = render(s, o);
+        o.packets = true;
+        const OutputImage packet = render(s, o);
+        EXPECT_EQ(single.data, packet.data) << (filter == PixelFilter::Box ? "box" : "gaussian") << " "
+                                            << (samples == PixelSamples::Centred ? "centred" : "jittered")
+                                            << (aovs ? " with AOVs" : "");
+      }
+    }
+  }
+}
+
 // The reference mode (level-0 bilinear, the checker's point value, no footprint) in packets: its blocks
 // take the per-lane path and radiance_stream, like the cones above.
 TEST(PacketRender, SameBitsInTheReferenceMode) {

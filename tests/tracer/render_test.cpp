@@ -117,9 +117,11 @@ TEST(Render, NoNonFiniteValueInAnyChannel) {
 // The render leaves its image's values unwritten until the tiles write them (make_unwritten_output_image),
 // so every value must be written: partial tiles and blocks (45 x 30, a crop from odd corners), colour
 // alone (the packet path's store_colour) and with AOVs, packets on and off. An image of the same size
-// full of a sentinel is freed just before each render: the allocator hands that memory back for the same
-// size, so a value no tile writes shows up as the sentinel. (A finite one: the film turns non-finite
-// values into 0 after writing them, which would hide a NaN.)
+// full of a sentinel is freed just before each frame (after the scene and textures are built): glibc's
+// allocator hands that block back for the same size, so a value no tile writes shows up as the sentinel.
+// (A finite one: the film turns non-finite values into 0 after writing them, which would hide a NaN.)
+// Under AddressSanitizer freed blocks are quarantined and the test cannot fail; valgrind's memcheck on
+// `tracer render` is the check that does not depend on the allocator.
 TEST(Render, WritesEveryValueOfItsImage) {
   SceneDescription s = busy_scene();
   for (const bool packets : {true, false}) {
@@ -133,8 +135,9 @@ TEST(Render, WritesEveryValueOfItsImage) {
         const std::string what = std::string(packets ? "packets" : "one ray") + (aovs ? ", AOVs" : ", colour") +
                                  (crop ? ", crop" : "");
         constexpr float kSentinel = -7.25e29f;
+        const Renderer renderer(s, o);
         { OutputImage poison = make_output_image(w, h, render_channels(o), kSentinel); }
-        const OutputImage img = render(s, o);
+        const OutputImage img = renderer.run();
         ASSERT_EQ(img.data.size(), size_t(w) * size_t(h) * render_channels(o).size()) << what;
         EXPECT_EQ(std::count(img.data.begin(), img.data.end(), kSentinel), 0) << what;
         expect_all_finite(img, what);
