@@ -286,7 +286,8 @@ def ratio_section():
             if not (render1 and raw1):
                 continue
             lines += [f"Renderer, {what}, against raw `rtcIntersect1` on the same camera rays (`render_bench`, "
-                      f"medians): 1 thread {render1 / 1e6:.2f} M rays/s against {raw1 / 1e6:.2f} M "
+                      f"medians of {r[f'BM_Render/threads:1/packets:{packets}/real_time'].get('repetitions', '?')} "
+                      f"repetitions): 1 thread {render1 / 1e6:.2f} M rays/s against {raw1 / 1e6:.2f} M "
                       f"({render1 / raw1:.0%}; {target})"
                       + (f", 2-thread scaling {render2 / render1:.2f}x (target 1.8x)." if render2 else "."), ""]
     return lines

@@ -21,7 +21,10 @@ for exe in "$root/$build"/bench/*_bench; do
   echo "bench: $name"
   filter=()  # the anisotropy sets of filters_bench are measured by bench/cache_measure.sh below
   [ "$name" = filters_bench ] && filter=(--benchmark_filter=-/ratio)
-  "$exe" "${filter[@]}" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  # render_bench's figures are ratios (render / raw, 2 threads / 1): its repetitions interleaved at random
+  # and more of them, so a slow spell of the shared machine falls on both sides of each ratio.
+  [ "$name" = render_bench ] && filter=(--benchmark_repetitions=15 --benchmark_enable_random_interleaving=true)
+  "$exe" --benchmark_repetitions=5 "${filter[@]}" --benchmark_report_aggregates_only=true \
     --benchmark_out="$root/bench/results/$name.json" --benchmark_out_format=json
 done
 # The targets' ratios once more, alone and back to back (ours and OIIO's in one run): the full run above
