@@ -28,12 +28,20 @@ mkdir -p "$out_dir"
 out="$out_dir/misses.csv"
 first=8192  # footprints 8192.. of the plane set (rows 32..47 of the view); ratio sets start at 0
 
+# valgrind simulates power-of-two set counts only: a cache whose count is not one (the Intel machine's
+# 480 MiB, 16-way L3 has 491,520 sets) is simulated with the largest power of two below it (262,144 sets,
+# 256 MiB), which still holds every structure here (the largest, the rip-map of the 1024^2 texture, is
+# 64 MiB).
 cache_arg() {  # sysfs cache index -> valgrind's SIZE,ASSOC,LINE, empty if unknown
   local d=/sys/devices/system/cpu/cpu0/cache/index$1
   [ -r "$d/size" ] || return 0
-  local size
-  size=$(sed 's/K$/*1024/; s/M$/*1048576/' "$d/size")
-  echo "$((size)),$(cat "$d/ways_of_associativity"),$(cat "$d/coherency_line_size")"
+  local size ways line sets p=1
+  size=$(($(sed 's/K$/*1024/; s/M$/*1048576/' "$d/size")))
+  ways=$(cat "$d/ways_of_associativity") line=$(cat "$d/coherency_line_size")
+  [ "$ways" -gt 0 ] && [ "$line" -gt 0 ] || return 0
+  sets=$((size / (ways * line)))
+  while [ $((p * 2)) -le "$sets" ]; do p=$((p * 2)); done
+  echo "$((p * ways * line)),$ways,$line"
 }
 d1=$(cache_arg 0) ll=$(cache_arg 3)
 caches=()
