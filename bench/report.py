@@ -316,7 +316,10 @@ def main():
           "(median of the runs, scene loading and texture building excluded), errors are against the cached "
           "high-sample reference (`tracer render --reference`). FLIP is the mean of flip-evaluator's LDR map on "
           "the sRGB PNGs; PSNR uses peak 1 on linear RGB; memory is the texture structure's bytes over the "
-          "base texture's.", ""]
+          "base texture's."
+          + (f" Machine: {(RESULTS / 'cpu.txt').read_text().strip()} (`bench/results/cpu.txt`, written when the "
+             "benchmarks ran); figures from another machine are not comparable."
+             if (RESULTS / "cpu.txt").exists() else ""), ""]
     all_rows = scenes
     scenes = {s: [r for r in rows if r["mip_filter"] == "box" and r["pixel_filter"] == "box"] for s, rows in scenes.items()}
     md += headline_section(scenes)

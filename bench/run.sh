@@ -15,6 +15,10 @@ if [ "${BENCH_SMOKE:-0}" = 1 ]; then
   exit 0
 fi
 cat /proc/loadavg > "$root/bench/results/loadavg.txt"  # the report says how busy the machine was
+# and which machine it was (the workplace's machine has changed kind between runs)
+field() { awk -F': ' -v key="$1" '$1 ~ "^" key "[[:space:]]*$" { print $2; exit }' /proc/cpuinfo; }
+echo "$(field 'model name') (family $(field 'cpu family'), model $(field model)), $(nproc) cores" \
+  > "$root/bench/results/cpu.txt"
 for exe in "$root/$build"/bench/*_bench; do
   [ -x "$exe" ] || continue
   name=$(basename "$exe")
