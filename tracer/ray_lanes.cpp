@@ -60,12 +60,4 @@ FootprintColumns footprint_columns(const HitLanes& h, const FootprintLanes& d) {
   return {h.uv[0], h.uv[1], d.dx[0], d.dx[1], d.dy[0], d.dy[1]};
 }
 
-void frame_footprints(const RayLanes& r, const HitLanes& h, int n, Footprint* out) {
-  FootprintLanes d;
-  frame_footprint_lanes(r, h, n, d);
-  const FootprintColumns c = footprint_columns(h, d);
-  for (int i = 0; i < n; ++i)
-    if (h.kind[i] == HitLanes::Kind::Frame) out[i] = c[size_t(i)];
-}
-
 }  // namespace tt

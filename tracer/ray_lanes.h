@@ -59,18 +59,15 @@ struct HitLanes {
   SurfaceHit frame(int i) const;
 };
 
-// The footprint of each Frame lane's hit for its ray's differentials: hit_footprint(hit,
-// compute_differentials(ray, hit)) lane by lane, to the bit. Other lanes' entries are left alone.
-void frame_footprints(const RayLanes& rays, const HitLanes& hits, int n, Footprint* out);
-
-// The same footprints field by field, for filtering them without packing (BatchLookup's columns): the uv
-// stays in the hits, the uv derivatives go here. Other lanes' values are unspecified.
+// The footprint of each Frame lane's hit for its ray's differentials, field by field so that a batch can
+// filter them without packing (BatchLookup's columns): hit_footprint(hit, compute_differentials(ray,
+// hit)) lane by lane, to the bit, is footprint_columns(hits, out)[i]. The uv stays in the hits, the uv
+// derivatives go to `out`; other lanes' values are unspecified.
 struct FootprintLanes {
   alignas(64) double dx[2][kLanes];  // (du/dx, dv/dx)
   alignas(64) double dy[2][kLanes];  // (du/dy, dv/dy)
 };
 void frame_footprint_lanes(const RayLanes& rays, const HitLanes& hits, int n, FootprintLanes& out);
-// Lane i's footprint is columns[i]: frame_footprints' out[i] for Frame lanes.
 FootprintColumns footprint_columns(const HitLanes& hits, const FootprintLanes& d);
 
 }  // namespace tt

@@ -1,7 +1,7 @@
 // The packet path in arrays (tracer/ray_lanes.h, lane_kernels.h) against the one-ray code, lane by lane
 // and bit for bit: the camera (pinhole, thin lens, orthographic), the first hit (EmbreeScene::
 // intersect_lanes against intersect(), on the geometry of every shipped scene, camera rays at random film
-// points and rays aimed at triangle edges), and the footprint (frame_footprints against
+// points and rays aimed at triangle edges), and the footprint (frame_footprint_lanes against
 // hit_footprint(compute_differentials)). Each for the kernels of every vector width the CPU runs
 // (tests/CMakeLists.txt runs these again under TT_SIMD=scalar and TT_SIMD=avx2; the default run takes
 // the widest the CPU has). Exact equality is the contract: the packet render must make the single-ray image.
@@ -74,7 +74,7 @@ struct Counts {
   long frame = 0, hit = 0, miss = 0;
 };
 
-// Lanes of `rays` through intersect_lanes and frame_footprints, each compared with the one-ray code.
+// Lanes of `rays` through intersect_lanes and frame_footprint_lanes, each compared with the one-ray code.
 void compare(const EmbreeScene& geom, const std::vector<RayDifferential>& rays, Counts& c, const std::string& what) {
   RayLanes lanes;
   HitLanes hits;
@@ -83,8 +83,9 @@ void compare(const EmbreeScene& geom, const std::vector<RayDifferential>& rays, 
     const int n = int(std::min<size_t>(kLanes - base / kLanes % 5, rays.size() - base));  // partial blocks too
     for (int i = 0; i < n; ++i) lanes.set(i, rays[base + i]);
     geom.intersect_lanes(lanes, n, hits);
-    Footprint fps[kLanes];
-    frame_footprints(lanes, hits, n, fps);
+    FootprintLanes derivatives;
+    frame_footprint_lanes(lanes, hits, n, derivatives);
+    const FootprintColumns fps = footprint_columns(hits, derivatives);  // what radiance_lanes filters
     for (int i = 0; i < n; ++i) {
       SurfaceHit single;
       const bool found = geom.intersect(rays[base + i].ray, single);
@@ -93,8 +94,9 @@ void compare(const EmbreeScene& geom, const std::vector<RayDifferential>& rays, 
         case HitLanes::Kind::Frame: {
           ++c.frame;
           const Footprint one = hit_footprint(single, compute_differentials(rays[base + i], single));
-          ok = found && same(single, hits.frame(i)) && same(one.uv, fps[i].uv) && same(one.dx, fps[i].dx) &&
-               same(one.dy, fps[i].dy);
+          const Footprint lane = fps[size_t(i)];
+          ok = found && same(single, hits.frame(i)) && same(one.uv, lane.uv) && same(one.dx, lane.dx) &&
+               same(one.dy, lane.dy);
           break;
         }
         case HitLanes::Kind::Hit:
