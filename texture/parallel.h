@@ -13,6 +13,15 @@
 // the hidden atomics do). Without TSan they compile to nothing. parallel_for below wraps tbb::parallel_for
 // with both edges; Embree's callbacks acquire the edge released before rtcCommitScene.
 //
+// One more thing TBB hands over unseen: the task object itself. Whichever thread split a range wrote the
+// task's copy of the loop's closure and of its sub-range, and the thread that runs it reads them before
+// any acquire of ours can have happened (the closure is where the hand-off's address is kept). TSan
+// usually matches such a report to TBB's header frames and the suppressions drop it, but once the
+// writer's stack has aged out of its history (`failed to restore the stack`) the report names only our
+// reading frame, so it got through now and then on a loaded machine. Those two reads, and nothing
+// else, are therefore made with TSan's read checks off (read_task_owned below), into locals the body
+// then uses.
+//
 // What is then left for TSan to report is what it should: two workers touching the same data without
 // synchronisation, and the spawning thread racing with a worker outside the loop's hand-off.
 #include <tbb/parallel_for.h>
@@ -28,6 +37,8 @@
 #ifdef TT_TSAN
 extern "C" void __tsan_acquire(void* addr);
 extern "C" void __tsan_release(void* addr);
+extern "C" void AnnotateIgnoreReadsBegin(const char* file, int line);
+extern "C" void AnnotateIgnoreReadsEnd(const char* file, int line);
 #endif
 
 namespace tt {
@@ -47,17 +58,38 @@ class HandOff {
   [[maybe_unused]] char tag_ = 0;
 };
 
+// A copy of a value that lives in a TBB task object, read with TSan's read checks off. The calls on
+// either side are opaque to the compiler and the task object is reachable from libtbb, so the loads
+// cannot move out of the window.
+template <class T>
+T read_task_owned(const T& value) {
+#ifdef TT_TSAN
+  AnnotateIgnoreReadsBegin(__FILE__, __LINE__);
+  T copy = value;
+  AnnotateIgnoreReadsEnd(__FILE__, __LINE__);
+  return copy;
+#else
+  return value;
+#endif
+}
+
 // tbb::parallel_for(range, body) with its hand-off in both directions visible to TSan.
 template <class Range, class Body>
 void parallel_for(const Range& range, const Body& body) {
-  HandOff start, done;
-  start.release();
-  tbb::parallel_for(range, [&](const Range& sub) {
-    start.acquire();
-    body(sub);
-    done.release();
+  struct Loop {
+    HandOff start, done;
+    const Body* body;
+  } loop{{}, {}, &body};
+  Loop* const shared = &loop;
+  loop.start.release();
+  tbb::parallel_for(range, [shared](const Range& task_range) {
+    Loop* const self = read_task_owned(shared);
+    const Range sub = read_task_owned(task_range);
+    self->start.acquire();
+    (*self->body)(sub);
+    self->done.release();
   });
-  done.acquire();
+  loop.done.acquire();
 }
 
 // The index form: body(i) for i in [begin, end).
