@@ -4,7 +4,10 @@
 // Rows:
 //   lookups/FILTER/SET        TextureFilter::lookup per footprint (filters_bench's row, here for the ratio);
 //   batch/FILTER/SET/PATH     lookup_batch on 1024 consecutive footprints a call, PATH scalar (the
-//                             fallback loop), avx2 or avx512 (skipped when the CPU lacks it).
+//                             fallback loop), avx2 or avx512 (skipped when the CPU lacks it);
+//   batch-tiled/FILTER/SET/PATH  the same for trilinear and aniso on levels in the tiled layout
+//                             (texture/texel_layout.h), avx2 and avx512: the layout where lookups cost
+//                             least arithmetic, so the lines a layout saves weigh most.
 // items/s is lookups per second of this thread's CPU time (every row is one thread, and on a shared
 // machine the wall clock also counts the time other processes had the core); every row walks its set in order from footprint 0 (the batch rows in whole chunks,
 // leaving out the set's last partial chunk).
@@ -19,17 +22,21 @@
 #include "bench/lookup_sets.h"
 #include "texture/batch_lookup.h"
 #include "texture/filter_registry.h"
+#include "texture/texel_layout.h"
 
 namespace tt {
 namespace {
 
 constexpr size_t kChunk = 1024;
 
-const TextureFilter& filter(const std::string& name) {
+const TextureFilter& filter(const std::string& name, TexelLayout layout = TexelLayout::RowMajor) {
   static std::vector<std::pair<std::string, std::unique_ptr<TextureFilter>>> made;
-  for (const auto& [n, f] : made)
-    if (n == name) return *f;
-  made.emplace_back(name, make_filter(name, bench::white_noise_texture(), FilterOptions{}));
+  const std::string key = name + "/" + std::string(to_string(layout));
+  for (const auto& [k, f] : made)
+    if (k == key) return *f;
+  FilterOptions opt;
+  opt.texel_layout = layout;
+  made.emplace_back(key, make_filter(name, bench::white_noise_texture(), opt));
   return *made.back().second;
 }
 
@@ -45,12 +52,13 @@ void single(benchmark::State& state, const std::string& name, const std::string&
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(kChunk));
 }
 
-void batched(benchmark::State& state, const std::string& name, const std::string& set, SimdPath path) {
+void batched(benchmark::State& state, const std::string& name, const std::string& set, SimdPath path,
+             TexelLayout layout = TexelLayout::RowMajor) {
   if (!simd_path_supported(path)) {
     state.SkipWithError((std::string(to_string(path)) + " not available on this CPU").c_str());
     return;
   }
-  const TextureFilter& f = filter(name);
+  const TextureFilter& f = filter(name, layout);
   const std::vector<Footprint>& fps = bench::lookup_set(set);
   std::vector<Texel> out(kChunk);
   size_t at = 0;
@@ -76,6 +84,12 @@ void batched(benchmark::State& state, const std::string& name, const std::string
       for (SimdPath p : {SimdPath::Scalar, SimdPath::Avx2, SimdPath::Avx512})
         benchmark::RegisterBenchmark(("batch/" + n + "/" + s + "/" + std::string(to_string(p))).c_str(),
                                      [n, s, p](benchmark::State& st) { batched(st, n, s, p); });
+    }
+    for (const char* name : {"trilinear", "aniso"}) {
+      const std::string n = name;
+      for (SimdPath p : {SimdPath::Avx2, SimdPath::Avx512})
+        benchmark::RegisterBenchmark(("batch-tiled/" + n + "/" + s + "/" + std::string(to_string(p))).c_str(),
+                                     [n, s, p](benchmark::State& st) { batched(st, n, s, p, TexelLayout::Tiled); });
     }
   }
   return true;

@@ -74,10 +74,18 @@ SimdPath detect() {
   return SimdPath::Scalar;
 }
 
-// What the kernels read (texture/simd/kernels.h): float32 RGBA, row-major, no padding, < 2^31 texels.
+// The tiled address the kernels compute (texture/simd/trilinear_kernel.inc: tiled_row, tiled_col) is this
+// layout's, with the tile side written out.
+static_assert(kTileShift == 3, "the trilinear kernels' tiled addressing assumes 8 x 8 tiles");
+
+// What the kernels read (texture/simd/kernels.h): float32 RGBA, < 2^31 stored texels, row-major without
+// padding or tiled with whole tiles (the padding Image::to_layout adds).
 bool kernel_storage(const Image& img) {
-  return img.format == TexelFormat::Float32 && img.layout == TexelLayout::RowMajor && img.width > 0 &&
-         img.height > 0 && img.texels.size() == img.texel_count() && img.texel_count() < (size_t(1) << 31);
+  if (img.format != TexelFormat::Float32 || img.width <= 0 || img.height <= 0 || img.texels.size() >= (size_t(1) << 31))
+    return false;
+  if (img.layout == TexelLayout::RowMajor) return img.texels.size() == img.texel_count();
+  return img.tiles_x == tiles_for(img.width) &&
+         img.texels.size() == size_t(img.tiles_x) * size_t(tiles_for(img.height)) * size_t(kTileSide * kTileSide);
 }
 
 bool repeat(WrapMode w) { return w.u == Wrap::Repeat && w.v == Wrap::Repeat; }
@@ -96,8 +104,9 @@ struct View {
 
   // Appends a level if the kernels can read it: their storage, and the size they derive from level 0's.
   bool add(const Image& img) {
-    if (p.count == 0) p.width = img.width, p.height = img.height;
-    if (!kernel_storage(img) || img.width != std::max(1, p.width >> p.count) ||
+    const int32_t tiled = img.layout == TexelLayout::Tiled;
+    if (p.count == 0) p.width = img.width, p.height = img.height, p.tiled = tiled;
+    if (!kernel_storage(img) || tiled != p.tiled || img.width != std::max(1, p.width >> p.count) ||
         img.height != std::max(1, p.height >> p.count))
       return false;
     levels[size_t(p.count++)] = {reinterpret_cast<const float*>(img.texels.data()), img.width, img.height};

@@ -160,19 +160,43 @@ TEST_P(BatchLookup, MatchesScalarLookupOnTinyTextures) {
   }
 }
 
-// Storage and wrap modes without a kernel take the scalar loop: the same bits.
-TEST_P(BatchLookup, FallsBackForOtherLayoutsAndWraps) {
+// Tiled levels go through the kernels, whose tiled addresses must be Image::index's: the same bits as the
+// scalar lookup on the tiled pyramid and as the batch on the row-major one. Sizes with partial tiles
+// (67 x 45: levels 67 .. 1 wide, padded to 72 .. 8), one tile, a column, a row and one texel.
+TEST_P(BatchLookup, TiledLevelsTakeTheKernelWithTheSameBits) {
   const SimdPath path = GetParam();
   if (!simd_path_supported(path)) GTEST_SKIP() << to_string(path) << " not available on this CPU";
   const std::vector<Footprint> fps = footprints();
   FilterOptions tiled;
   tiled.texel_layout = TexelLayout::Tiled;
+  for (auto [w, h] : {std::pair{67, 45}, std::pair{8, 8}, std::pair{1, 9}, std::pair{13, 1}, std::pair{1, 1}}) {
+    const TexturePtr tex = noise(0, w, h);
+    for (const char* name : {"trilinear", "aniso"}) {
+      SCOPED_TRACE(std::string(name) + " " + std::to_string(w) + "x" + std::to_string(h));
+      const auto filter = make_filter(name, tex, tiled), row = make_filter(name, tex, FilterOptions{});
+      EXPECT_TRUE(batch_has_kernel(*filter, path));
+      expect_matches(*filter, fps, path, 0.0);
+      std::vector<Texel> a(fps.size()), b(fps.size());
+      lookup_batch(*filter, fps, a, path);
+      lookup_batch(*row, fps, b, path);
+      ASSERT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Texel)), 0);
+    }
+  }
+}
+
+// Storage and wrap modes without a kernel take the scalar loop: the same bits.
+TEST_P(BatchLookup, FallsBackForOtherFormatsAndWraps) {
+  const SimdPath path = GetParam();
+  if (!simd_path_supported(path)) GTEST_SKIP() << to_string(path) << " not available on this CPU";
+  const std::vector<Footprint> fps = footprints();
   FilterOptions clamp;
   clamp.wrap = {Wrap::Clamp, Wrap::Repeat};
   FilterOptions half;
   half.texel_format = TexelFormat::Half;
+  FilterOptions tiled_half = half;
+  tiled_half.texel_layout = TexelLayout::Tiled;
   const TexturePtr tex = noise();
-  for (const FilterOptions& opt : {tiled, clamp, half})
+  for (const FilterOptions& opt : {clamp, half, tiled_half})
     for (const char* name : {"trilinear", "aniso"}) {
       const auto filter = make_filter(name, tex, opt);
       EXPECT_FALSE(batch_has_kernel(*filter, path)) << name;

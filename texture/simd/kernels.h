@@ -7,15 +7,17 @@
 // compiled with AVX instructions and the linker may pick that copy for callers that run before (or
 // without) the CPU check. The kernels themselves keep every helper in an anonymous namespace.
 //
-// What the kernels read: row-major float32 RGBA levels (16 bytes a texel, texel (x, y) at y * W + x,
-// fewer than 2^31 texels), repeat wrap on both axes. batch_lookup.cpp checks this before calling.
+// What the kernels read: float32 RGBA levels (16 bytes a texel, fewer than 2^31 stored), row-major
+// (texel (x, y) at y * W + x) or, for the trilinear kernels, every level tiled as texture/texel_layout.h
+// lays them out (8 x 8 tiles, Morton order inside); repeat wrap on both axes. batch_lookup.cpp checks
+// this before calling.
 #include <cstddef>
 #include <cstdint>
 
 namespace tt::simd {
 
 struct LevelView {
-  const float* texels;  // 4 floats a texel, row-major
+  const float* texels;  // 4 floats a texel, in the pyramid's layout
   int32_t width;
   int32_t height;
 };
@@ -26,6 +28,7 @@ struct PyramidView {
   int32_t count;   // 1 .. 32
   int32_t width;   // level 0; level k must be max(1, width >> k) x max(1, height >> k), as MipPyramid builds
   int32_t height;
+  int32_t tiled;   // 0: every level row-major; 1: every level in 8 x 8 Morton tiles (trilinear kernels only)
 };
 
 // Trilinear from whole footprints: `fps` holds n footprints of 6 doubles each (uv, dx, dy: the layout of

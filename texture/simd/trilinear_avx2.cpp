@@ -51,6 +51,17 @@ struct V {
   static I cmpeq_i(I a, I b) { return _mm_cmpeq_epi32(a, b); }
   static I mullo_i(I a, I b) { return _mm_mullo_epi32(a, b); }
   static I srlv_i(I a, I count) { return _mm_srlv_epi32(a, count); }
+  static I or_i(I a, I b) { return _mm_or_si128(a, b); }
+  template <int k>
+  static I slli_i(I a) { return _mm_slli_epi32(a, k); }
+  template <int k>
+  static I srli_i(I a) { return _mm_srli_epi32(a, k); }
+  // The low three bits of each lane spread to the even positions (0b cba -> 0b 0c0b0a), by a table
+  // look-up across lanes (vpermd reads only those bits of the index).
+  static I spread3_i(I a) {
+    return _mm256_castsi256_si128(
+        _mm256_permutevar8x32_epi32(_mm256_setr_epi32(0, 1, 4, 5, 16, 17, 20, 21), _mm256_castsi128_si256(a)));
+  }
   static I max_i(I a, I b) { return _mm_max_epi32(a, b); }
   static void store_i(int32_t* p, I a) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), a); }
 

@@ -51,6 +51,16 @@ struct V {
   static I cmpeq_i(I a, I b) { return _mm256_cmpeq_epi32(a, b); }
   static I mullo_i(I a, I b) { return _mm256_mullo_epi32(a, b); }
   static I srlv_i(I a, I count) { return _mm256_srlv_epi32(a, count); }
+  static I or_i(I a, I b) { return _mm256_or_si256(a, b); }
+  template <int k>
+  static I slli_i(I a) { return _mm256_slli_epi32(a, k); }
+  template <int k>
+  static I srli_i(I a) { return _mm256_srli_epi32(a, k); }
+  // The low three bits of each lane spread to the even positions (0b cba -> 0b 0c0b0a), by a table
+  // look-up across lanes (vpermd reads only those bits of the index).
+  static I spread3_i(I a) {
+    return _mm256_permutevar8x32_epi32(_mm256_setr_epi32(0, 1, 4, 5, 16, 17, 20, 21), a);
+  }
   static I max_i(I a, I b) { return _mm256_max_epi32(a, b); }
   static void store_i(int32_t* p, I a) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), a); }
 

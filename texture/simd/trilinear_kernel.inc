@@ -33,6 +33,14 @@ D reduce_repeat(D u) {
   return V::select(V::cmp<_CMP_EQ_OQ>(u, V::set1(__builtin_inf())), V::set1(1.0), finite);
 }
 
+// texture/texel_layout.h's tiled parts, lane by lane (a level's indices fit int32: batch_lookup.cpp admits
+// fewer than 2^31 stored texels): 8 x 8 tiles in rows of
+// `tiles_x`, Morton order inside (x on the even bits of the low six, y on the odd), index = row + col.
+I tiled_col(I x) { return V::or_i(V::slli_i<3>(V::and_i(x, V::set1_i(~7))), V::spread3_i(x)); }
+I tiled_row(I y, I tiles_x) {
+  return V::or_i(V::slli_i<6>(V::mullo_i(V::srli_i<3>(y), tiles_x)), V::slli_i<1>(V::spread3_i(y)));
+}
+
 // One level's bilinear set-up: texel indices (repeat wrap) and weights, into slot `which` of the block.
 [[gnu::always_inline]] inline void bilinear_setup(const tt::simd::PyramidView& p, D ru, D rv, I level, Block& b, int which, int o) {
   // Level k is max(1, W >> k) x max(1, H >> k) (pyramid.h; batch_lookup.cpp checks it before calling).
@@ -51,11 +59,17 @@ D reduce_repeat(D u) {
   const I ya = V::add_i(y0, V::and_i(h, V::srai31_i(y0)));
   const I xb = V::sub_i(x1, V::and_i(w, V::cmpeq_i(x1, w)));
   const I yb = V::sub_i(y1, V::and_i(h, V::cmpeq_i(y1, h)));
-  const I ra = V::mullo_i(ya, w), rb = V::mullo_i(yb, w);
-  V::store_i(&b.idx[which][0][o], V::add_i(ra, xa));
-  V::store_i(&b.idx[which][1][o], V::add_i(ra, xb));
-  V::store_i(&b.idx[which][2][o], V::add_i(rb, xa));
-  V::store_i(&b.idx[which][3][o], V::add_i(rb, xb));
+  I ra, rb, ca = xa, cb = xb;
+  if (p.tiled) {
+    const I tiles_x = V::srli_i<3>(V::add_i(w, V::set1_i(7)));
+    ra = tiled_row(ya, tiles_x), rb = tiled_row(yb, tiles_x), ca = tiled_col(xa), cb = tiled_col(xb);
+  } else {
+    ra = V::mullo_i(ya, w), rb = V::mullo_i(yb, w);
+  }
+  V::store_i(&b.idx[which][0][o], V::add_i(ra, ca));
+  V::store_i(&b.idx[which][1][o], V::add_i(ra, cb));
+  V::store_i(&b.idx[which][2][o], V::add_i(rb, ca));
+  V::store_i(&b.idx[which][3][o], V::add_i(rb, cb));
 }
 
 // blend_levels and the per-level set-up for V::kLanes items at lane offset o of the block.
