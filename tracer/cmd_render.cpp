@@ -52,6 +52,8 @@ void write_stats(const std::string& path, const std::string& scene, const Render
                       {"footprint", footprint_method_name(opt.footprint)},
                       {"samples", opt.samples == PixelSamples::Centred && !opt.reference ? "centred" : "jittered"},
                       {"mip_filter", mip_filter},
+                      {"texel_layout", to_string(opt.texel_layout)},
+                      {"texel_format", to_string(opt.texel_format)},
                       {"reference", opt.reference},
                       {"cached", cached},
                       {"width", opt.width},
@@ -106,6 +108,8 @@ void run_render(const RenderArgs& a) {
   const auto mip_filter = a.mip_filter.empty() ? std::optional<MipFilter>{} : parse_mip_filter(a.mip_filter);
   if (!a.mip_filter.empty() && !mip_filter)
     throw Error("--mip-filter: unknown filter '" + a.mip_filter + "' (valid: " + std::string(kMipFilterNames) + ")");
+  const TexelLayout texel_layout = a.tex.layout_choice();
+  const TexelFormat texel_format = a.tex.format_choice();
   if (!a.stats.empty()) check_json_output_path(a.stats);
   int width = 0, height = 0;
   if (!a.res.empty()) parse_film_resolution(a.res, "--res", width, height);
@@ -152,6 +156,8 @@ void run_render(const RenderArgs& a) {
   if (a.ewa_alpha > 0.0) opt.ewa_alpha = a.ewa_alpha;
   if (a.ewa_radius > 0.0) opt.ewa_radius = a.ewa_radius;
   if (!a.pixel_filter.empty()) opt.pixel_filter = *parse_pixel_filter(a.pixel_filter);
+  opt.texel_layout = texel_layout;
+  opt.texel_format = texel_format;
   opt.threads = a.threads;
   opt.packets = !a.no_packets;
   opt.aovs = aovs;
@@ -256,6 +262,7 @@ void add_render_command(CLI::App& app) {
                   "render only the window x0,y0,x1,y1 (x1, y1 exclusive) of the image, the same bits as the full "
                   "render's; writes an EXR part for `tracer merge` (references: not cached)");
   cmd->add_option("--stats", args->stats, "write the render's figures (times, rays, texture bytes) as JSON");
+  args->tex.add_storage_options(*cmd);
   args->tex.add_budget_option(*cmd);
   cmd->add_option("--mesh-limit", args->mesh_limit,
                   "most triangles (and vertices) all of the scene's meshes may hold together; a mesh that would pass "

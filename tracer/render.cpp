@@ -156,6 +156,8 @@ Renderer::Renderer(const SceneDescription& scene, const RenderOptions& opt)
     t.ewa_alpha = ewa.alpha;
     t.ewa_radius = ewa.radius;
     t.mip_filter = scene.textures[m.texture].mip_filter.value_or(opt.mip_filter);
+    t.texel_layout = opt.texel_layout;
+    t.texel_format = opt.texel_format;
     t.point_sample = opt.reference;
     slot = make_surface_texture(scene.textures[m.texture], t);
   }

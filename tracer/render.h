@@ -48,6 +48,10 @@ enum class PixelSamples { Jittered, Centred };
 struct RenderOptions {
   std::string filter;                     // texture filter name
   MipFilter mip_filter = MipFilter::Box;  // pyramid/rip-map low-pass filter of textures that name none
+  // Storage of every image texture's pyramid and rip-map levels (FilterOptions' fields of these names):
+  // the tiled layout gives the row-major image bit for bit; half and srgb8 round the levels' texels.
+  TexelLayout texel_layout = TexelLayout::RowMajor;
+  TexelFormat texel_format = TexelFormat::Float32;
   FootprintMethod footprint = FootprintMethod::Differentials;  // ray differentials or ray cones
   bool reference = false;                 // no footprint: level 0, bilinear (the supersampled truth)
   PixelSamples samples = PixelSamples::Jittered;  // ignored (jittered) for the reference

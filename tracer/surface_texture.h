@@ -52,6 +52,8 @@ struct SurfaceTextureOptions {
   double ewa_alpha = FilterOptions{}.ewa_alpha;
   double ewa_radius = FilterOptions{}.ewa_radius;
   MipFilter mip_filter = MipFilter::Box;
+  TexelLayout texel_layout = TexelLayout::RowMajor;  // image textures' pyramid and rip-map levels
+  TexelFormat texel_format = TexelFormat::Float32;
   bool point_sample = false;              // the procedural checker's point value instead of its box filter
 };
 

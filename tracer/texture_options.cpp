@@ -27,6 +27,10 @@ void TextureCommandOptions::add_pyramid_options(CLI::App& cmd) {
   cmd.add_option("--mip-filter", mip_filter,
                  "low-pass filter the pyramid and rip-map are built with: " + std::string(kMipFilterNames))
       ->capture_default_str();
+  add_storage_options(cmd);
+}
+
+void TextureCommandOptions::add_storage_options(CLI::App& cmd) {
   cmd.add_option("--texel-layout", texel_layout,
                  "texel order of pyramid and rip-map levels: row (row-major), tiled (8x8 tiles, Morton inside)")
       ->capture_default_str();
@@ -73,17 +77,25 @@ FilterOptions TextureCommandOptions::filter_options() const {
   o.max_aniso = max_aniso;
   o.ewa_alpha = ewa_alpha;
   o.ewa_radius = ewa_radius;
-  auto layout = parse_texel_layout(texel_layout);
-  if (!layout) throw Error("--texel-layout: unknown layout '" + texel_layout + "' (valid: row, tiled)");
-  o.texel_layout = *layout;
-  auto format = parse_texel_format(texel_format);
-  if (!format)
-    throw Error("--texel-format: unknown format '" + texel_format + "' (valid: " + std::string(kTexelFormatNames) + ")");
-  o.texel_format = *format;
+  o.texel_layout = layout_choice();
+  o.texel_format = format_choice();
   auto mf = parse_mip_filter(mip_filter);
   if (!mf) throw Error("--mip-filter: unknown filter '" + mip_filter + "' (valid: " + std::string(kMipFilterNames) + ")");
   o.mip_filter = *mf;
   return o;
+}
+
+TexelLayout TextureCommandOptions::layout_choice() const {
+  auto layout = parse_texel_layout(texel_layout);
+  if (!layout) throw Error("--texel-layout: unknown layout '" + texel_layout + "' (valid: row, tiled)");
+  return *layout;
+}
+
+TexelFormat TextureCommandOptions::format_choice() const {
+  auto format = parse_texel_format(texel_format);
+  if (!format)
+    throw Error("--texel-format: unknown format '" + texel_format + "' (valid: " + std::string(kTexelFormatNames) + ")");
+  return *format;
 }
 
 ColorSpaceChoice TextureCommandOptions::color_choice() const {

@@ -24,11 +24,14 @@ struct TextureCommandOptions {
   double texture_budget_mb = double(kDefaultTextureBudgetBytes >> 20);
 
   void add_filter_options(CLI::App& cmd);  // --filter, --wrap, --max-aniso, --ewa-alpha, --ewa-radius, --mip-filter
-  void add_pyramid_options(CLI::App& cmd); // --wrap, --mip-filter, --texel-layout, --texel-format (how structures are built)
+  void add_pyramid_options(CLI::App& cmd); // --wrap, --mip-filter, then add_storage_options (how structures are built)
+  void add_storage_options(CLI::App& cmd); // --texel-layout, --texel-format
   void add_color_option(CLI::App& cmd);    // --color-space
   void add_budget_option(CLI::App& cmd);   // --texture-budget MB
 
   FilterOptions filter_options() const;    // throws Error for a bad --wrap, --texel-layout, --texel-format, --mip-filter
+  TexelLayout layout_choice() const;       // throws Error for a bad --texel-layout
+  TexelFormat format_choice() const;       // throws Error for a bad --texel-format
   ColorSpaceChoice color_choice() const;   // throws Error for a bad --color-space
   size_t budget_bytes() const;             // --texture-budget in bytes
 };

@@ -122,6 +122,33 @@ TEST(RenderCli, MipFilterOfTheSceneFileAndItsOverride) {
   EXPECT_EQ(stats["mip_filter"], "scene");
 }
 
+// --texel-layout and --texel-format choose the levels' storage for every image texture: tiled gives the
+// row-major pixels (tests/tracer/texel_storage_render_test.cpp has the bound for half), the stats name
+// both, and a bad name fails before the scene is read, listing the valid ones.
+TEST(RenderCli, TexelLayoutAndFormatOptions) {
+  const std::string dir = test::scratch_dir();
+  const std::string common = " --res 24x24 --spp 1 --aov none --filter trilinear -o ";
+  std::string err;
+  ASSERT_EQ(render(scene("zone-plate.json") + common + dir + "/zp-row.exr", &err), 0) << err;
+  ASSERT_EQ(render(scene("zone-plate.json") + common + dir + "/zp-tiled.exr --texel-layout tiled --texel-format half --stats " +
+                       dir + "/zp-tiled.json",
+                   &err),
+            0)
+      << err;
+  ASSERT_EQ(render(scene("zone-plate.json") + common + dir + "/zp-tiled-float.exr --texel-layout tiled", &err), 0) << err;
+  const auto row = exr_pixels(dir + "/zp-row.exr");
+  ASSERT_FALSE(row.empty());
+  EXPECT_EQ(row, exr_pixels(dir + "/zp-tiled-float.exr"));
+  EXPECT_NE(row, exr_pixels(dir + "/zp-tiled.exr"));  // half levels round the texels
+  const auto stats = nlohmann::json::parse(std::ifstream(dir + "/zp-tiled.json"));
+  EXPECT_EQ(stats["texel_layout"], "tiled");
+  EXPECT_EQ(stats["texel_format"], "half");
+  EXPECT_EQ(render(test::scratch_dir() + "/no-such-scene.json --texel-layout morton -o " + dir + "/f.exr", &err), 1);
+  EXPECT_NE(err.find("--texel-layout: unknown layout 'morton' (valid: row, tiled)"), std::string::npos) << err;
+  EXPECT_EQ(render(scene("default.json") + " --texel-format fp16 -o " + dir + "/f.exr", &err), 1);
+  EXPECT_NE(err.find("--texel-format: unknown format 'fp16' (valid: "), std::string::npos) << err;
+}
+
 // A second --reference render with the same inputs reads the cached image instead of rendering it again,
 // --no-cache renders anyway; the cached file is the same pixels.
 TEST(RenderCli, ReferenceIsCachedAndReused) {
