@@ -19,5 +19,5 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
 endif()
 # EWA's scalar block kernel is the specification its AVX2 one matches bit for bit: no contraction either.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/ewa_block.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-# Trilinear's scalar lod (lod.h, log2_series) is the specification the batch kernels match: the same.
+# Trilinear's scalar lod (lod.h, log2_normal) is the specification the batch kernels match: the same.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/basic_filters.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -7,7 +7,7 @@
 //   bilinear, trilinear, aniso
 //                     bit for bit: the kernels repeat the scalar path's double and float operations in
 //                     its order (no fused multiply-add), trilinear's lod through the same polynomial log2
-//                     (lod.h, log2_series), and take aniso's probe plan from AnisoFilter.
+//                     (lod.h, log2_normal), and take aniso's probe plan from AnisoFilter.
 //   sat               within one float ulp of each channel (2^-22 * max(1, |texel|) is asserted): boxes
 //                     inside the table ([0, W] x [0, H] after footprint_rect, the scalar filter's rectangle)
 //                     interpolate the table at their four corners where the scalar path sums exact integer

@@ -18,6 +18,7 @@
 #include <glm/vec2.hpp>
 
 #include "texture/footprint.h"
+#include "texture/log2_table.h"
 
 namespace tt {
 
@@ -36,42 +37,39 @@ inline double lod_from_width(double width_texels) {
   return std::log2(width_texels);  // log2(0) = -inf, log2(inf) = inf
 }
 
-// log2 of a positive normal double without libm, by the operations of the batch kernels' log2
-// (texture/simd/trilinear_kernel.inc, log2_normal) in their order: x = 2^e m with m in [sqrt(1/2),
-// sqrt(2)), ln m = 2 atanh(s) for s = (m - 1) / (m + 1), |s| <= 0.1716, summed through s^21 by Estrin's
-// scheme. Within a few 1e-16 of log2(x) (exact at powers of two); what it buys is that a scalar lookup
-// and a batched one choose the same level and weight to the bit.
-inline double log2_series(double x) {
+// log2 of a positive normal double without libm and without a division, by the operations of the batch
+// kernels' log2 (texture/simd/trilinear_kernel.inc, log2_normal) in their order, from the constants of
+// texture/log2_table.h: x = 2^e m, m in [1, 2); c_i the table's point nearest m, r = m (1 / c_i) - 1,
+// |r| <= 2^-8; log2 x = (log2 c_i + e) + r p(r), p the series of log2(1 + r) / r through r^6, summed by
+// Estrin's scheme. Within 2^-50 (|log2 x| + 1) of log2(x) (tests/texture/trilinear_test.cpp has the
+// error budget), exact at powers of two; what it buys is that a scalar lookup and a batched one choose
+// the same level and weight to the bit, and that neither waits on a division before its address.
+inline double log2_normal(double x) {
   uint64_t bits;
   std::memcpy(&bits, &x, sizeof bits);
-  double e = double(int64_t(bits >> 52)) - 1023.0;
+  const double e = double(int64_t(bits >> 52)) - 1023.0;
   const uint64_t mantissa = (bits & 0x000FFFFFFFFFFFFFull) | 0x3FF0000000000000ull;
   double m;
   std::memcpy(&m, &mantissa, sizeof m);
-  if (m > 1.4142135623730951) {
-    m = m * 0.5;
-    e = e + 1.0;
-  }
-  const double s = (m - 1.0) / (m + 1.0);
-  const double z = s * s, z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
-  auto c = [](int k) { return 1.0 / double(2 * k + 1); };  // coefficient of z^k
-  auto pair = [&](int k) { return c(k + 1) * z + c(k); };
-  const double p0 = pair(2) * z2 + pair(0), p1 = pair(6) * z2 + pair(4), p2 = c(10) * z2 + pair(8);
-  const double poly = p2 * z8 + (p1 * z4 + p0);
-  return (s + s) * poly * 1.4426950408889634 + e;
+  const size_t i = size_t(((bits >> 44) & 0xFF) + 1) >> 1;  // 0 .. 128
+  const double r = m * kLog2Table.inv_c[i] - 1.0;
+  const double* a = kLog2Table.a;
+  const double r2 = r * r, r4 = r2 * r2;
+  const double p = ((a[1] + a[2] * r) + r2 * (a[3] + a[4] * r)) + r4 * ((a[5] + a[6] * r) + r2 * a[7]);
+  return (kLog2Table.log2_c[i] + e) + r * p;
 }
 
 // lod_from_width(footprint_width_texels(fp, w, h)) from the squared width: log2(|a|^2) / 2 skips both
 // square roots and differs from log2(|a|) by rounding alone (~1e-16). Zero, NaN and infinite widths give
 // what lod_from_width gives; squared widths that overflow (widths > 1e154) or underflow (< 1e-154) give
 // +-inf, which select the same levels as the huge and tiny lods they replace. Squared widths above 1
-// (every lod that blends two levels) take log2_series, as the batched trilinear does.
+// (every lod that blends two levels) take log2_normal, as the batched trilinear does.
 inline double footprint_lod(const Footprint& fp, int w, int h) {
   const glm::dvec2 a = fp.dx * glm::dvec2(w, h), b = fp.dy * glm::dvec2(w, h);
   const double a2 = a.x * a.x + a.y * a.y, b2 = b.x * b.x + b.y * b.y;
   if (std::isnan(a2) || std::isnan(b2)) return std::numeric_limits<double>::infinity();
   const double w2 = a2 > b2 ? a2 : b2;
-  if (w2 > 1.0 && w2 <= std::numeric_limits<double>::max()) return 0.5 * log2_series(w2);
+  if (w2 > 1.0 && w2 <= std::numeric_limits<double>::max()) return 0.5 * log2_normal(w2);
   return 0.5 * std::log2(w2);
 }
 

@@ -81,7 +81,7 @@ void expect_matches(const TextureFilter& filter, const std::vector<Footprint>& f
 }
 
 // Tolerances, from the contract in texture/batch_lookup.h: bilinear, trilinear and aniso repeat the
-// scalar arithmetic exactly (0; trilinear's lod is lod.h's log2_series in both). sat interpolates the
+// scalar arithmetic exactly (0; trilinear's lod is lod.h's log2_normal in both). sat interpolates the
 // table at the corners where the scalar path sums integer boxes: the double means differ by ~1e-16 of the
 // largest entry over the box area (< 1e-12 of a value for 67 x 45), so the float results differ by at
 // most one rounding flip, one ulp (<= 2^-23 for |value| <= 1): 2^-22 leaves a factor 2.

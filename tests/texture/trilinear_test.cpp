@@ -64,24 +64,31 @@ TEST(Lod, FromTheSquaredWidthIsLog2OfTheWidth) {
   EXPECT_EQ(footprint_lod({{0.5, 0.5}, {1.0 / 512, 0.0}, {0.0, 4.0 / 128}}, 512, 128), 2.0);
 }
 
-TEST(Lod, Log2SeriesIsWithinAFewRoundingsOfLog2) {
-  // The series' truncation is below 1e-18; what is left is rounding: the mantissa's ln through about ten
-  // operations on values below 0.35 (a few 2^-53 of 0.35 in all) and the final sum with the exponent
-  // (half an ulp of the result). 2^-52 (|log2 x| + 1) bounds both; powers of two are exact (s = 0).
+TEST(Lod, Log2NormalIsWithinItsRoundingBudgetOfLog2) {
+  // lod.h's log2_normal, x = 2^e m: r = fl(m fl(1 / c)) - 1 carries two roundings of a value near 1
+  // (the subtraction is exact), at most 2^-52 (1 + 2^-8), which log2(1 + r) scales by at most
+  // 1 / ((1 - 2^-8) ln 2) < 1.46; the table's log2 c adds half an ulp of a value <= 1 (2^-54); the
+  // series' truncation (< 2^-67) and the roundings inside r p (|r p| < 0.006) are below 2^-57; the two
+  // final sums add half an ulp of the result each, and std::log2, the reference, up to one more. In all
+  // below 2^-52 (1.75 + 2 (|log2 x| + 1)), so 2^-50 (|log2 x| + 1) with room; powers of two are exact.
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> e(-1000.0, 1000.0);
+  std::uniform_real_distribution<double> e(-1000.0, 1000.0), near(-1.0, 2.0);
   double worst = 0.0;
-  for (int i = 0; i < 100000; ++i) {
-    const double x = std::exp2(e(rng)), exact = std::log2(x);
-    const double err = std::abs(log2_series(x) - exact) / (std::abs(exact) + 1.0);
+  auto check = [&](double x) {
+    const double exact = std::log2(x);
+    const double err = std::abs(log2_normal(x) - exact) / (std::abs(exact) + 1.0);
     worst = std::max(worst, err);
-    ASSERT_LE(err, 0x1p-52) << x;
+    ASSERT_LE(err, 0x1p-50) << x;
+  };
+  for (int i = 0; i < 100000; ++i) check(std::exp2(e(rng)));
+  for (int i = 0; i < 200000; ++i) check(std::exp2(near(rng)));  // |log2 x| small: the tightest part
+  for (int k = -1020; k <= 1020; ++k) ASSERT_EQ(log2_normal(std::ldexp(1.0, k)), double(k));
+  // Either side of every table point's boundary (m = 1 + (2j + 1) / 256) and of 1 and 2.
+  for (int j = 0; j < 128; ++j) {
+    const double edge = 1.0 + (2 * j + 1) / 256.0;
+    for (double x : {std::nextafter(edge, 0.0), edge, std::nextafter(edge, 2.0)}) check(x);
   }
-  for (int k = -1020; k <= 1020; ++k) ASSERT_EQ(log2_series(std::ldexp(1.0, k)), double(k));
-  // Neighbours of the mantissa split at sqrt(2) and of 1 stay continuous.
-  for (double x : {1.4142135623730951, std::nextafter(1.4142135623730951, 2.0), std::nextafter(1.0, 2.0),
-                   std::nextafter(1.0, 0.0), std::nextafter(2.0, 0.0)})
-    EXPECT_NEAR(log2_series(x), std::log2(x), 0x1p-52) << x;
+  for (double x : {std::nextafter(1.0, 2.0), std::nextafter(1.0, 0.0), std::nextafter(2.0, 0.0)}) check(x);
   RecordProperty("worst_relative_error", std::to_string(worst));
 }
 

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "texture/log2_table.h"  // constants only: no code to share with baseline units
 #include "texture/simd/kernels.h"
 
 namespace {
@@ -71,6 +72,10 @@ struct V {
   static Q and_q(Q a, Q b) { return _mm256_and_si256(a, b); }
   static Q or_q(Q a, Q b) { return _mm256_or_si256(a, b); }
   static Q srli52_q(Q a) { return _mm256_srli_epi64(a, 52); }
+  template <int k>
+  static Q srli_q(Q a) { return _mm256_srli_epi64(a, k); }
+  static Q add_q(Q a, Q b) { return _mm256_add_epi64(a, b); }
+  static D gather(const double* table, Q i) { return _mm256_i64gather_pd(table, i, 8); }  // table[i] lane by lane
 };
 using D = V::D;
 using I = V::I;

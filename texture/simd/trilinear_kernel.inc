@@ -11,7 +11,7 @@
 //      in the same order as the scalar code, so every index and weight has the scalar path's bits;
 //   2. filtering, one item at a time on its four channels: eight 16-byte texel loads and the same float
 //      lerps as the scalar path (no fused multiply-add: the kernels are built with -ffp-contract=off).
-// The log2 of the lod (below) is lod.h's log2_series, lane by lane, so every result is the scalar path's.
+// The log2 of the lod (below) is lod.h's log2_normal, lane by lane, so every result is the scalar path's.
 
 constexpr int kBlock = 2 * V::kLanes;
 static_assert(kBlock <= 16, "Block arrays hold 16 items");
@@ -33,9 +33,9 @@ D reduce_repeat(D u) {
   return V::select(V::cmp<_CMP_EQ_OQ>(u, V::set1(__builtin_inf())), V::set1(1.0), finite);
 }
 
-// texture/texel_layout.h's tiled parts, lane by lane (a level's indices fit int32: batch_lookup.cpp admits
-// fewer than 2^31 stored texels): 8 x 8 tiles in rows of
-// `tiles_x`, Morton order inside (x on the even bits of the low six, y on the odd), index = row + col.
+// texture/texel_layout.h's tiled parts, lane by lane: 8 x 8 tiles in rows of `tiles_x`, Morton order
+// inside (x on the even bits of the low six, y on the odd), index = row + col. A level's indices fit
+// int32: batch_lookup.cpp admits fewer than 2^31 stored texels.
 I tiled_col(I x) { return V::or_i(V::slli_i<3>(V::and_i(x, V::set1_i(~7))), V::spread3_i(x)); }
 I tiled_row(I y, I tiles_x) {
   return V::or_i(V::slli_i<6>(V::mullo_i(V::srli_i<3>(y), tiles_x)), V::slli_i<1>(V::spread3_i(y)));
@@ -191,31 +191,26 @@ void finish(const tt::simd::PyramidView& p, const Block& b, int count, float* ou
   }
 }
 
-// log2 of a positive normal double: exponent e and mantissa m in [sqrt(1/2), sqrt(2)), then
-// ln m = 2 atanh(s), s = (m - 1) / (m + 1), |s| <= 0.1716, by its series through s^21 (a polynomial of
-// degree 10 in z = s^2, evaluated by Estrin's scheme to keep the dependency chain short). The truncation
-// (s^23 / 23 < 1e-18) is far below the rounding of the final sums: the result is within a few 1e-16 of
-// log2(x). Separate multiplies and adds, no fused ones: lod.h's log2_series repeats these operations in
-// this order, so the scalar trilinear lookup picks the same lod to the bit.
+// log2 of a positive normal double without a division: x = 2^e m, m in [1, 2); c_i the point of
+// texture/log2_table.h nearest m (i from m's first fraction bits), r = m (1 / c_i) - 1, |r| <= 2^-8; then
+// log2 x = (log2 c_i + e) + r p(r), p the series of log2(1 + r) / r through r^6 by Estrin's scheme. Two
+// table gathers replace the division the atanh series needed (and its degree-10 polynomial). Separate
+// multiplies and adds, no fused ones: lod.h's log2_normal repeats these operations in this order, so the
+// scalar trilinear lookup picks the same lod to the bit.
 D log2_normal(D x) {
   const Q bits = V::castpd_q(x);
   const D biased = V::castq_pd(V::or_q(V::srli52_q(bits), V::set1_q(0x4330000000000000LL)));  // 2^52 + exponent
-  D e = V::sub(biased, V::set1(4503599627370496.0 + 1023.0));
-  D m = V::castq_pd(V::or_q(V::and_q(bits, V::set1_q(0x000FFFFFFFFFFFFFLL)), V::set1_q(0x3FF0000000000000LL)));
-  const M big = V::cmp<_CMP_GT_OQ>(m, V::set1(1.4142135623730951));
-  m = V::select(big, V::mul(m, V::set1(0.5)), m);
-  e = V::select(big, V::add(e, V::set1(1.0)), e);
-  const D s = V::div(V::sub(m, V::set1(1.0)), V::add(m, V::set1(1.0)));
-  const D z = V::mul(s, s), z2 = V::mul(z, z), z4 = V::mul(z2, z2), z8 = V::mul(z4, z4);
-  auto c = [](int k) { return V::set1(1.0 / double(2 * k + 1)); };  // coefficient of z^k
-  auto mul_add = [](D a, D b, D c) { return V::add(V::mul(a, b), c); };
-  auto pair = [&](int k) { return mul_add(c(k + 1), z, c(k)); };    // c_k + c_{k+1} z
-  const D p0 = mul_add(pair(2), z2, pair(0));                         // z^0 .. z^3
-  const D p1 = mul_add(pair(6), z2, pair(4));                         // z^4 .. z^7
-  const D p2 = mul_add(c(10), z2, pair(8));                           // z^8 .. z^10
-  const D poly = mul_add(p2, z8, mul_add(p1, z4, p0));
-  const D ln_m = V::mul(V::add(s, s), poly);
-  return mul_add(ln_m, V::set1(1.4426950408889634), e);  // 1 / ln 2
+  const D e = V::sub(biased, V::set1(4503599627370496.0 + 1023.0));
+  const D m = V::castq_pd(V::or_q(V::and_q(bits, V::set1_q(0x000FFFFFFFFFFFFFLL)), V::set1_q(0x3FF0000000000000LL)));
+  const Q i = V::srli_q<1>(V::add_q(V::and_q(V::srli_q<44>(bits), V::set1_q(0xFF)), V::set1_q(1)));  // 0 .. 128
+  const D r = V::sub(V::mul(m, V::gather(tt::kLog2Table.inv_c, i)), V::set1(1.0));
+  const double* a = tt::kLog2Table.a;
+  auto mul_add = [](D x, D y, D z) { return V::add(V::mul(x, y), z); };
+  auto coef = [&](int k) { return V::set1(a[k]); };
+  const D r2 = V::mul(r, r), r4 = V::mul(r2, r2);
+  const D p = V::add(V::add(mul_add(coef(2), r, coef(1)), V::mul(r2, mul_add(coef(4), r, coef(3)))),
+                     V::mul(r4, V::add(mul_add(coef(6), r, coef(5)), V::mul(r2, coef(7)))));
+  return V::add(V::add(V::gather(tt::kLog2Table.log2_c, i), e), V::mul(r, p));
 }
 
 // lod.h's lod for the footprint's axes (dx.u, dx.v, dy.u, dy.v): 0 for widths <= 1 texel (level 0
