@@ -79,7 +79,7 @@ SimdPath detect() {
 static_assert(kTileShift == 3, "the trilinear kernels' tiled addressing assumes 8 x 8 tiles");
 
 // What the kernels read (texture/simd/kernels.h): float32 RGBA, < 2^31 stored texels, row-major without
-// padding or tiled with whole tiles (the padding Image::to_layout adds).
+// padding or tiled with whole tiles (the padding with_layout adds, texture/image.h).
 bool kernel_storage(const Image& img) {
   if (img.format != TexelFormat::Float32 || img.width <= 0 || img.height <= 0 || img.texels.size() >= (size_t(1) << 31))
     return false;

@@ -18,8 +18,9 @@
 // LookupStats are not filled (use lookup for statistics). Thread-safe like lookup: the filter is only
 // read and the kernels keep their scratch on the stack.
 //
-// What runs in SIMD: bilinear, trilinear and aniso on float32 RGBA levels, row-major or tiled
-// (texture/texel_layout.h; every level in one layout), with fewer than 2^31 stored texels and the sizes
+// What runs in SIMD: bilinear, trilinear and aniso on float32 RGBA levels, row-major or (trilinear and
+// aniso: bilinear reads the base texture, always row-major) tiled (texture/texel_layout.h; every level in
+// one layout), with fewer than 2^31 stored texels and the sizes
 // MipPyramid builds, repeat wrap on both axes; sat on its table's integer and double storages under any
 // wrap. Half and srgb8 levels (FilterOptions::texel_format), other wrap modes and filters without a kernel
 // take the scalar loop, with the same results.

@@ -44,7 +44,10 @@ inline double lod_from_width(double width_texels) {
 // Estrin's scheme. Within 2^-50 (|log2 x| + 1) of log2(x) (tests/texture/trilinear_test.cpp has the
 // error budget), exact at powers of two; what it buys is that a scalar lookup and a batched one choose
 // the same level and weight to the bit, and that neither waits on a division before its address.
-inline double log2_normal(double x) {
+// Always inlined, as footprint_lod below: each caller compiles its own copy under its own floating-point
+// flags, so no unit's copy (a -march=native build may contract it into FMAs) stands in for
+// basic_filters.cpp's, which is built with -ffp-contract=off like the kernels.
+[[gnu::always_inline]] inline double log2_normal(double x) {
   uint64_t bits;
   std::memcpy(&bits, &x, sizeof bits);
   const double e = double(int64_t(bits >> 52)) - 1023.0;
@@ -64,7 +67,7 @@ inline double log2_normal(double x) {
 // what lod_from_width gives; squared widths that overflow (widths > 1e154) or underflow (< 1e-154) give
 // +-inf, which select the same levels as the huge and tiny lods they replace. Squared widths above 1
 // (every lod that blends two levels) take log2_normal, as the batched trilinear does.
-inline double footprint_lod(const Footprint& fp, int w, int h) {
+[[gnu::always_inline]] inline double footprint_lod(const Footprint& fp, int w, int h) {
   const glm::dvec2 a = fp.dx * glm::dvec2(w, h), b = fp.dy * glm::dvec2(w, h);
   const double a2 = a.x * a.x + a.y * a.y, b2 = b.x * b.x + b.y * b.y;
   if (std::isnan(a2) || std::isnan(b2)) return std::numeric_limits<double>::infinity();

@@ -5,8 +5,10 @@
 //
 // x = 2^e m with m in [1, 2); i = m's first 8 fraction bits rounded to 7, so c_i = 1 + i / 128 lies within
 // 1/256 of m and r = m / c_i - 1 is within 2^-8 of 0. Then log2 x = e + log2 c_i + log2(1 + r), the last
-// by the series of ln(1 + r) through r^7 over ln 2 (the next term, r^8 / 8, is below 2^-67).
+// by the series of ln(1 + r) through r^7 over ln 2 (the next term, r^8 / (8 ln 2), is below 2^-66).
 // Entry 0 (c = 1) and entry 128 (c = 2) are exact, so powers of two give their exponent exactly.
+#include <limits>
+
 namespace tt {
 
 struct Log2Table {
@@ -16,6 +18,9 @@ struct Log2Table {
 };
 
 namespace detail {
+
+static_assert(std::numeric_limits<long double>::digits >= 64,
+              "the table's generator needs an x87 extended long double to round its entries once");
 
 // ln 2 and ln c for c in [1, 2] in long double (64-bit significand): the atanh series of
 // s = (c - 1) / (c + 1) <= 1/3 to 1e-24, so each double below is the correctly rounded value except

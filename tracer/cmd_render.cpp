@@ -81,7 +81,7 @@ struct RenderArgs {
   int spp = 0, threads = 0, max_aniso = 0;
   double ewa_alpha = 0.0, ewa_radius = 0.0;  // 0: the kernel matching the pixel filter
   long long seed = -1;
-  TextureCommandOptions tex;  // only its --texture-budget
+  TextureCommandOptions tex;  // only its --texel-layout, --texel-format and --texture-budget
   uint64_t mesh_limit = kDefaultMeshLimit;
 };
 

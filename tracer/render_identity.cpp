@@ -32,6 +32,7 @@ std::vector<std::pair<std::string, std::string>> render_identity(const SceneDesc
           {p + "ewa_radius", std::to_string(resolved_ewa_kernel(opt).radius)},
           {p + "pixel_filter", std::string(to_string(opt.pixel_filter))},
           {p + "mip_filters", mips},
+          {p + "texel_format", std::string(to_string(opt.texel_format))},
           {p + "max_depth", std::to_string(scene.film.max_depth)},
           {p + "channels", channels}};
 }

@@ -10,6 +10,8 @@
 //   spp, seed, filter, footprint, reference ("1"/"0"), samples (jittered/centred; the reference's are
 //   always jittered), max_aniso, ewa_alpha, ewa_radius (as resolved), pixel_filter
 //   mip_filters each texture's pyramid low-pass filter after --mip-filter, comma-separated in scene order
+//   texel_format  the levels' storage (--texel-format: half and srgb8 round texels; the layout is not
+//               recorded, as tiled levels give the row-major pixels bit for bit)
 //   max_depth   the scene's recursion limit
 //   channels    the channel list in output order, comma-separated
 // The tracer binary itself is not part of it: parts from different builds of the renderer are only

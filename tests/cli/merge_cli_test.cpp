@@ -139,6 +139,7 @@ TEST(MergeCli, RefusesPartsOfDifferentRenders) {
                         Case{kSpp + " --footprint cones", "tracer:footprint is 'differentials' in the first and 'cones'"},
                         Case{kSpp + " --reference", "tracer:reference is '0' in the first and '1' in the second"},
                         Case{kSpp + " --samples centred", "tracer:samples is 'jittered' in the first and 'centred'"},
+                        Case{kSpp + " --texel-format half", "tracer:texel_format is 'float32' in the first and 'half'"},
                         Case{kSpp + " --aov none", "tracer:channels is 'R,G,B,uv.u"}}) {
     const std::string odd = scratch("mix_odd.exr");
     std::string err;

@@ -65,12 +65,13 @@ TEST(Lod, FromTheSquaredWidthIsLog2OfTheWidth) {
 }
 
 TEST(Lod, Log2NormalIsWithinItsRoundingBudgetOfLog2) {
-  // lod.h's log2_normal, x = 2^e m: r = fl(m fl(1 / c)) - 1 carries two roundings of a value near 1
-  // (the subtraction is exact), at most 2^-52 (1 + 2^-8), which log2(1 + r) scales by at most
-  // 1 / ((1 - 2^-8) ln 2) < 1.46; the table's log2 c adds half an ulp of a value <= 1 (2^-54); the
-  // series' truncation (< 2^-67) and the roundings inside r p (|r p| < 0.006) are below 2^-57; the two
-  // final sums add half an ulp of the result each, and std::log2, the reference, up to one more. In all
-  // below 2^-52 (1.75 + 2 (|log2 x| + 1)), so 2^-50 (|log2 x| + 1) with room; powers of two are exact.
+  // lod.h's log2_normal, x = 2^e m, in units of 2^-52: r = fl(m fl(1 / c)) - 1 carries two roundings of a
+  // value near 1 (the subtraction is exact), at most 1.004, which log2(1 + r) scales by at most
+  // 1 / ((1 - 2^-8) ln 2) < 1.455: 1.46; the table's log2 c adds half an ulp of a value <= 1: 0.25; the
+  // series' truncation (r^8 / (8 ln 2) < 2^-66) and the roundings inside r p (|r p| < 0.006) are below
+  // 2^-5 of a unit; the two final sums add half an ulp of |log2 c + e| <= |log2 x| + 1 and of |log2 x|,
+  // and std::log2, the reference, up to an ulp of |log2 x|. In all below 2.2 + 2 |log2 x|, which is
+  // below 2.2 (|log2 x| + 1): 2^-50 (|log2 x| + 1) is 1.8 times that. Powers of two are exact.
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> e(-1000.0, 1000.0), near(-1.0, 2.0);
   double worst = 0.0;
