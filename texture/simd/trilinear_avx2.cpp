@@ -31,7 +31,6 @@ struct V {
   static D add(D a, D b) { return _mm256_add_pd(a, b); }
   static D sub(D a, D b) { return _mm256_sub_pd(a, b); }
   static D mul(D a, D b) { return _mm256_mul_pd(a, b); }
-  static D div(D a, D b) { return _mm256_div_pd(a, b); }
   static D max(D a, D b) { return _mm256_max_pd(a, b); }
   static D floor(D a) { return _mm256_round_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
   template <int P>
@@ -71,7 +70,6 @@ struct V {
   static Q set1_q(long long x) { return _mm256_set1_epi64x(x); }
   static Q and_q(Q a, Q b) { return _mm256_and_si256(a, b); }
   static Q or_q(Q a, Q b) { return _mm256_or_si256(a, b); }
-  static Q srli52_q(Q a) { return _mm256_srli_epi64(a, 52); }
   template <int k>
   static Q srli_q(Q a) { return _mm256_srli_epi64(a, k); }
   static Q add_q(Q a, Q b) { return _mm256_add_epi64(a, b); }

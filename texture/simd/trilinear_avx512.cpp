@@ -31,7 +31,6 @@ struct V {
   static D add(D a, D b) { return _mm512_add_pd(a, b); }
   static D sub(D a, D b) { return _mm512_sub_pd(a, b); }
   static D mul(D a, D b) { return _mm512_mul_pd(a, b); }
-  static D div(D a, D b) { return _mm512_div_pd(a, b); }
   static D max(D a, D b) { return _mm512_max_pd(a, b); }
   static D floor(D a) { return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
   template <int P>
@@ -70,7 +69,6 @@ struct V {
   static Q set1_q(long long x) { return _mm512_set1_epi64(x); }
   static Q and_q(Q a, Q b) { return _mm512_and_si512(a, b); }
   static Q or_q(Q a, Q b) { return _mm512_or_si512(a, b); }
-  static Q srli52_q(Q a) { return _mm512_srli_epi64(a, 52); }
   template <int k>
   static Q srli_q(Q a) { return _mm512_srli_epi64(a, k); }
   static Q add_q(Q a, Q b) { return _mm512_add_epi64(a, b); }

@@ -199,7 +199,7 @@ void finish(const tt::simd::PyramidView& p, const Block& b, int count, float* ou
 // scalar trilinear lookup picks the same lod to the bit.
 D log2_normal(D x) {
   const Q bits = V::castpd_q(x);
-  const D biased = V::castq_pd(V::or_q(V::srli52_q(bits), V::set1_q(0x4330000000000000LL)));  // 2^52 + exponent
+  const D biased = V::castq_pd(V::or_q(V::srli_q<52>(bits), V::set1_q(0x4330000000000000LL)));  // 2^52 + exponent
   const D e = V::sub(biased, V::set1(4503599627370496.0 + 1023.0));
   const D m = V::castq_pd(V::or_q(V::and_q(bits, V::set1_q(0x000FFFFFFFFFFFFFLL)), V::set1_q(0x3FF0000000000000LL)));
   const Q i = V::srli_q<1>(V::add_q(V::and_q(V::srli_q<44>(bits), V::set1_q(0xFF)), V::set1_q(1)));  // 0 .. 128
