@@ -55,65 +55,59 @@ inline int64_t floor_to_index(double x) {
   return t - int64_t(double(t) > x);
 }
 
-// Bilinear at reduced uv on a float32 level of layout L under repeat wrap: sample_bilinear_reduced's
-// operations in its order (the same bits; tests/texture/texel_layout_test.cpp compares the two layouts and
-// texel_format_test float32 with the general path of the other formats), without the branches other
-// storages and wrap modes need. uv in [0, 1] puts x0 in [-1, W - 1], so each axis wraps by one compare.
-
-template <TexelLayout L>
-inline __m128 bilinear_float32_repeat(const Image& img, glm::dvec2 reduced) {
+// Bilinear at reduced uv on a fast level: sample_bilinear_reduced's operations in its order (the same bits;
+// tests/texture/texel_layout_test.cpp compares the two layouts and texel_format_test float32 with the
+// general path of the other formats), without the branches other storages and wrap modes need. The
+// level's tables (texture/level_parts.h) give both rows and both columns, wrapped, in either layout.
+template <class Level>
+inline __m128 bilinear_fast(const Level& l, glm::dvec2 reduced) {
   // reduced in [0, 1], so x in [-0.5, W - 0.5], and x = -0 would need reduced.x * W = -0.5.
-  const double x = reduced.x * img.width - 0.5, y = reduced.y * img.height - 0.5;
+  const double x = reduced.x * l.width - 0.5, y = reduced.y * l.height - 0.5;
   const int64_t x0 = floor_to_index(x), y0 = floor_to_index(y);
   const double fx = double(x0), fy = double(y0);
   const float tx = float(x - fx), ty = float(y - fy);
-  const int64_t w = img.width, h = img.height;
-  const int64_t xa = x0 < 0 ? w - 1 : x0, xb = x0 + 1 == w ? 0 : x0 + 1;
-  const int64_t ya = y0 < 0 ? h - 1 : y0, yb = y0 + 1 == h ? 0 : y0 + 1;
-  const auto row = [&](int64_t y) { return L == TexelLayout::RowMajor ? size_t(y) * size_t(w) : tiled_row_part(y, img.tiles_x); };
-  const auto col = [&](int64_t x) { return L == TexelLayout::RowMajor ? size_t(x) : tiled_col_part(x); };
-  const Texel* row_a = img.texels.data() + row(ya);
-  const Texel* row_b = img.texels.data() + row(yb);
-  const size_t ca = col(xa), cb = col(xb);
+  const Texel* row_a = l.texels + l.rows[y0 + 1];
+  const Texel* row_b = l.texels + l.rows[y0 + 2];
+  const uint32_t ca = l.cols[x0 + 1], cb = l.cols[x0 + 2];
   const __m128 vx = _mm_set1_ps(tx);
   const __m128 top = lerp(load(row_a[ca]), load(row_a[cb]), vx), bottom = lerp(load(row_b[ca]), load(row_b[cb]), vx);
   return lerp(top, bottom, _mm_set1_ps(ty));
-}
-
-// The layout of the fast path, or none: every level float32 in one layout, repeat on both axes.
-std::optional<TexelLayout> fast_path_layout(const MipPyramid& p, WrapMode wrap) {
-  if (wrap.u != Wrap::Repeat || wrap.v != Wrap::Repeat) return std::nullopt;
-  const TexelLayout layout = p.level(0).layout;
-  for (int i = 0; i < p.levels(); ++i) {
-    const Image& img = p.level(i);
-    if (img.format != TexelFormat::Float32 || img.layout != layout) return std::nullopt;
-  }
-  return layout;
-}
-
-template <TexelLayout L>
-Texel trilinear_float32_repeat(const MipPyramid& p, const LevelBlend& b, glm::dvec2 reduced) {
-  __m128 v = bilinear_float32_repeat<L>(p.level(b.fine), reduced);
-  if (b.t != 0.0) v = lerp(v, bilinear_float32_repeat<L>(p.level(b.coarse), reduced), _mm_set1_ps(float(b.t)));
-  Texel out;
-  _mm_storeu_ps(&out.x, v);
-  return out;
 }
 
 }  // namespace
 
 TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
     : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)),
-      wrap_(opt.wrap), fast_layout_(fast_path_layout(*pyramid_, wrap_)), levels_(pyramid_->levels()) {}
+      wrap_(opt.wrap), levels_(pyramid_->levels()) {
+  // The fast path: every level float32, repeat on both axes, every level's parts in 32 bits.
+  if (wrap_.u != Wrap::Repeat || wrap_.v != Wrap::Repeat) return;
+  for (int i = 0; i < levels_; ++i) {
+    const Image& img = pyramid_->level(i);
+    std::optional<RepeatParts> p = img.format == TexelFormat::Float32 ? repeat_parts(img) : std::nullopt;
+    if (!p) {
+      parts_.clear();
+      return;
+    }
+    parts_.push_back(std::move(*p));
+  }
+  for (int i = 0; i < levels_; ++i) {
+    const Image& img = pyramid_->level(i);
+    fast_.push_back({img.texels.data(), double(img.width), double(img.height), parts_[size_t(i)].rows.data(),
+                     parts_[size_t(i)].cols.data()});
+  }
+}
 
 Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const {
   const LevelBlend b = blend_levels(lod, levels_);
   // The counting mode needs every read through note_read, and statistics the general path's bookkeeping.
-  if (fast_layout_ && !stats && !detail::active_counter) [[likely]] {
+  if (!fast_.empty() && !stats && !detail::active_counter) [[likely]] {
     // reduce_uv's repeat branch on both axes (the fast path's wrap), without the switch.
     const glm::dvec2 reduced{reduce_coordinate(uv.x, Wrap::Repeat), reduce_coordinate(uv.y, Wrap::Repeat)};
-    return *fast_layout_ == TexelLayout::RowMajor ? trilinear_float32_repeat<TexelLayout::RowMajor>(*pyramid_, b, reduced)
-                                                  : trilinear_float32_repeat<TexelLayout::Tiled>(*pyramid_, b, reduced);
+    __m128 v = bilinear_fast(fast_[size_t(b.fine)], reduced);
+    if (b.t != 0.0) v = lerp(v, bilinear_fast(fast_[size_t(b.coarse)], reduced), _mm_set1_ps(float(b.t)));
+    Texel out;
+    _mm_storeu_ps(&out.x, v);
+    return out;
   }
   return at_levels(b, reduce_uv(uv, wrap_), stats);
 }

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "texture/filter.h"
+#include "texture/level_parts.h"
 #include "texture/lod.h"
 #include "texture/texture.h"
 
@@ -73,8 +74,17 @@ class TrilinearFilter final : public TextureFilter {
   TexturePtr tex_;
   const MipPyramid* pyramid_;
   WrapMode wrap_;
-  std::optional<TexelLayout> fast_layout_;  // every level float32 in this layout, repeat wrap: the fast path
-  int levels_;                              // pyramid_->levels(), kept (a division by sizeof(Image) a lookup)
+  // The fast path's levels (every level float32, repeat wrap; empty otherwise): texels, size and the
+  // address tables of texture/level_parts.h, one cache line a level.
+  struct FastLevel {
+    const Texel* texels;
+    double width, height;
+    const uint32_t* rows;
+    const uint32_t* cols;
+  };
+  std::vector<RepeatParts> parts_;
+  std::vector<FastLevel> fast_;
+  int levels_;  // pyramid_->levels(), kept (a division by sizeof(Image) a lookup)
 };
 
 }  // namespace tt

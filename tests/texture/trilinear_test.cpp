@@ -96,17 +96,20 @@ TEST(Lod, Log2NormalIsWithinItsRoundingBudgetOfLog2) {
 TEST(Trilinear, FastPathGivesTheGeneralPathsBits) {
   // Float32 levels under repeat wrap take a path of their own unless statistics are asked for; both must
   // give the same bits (the same operations in the same order), in both layouts, including footprints of
-  // zero, huge and NaN width and uv far outside [0, 1].
+  // zero, huge and NaN width, uv far outside [0, 1], and the coordinates whose reduction lands on 0 or 1
+  // (-1e-20 reduces to exactly 1: the fast path's address tables must reach x0 + 1 = W there).
   TexturePtr tex = make_texture(test::random_image(67, 45, 11));
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> uv(-3.0, 3.0), e(-12.0, 4.0);
+  const double edges[] = {-1e-20, -0.0, 0.0, 1.0, -1.0, 2.0, std::nextafter(1.0, 0.0), 1e-300, -1e-300};
   for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled}) {
     FilterOptions o;
     o.texel_layout = layout;
     TrilinearFilter f(tex, o);
     for (int i = 0; i < 3000; ++i) {
       const double w = i % 100 == 0 ? 0.0 : i % 100 == 1 ? 1e300 : i % 100 == 2 ? std::nan("") : std::exp2(e(rng));
-      const Footprint fp{{uv(rng), uv(rng)}, {w, 0.3 * w}, {-0.2 * w, 0.7 * w}};
+      Footprint fp{{uv(rng), uv(rng)}, {w, 0.3 * w}, {-0.2 * w, 0.7 * w}};
+      if (i < 81) fp.uv = {edges[i % 9], edges[i / 9]};
       LookupStats st;
       const Texel general = f.lookup(fp, &st), fast = f.lookup(fp, nullptr);
       for (int c = 0; c < 4; ++c) ASSERT_EQ(std::memcmp(&general[c], &fast[c], sizeof(float)), 0) << i << " " << c;
