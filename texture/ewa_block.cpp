@@ -58,7 +58,7 @@ void ewa_block_scalar(const simd::EwaBlockView& v, simd::EwaBlockSum& out) {
   // bits (a line of at most 8 positions is one chunk, its inside bits one byte).
   simd::EwaLine lines[simd::kEwaBlockMax];
   for (int o = 0; o < v.n_outer; ++o)
-    lines[o] = {v.texels + o * v.outer_stride, v.inner_stride, v.n_inner, v.d0, v.e0 + float(o)};
+    lines[o] = {v.texels + o * v.outer_stride, v.inner_stride, v.n_inner, v.d0, v.e0 + float(o), nullptr};
   simd::EwaLinesView lv{lines, v.n_outer, v.a, v.b, v.c, v.exp2_scale, v.edge, out.inside};
   ewa_lines_scalar(lv, out);
 }
@@ -85,7 +85,7 @@ void ewa_lines_scalar(const simd::EwaLinesView& v, simd::EwaBlockSum& out) {
         bits |= unsigned(in) << k;
         if (k >= used) continue;
         for (int ch = 0; ch < 4; ++ch) {
-          const float texel = j + k < line.count ? line.texels[(j + k) * line.stride + ch] : 0.0f;
+          const float texel = j + k < line.count ? simd::ewa_texel(line, j + k)[ch] : 0.0f;
           acc[k][ch] += in ? w * texel : 0.0f;
         }
       }

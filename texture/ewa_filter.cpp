@@ -23,9 +23,14 @@ EwaFilter::EwaFilter(TexturePtr tex, const FilterOptions& opt)
       edge_(ewa_block_edge(exp2_scale_)),  // weights fall to 0 at r = 1: no pop as a texel enters
       block_kernel_(ewa_block_kernel(active_simd_path())),
       lines_kernel_(ewa_lines_kernel(active_simd_path())) {
-  for (int k = 0; k < pyramid_->levels(); ++k)
-    level_scale_.emplace_back(double(pyramid_->level(k).width) / tex_->width(),
-                              double(pyramid_->level(k).height) / tex_->height());
+  for (int k = 0; k < pyramid_->levels(); ++k) {
+    const Image& img = pyramid_->level(k);
+    level_scale_.emplace_back(double(img.width) / tex_->width(), double(img.height) / tex_->height());
+    // Tiled float32 lines are read in place through the level's parts (only the entries inside the level,
+    // which do not depend on the wrap); row-major ones by stride.
+    const bool tables = img.layout == TexelLayout::Tiled && img.format == TexelFormat::Float32;
+    parts_.push_back(tables ? repeat_parts(img) : std::nullopt);
+  }
 }
 
 
@@ -70,6 +75,7 @@ EwaFilter::Scan EwaFilter::scan(int level, glm::dvec2 uv, glm::dvec2 reduced, co
   s.img = &img;
   s.uv = uv;
   s.by_columns = e.yy > e.xx;
+  s.parts = parts_[size_t(level)] ? &*parts_[size_t(level)] : nullptr;
   s.a = s.by_columns ? C : A;
   s.B = B;
   s.c = s.by_columns ? A : C;
@@ -140,7 +146,13 @@ void EwaFilter::block_sum(const Scan& s, simd::EwaBlockSum& r) const {
   v.exp2_scale = exp2_scale_;
   v.edge = edge_;
   alignas(32) float box[simd::kEwaBlockMax * simd::kEwaBlockMax * 4];
-  if (img.format == TexelFormat::Float32 && img.layout == TexelLayout::RowMajor) {  // read in place
+  if (s.parts) {  // tiled float32, in place: the box as lines through the parts (the block kernel's bits)
+    const uint32_t* inner = (by_columns ? s.parts->rows : s.parts->cols).data() + 1 + s.i0;
+    simd::EwaLine lines[simd::kEwaBlockMax];
+    for (int o = 0; o < n_outer; ++o)
+      lines[o] = {&img.texels[s.outer_part(s.o0 + o)].x, 4, n_inner, v.d0, v.e0 + float(o), inner};
+    lines_kernel_({lines, n_outer, v.a, v.b, v.c, v.exp2_scale, v.edge, r.inside}, r);
+  } else if (img.format == TexelFormat::Float32 && img.layout == TexelLayout::RowMajor) {  // read in place
     const ptrdiff_t row = 4 * ptrdiff_t(img.width);
     v.texels = &img.texels[s.outer_part(s.o0) + s.inner_part(s.i0)].x;
     v.inner_stride = by_columns ? row : 4;
@@ -157,7 +169,7 @@ void EwaFilter::block_sum(const Scan& s, simd::EwaBlockSum& r) const {
     v.inner_stride = 4;
     v.outer_stride = 4 * simd::kEwaBlockMax;
   }
-  block_kernel_(v, r);
+  if (!s.parts) block_kernel_(v, r);
   if (detail::active_counter == nullptr) [[likely]]
     return;
   for (int o = 0; o < n_outer; ++o)  // counting mode: the texels inside the ellipse, as the line scan notes them
@@ -187,8 +199,8 @@ struct LineScratch {
 void EwaFilter::line_sum(const Scan& s, simd::EwaBlockSum& r) const {
   const Image& img = *s.img;
   const double a = s.a, B = s.B, c = s.c, ci = s.ci, co = s.co, inv_a = 1.0 / a;
-  // In place: row-major float32 lines inside the level. Everything else (wrapped lines, black ones,
-  // tiled or packed levels) is copied, decoded, first: the kernel then sums the same values in the same
+  // In place: float32 lines inside the level (row-major by stride, tiled through the level's parts).
+  // Everything else (wrapped lines, black ones, packed levels) is copied, decoded, first: the kernel then sums the same values in the same
   // order whatever the storage.
   const bool in_place = img.format == TexelFormat::Float32 && img.layout == TexelLayout::RowMajor;
   const ptrdiff_t in_place_stride = s.by_columns ? 4 * ptrdiff_t(img.width) : 4;
@@ -217,6 +229,10 @@ void EwaFilter::line_sum(const Scan& s, simd::EwaBlockSum& r) const {
     if (in_place && oi >= 0 && inside) {
       line.texels = &img.texels[s.outer_part(oi) + s.inner_part(i0)].x;
       line.stride = in_place_stride;
+    } else if (s.parts && oi >= 0 && inside) {  // tiled float32: the line's base and its parts
+      line.texels = &img.texels[s.outer_part(oi)].x;
+      line.stride = 4;
+      line.offsets = (s.by_columns ? s.parts->rows : s.parts->cols).data() + 1 + i0;
     } else {
       const size_t at = x.copies.size();
       x.copies.resize(at + 4 * size_t(line.count), 0.0f);  // black texels stay 0

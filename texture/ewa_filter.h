@@ -53,10 +53,12 @@
 // copied (and decoded) first, so every layout, storage and counting mode sums the same values in the
 // same order (tests/texture/texel_layout_test.cpp), and the choice between box and span depends on
 // geometry only.
+#include <optional>
 #include <vector>
 
 #include "texture/ewa_block.h"
 #include "texture/filter.h"
+#include "texture/level_parts.h"
 #include "texture/texture.h"
 
 namespace tt {
@@ -82,6 +84,7 @@ class EwaFilter final : public TextureFilter {
     double box_texels;  // texels in the bounding box (with the reconstruction term), for the cap
     Wrap wrap_inner, wrap_outer;
     bool by_columns;
+    const RepeatParts* parts;  // a float32 tiled level's address tables (read in place), else null
     // A texel's index in the level is outer_part(line) + inner_part(position along it).
     size_t outer_part(int64_t o) const { return by_columns ? img->col_part(o) : img->row_part(o); }
     size_t inner_part(int64_t i) const { return by_columns ? img->row_part(i) : img->col_part(i); }
@@ -116,6 +119,7 @@ class EwaFilter final : public TextureFilter {
   EwaBlockKernel block_kernel_;
   EwaLinesKernel lines_kernel_;
   std::vector<glm::dvec2> level_scale_;  // level k's size over level 0's, per axis
+  std::vector<std::optional<RepeatParts>> parts_;  // per level: the tables of a float32 tiled level
 };
 
 }  // namespace tt

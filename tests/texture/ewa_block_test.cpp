@@ -160,9 +160,11 @@ TEST(EwaBlock, Avx2KernelEqualsScalarBitForBit) {
 }
 
 // Lines of any length and start: n lines of 1-40 positions about a random ellipse's centre, each with its
-// own texels (stride 4 or strided), `inside` bytes requested.
+// own texels (stride 4, strided, or through offsets as a tiled level's lines are read), `inside` bytes
+// requested.
 struct Lines {
   std::vector<std::vector<float>> texels;
+  std::vector<std::vector<uint32_t>> offsets;
   std::vector<simd::EwaLine> lines;
   std::vector<uint8_t> inside;
   double alpha;
@@ -190,12 +192,20 @@ Lines random_lines(std::mt19937& rng, int n) {
   for (int l = 0; l < n; ++l) {
     simd::EwaLine line{};
     line.count = 1 + int(rng() % 40);
-    line.stride = rng() % 2 ? 4 : 12;
+    const unsigned mode = rng() % 3;  // 0: stride 4, 1: stride 12, 2: offsets
+    line.stride = mode == 1 ? 12 : 4;
     line.d0 = float(-0.5 * line.count + 2.0 * u(rng) - 1.0);
     line.e = float(8.0 * u(rng) - 4.0);
-    ls.texels.emplace_back(size_t(line.stride * line.count));
+    ls.texels.emplace_back(size_t(line.stride * line.count) * (mode == 2 ? 3 : 1));
     for (float& t : ls.texels.back()) t = float(u(rng) * 4.0 - 1.0);
     line.texels = ls.texels.back().data();
+    ls.offsets.emplace_back();
+    if (mode == 2) {  // distinct texels in a scrambled order, as Morton parts are
+      for (uint32_t k = 0; k < uint32_t(3 * line.count); ++k) ls.offsets.back().push_back(k);
+      std::shuffle(ls.offsets.back().begin(), ls.offsets.back().end(), rng);
+      ls.offsets.back().resize(size_t(line.count));
+      line.offsets = ls.offsets.back().data();
+    }
     ls.lines.push_back(line);
     bytes += size_t(line.count + 7) / 8;
   }
@@ -214,6 +224,10 @@ TEST(EwaLines, Avx2KernelEqualsScalarBitForBit) {
   for (int trial = 0; trial < 2000; ++trial) {
     Lines a = random_lines(rng, 1 + trial % 12);
     Lines b = a;
+    for (size_t l = 0; l < b.lines.size(); ++l) {
+      b.lines[l].texels = b.texels[l].data();
+      if (b.lines[l].offsets) b.lines[l].offsets = b.offsets[l].data();
+    }
     b.v.lines = b.lines.data();
     b.v.inside = b.inside.data();
     simd::EwaBlockSum ra, rb;
@@ -272,9 +286,10 @@ TEST(EwaLines, SumsAreTheWeightedTexelsInside) {
         ++count;
         const double w = std::exp(-ls.alpha * std::max(0.0, double(r2))) - std::exp(-ls.alpha);
         wsum += w;
+        const float* t = line.offsets ? line.texels + 4 * line.offsets[k] : line.texels + k * line.stride;
         for (int ch = 0; ch < 4; ++ch) {
-          sum[ch] += w * line.texels[k * line.stride + ch];
-          mag[ch] += std::abs(w * line.texels[k * line.stride + ch]);
+          sum[ch] += w * t[ch];
+          mag[ch] += std::abs(w * t[ch]);
         }
       }
     }

@@ -25,6 +25,13 @@ __m256 load_pair(const float* first, ptrdiff_t inner_stride, bool second) {
   return _mm256_insertf128_ps(_mm256_castps128_ps256(lo), _mm_loadu_ps(first + inner_stride), 1);
 }
 
+// The same through a line's offsets: positions k and k + 1, the second zero past the line's end.
+__m256 load_pair_at(const tt::simd::EwaLine& line, int k, bool second) {
+  const __m128 lo = _mm_loadu_ps(line.texels + 4 * ptrdiff_t(line.offsets[k]));
+  if (!second) return _mm256_zextps128_ps256(lo);
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(lo), _mm_loadu_ps(line.texels + 4 * ptrdiff_t(line.offsets[k + 1])), 1);
+}
+
 // The summed pairs s (texel lanes 2p in the low half, 2p + 1 in the high one) and the weight lanes, combined
 // as ewa_block.cpp's combine_lanes combines them.
 void finish(__m256 s, __m256 wacc, int count, tt::simd::EwaBlockSum& out) {
@@ -109,6 +116,7 @@ void block_any(const EwaBlockView& v, EwaBlockSum& out) {
 
 // One chunk's weights (positions j .. j + 7 of a line) into the pair accumulators; returns the inside bits.
 // `remaining` (1 .. 8) positions of the chunk are in the line.
+template <bool kOffsets>
 inline int lines_chunk(const tt::simd::EwaLinesView& v, const tt::simd::EwaLine& line, int j, __m256 be, __m256 ce,
                        __m256 acc[4], __m256& wacc) {
   const __m256 lane = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
@@ -129,7 +137,8 @@ inline int lines_chunk(const tt::simd::EwaLinesView& v, const tt::simd::EwaLine&
   const float* first = line.texels + ptrdiff_t(j) * step;
   for (int p = 0; p < pairs; ++p) {
     const __m256i spread = _mm256_setr_epi32(2 * p, 2 * p, 2 * p, 2 * p, 2 * p + 1, 2 * p + 1, 2 * p + 1, 2 * p + 1);
-    const __m256 tex = load_pair(first + 2 * p * step, step, 2 * p + 1 < remaining);
+    const __m256 tex = kOffsets ? load_pair_at(line, j + 2 * p, 2 * p + 1 < remaining)
+                                : load_pair(first + 2 * p * step, step, 2 * p + 1 < remaining);
     const __m256 prod = _mm256_and_ps(_mm256_mul_ps(_mm256_permutevar8x32_ps(w, spread), tex),
                                       _mm256_permutevar8x32_ps(in, spread));
     acc[p] = _mm256_add_ps(acc[p], prod);
@@ -152,7 +161,8 @@ void ewa_lines_avx2(const EwaLinesView& v, EwaBlockSum& out) {
     const float be = v.b * line.e, ce = (v.c * line.e) * line.e;
     const __m256 bev = _mm256_set1_ps(be), cev = _mm256_set1_ps(ce);
     for (int j = 0; j < line.count; j += 8) {
-      const int bits = lines_chunk(v, line, j, bev, cev, acc, wacc);
+      const int bits = line.offsets ? lines_chunk<true>(v, line, j, bev, cev, acc, wacc)
+                                    : lines_chunk<false>(v, line, j, bev, cev, acc, wacc);
       if (inside) *inside++ = uint8_t(bits);
       count += __builtin_popcount(unsigned(bits));
     }

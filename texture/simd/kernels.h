@@ -102,11 +102,19 @@ void ewa_block_avx2(const EwaBlockView& v, EwaBlockSum& out);
 // line is d = d0 + k along it and e across; the sums are the block kernel's, position k accumulating in
 // lane k mod 8, so a set of lines of equal d0 and at most 8 positions gives the block kernel's bits.
 struct EwaLine {
-  const float* texels;  // the line's first position, 4 floats a texel
-  ptrdiff_t stride;     // floats from a position to the next
+  const float* texels;  // the line's first position, 4 floats a texel (with offsets: the line's base)
+  ptrdiff_t stride;     // floats from a position to the next (without offsets)
   int32_t count;        // positions, >= 1
   float d0, e;
+  // Null, or position k's texel at texels + 4 offsets[k]: a line of a tiled level read in place, the
+  // offsets its column (or row) parts (texture/level_parts.h). The texels summed are the same.
+  const uint32_t* offsets = nullptr;
 };
+
+// Position k's first float.
+inline const float* ewa_texel(const EwaLine& line, int k) {
+  return line.offsets ? line.texels + 4 * ptrdiff_t(line.offsets[k]) : line.texels + ptrdiff_t(k) * line.stride;
+}
 
 struct EwaLinesView {
   const EwaLine* lines;
