@@ -15,13 +15,14 @@ AnisoFilter::Probes AnisoFilter::probes(const Footprint& fp) const {
   const int w = tex_->width(), h = tex_->height();
   const FootprintAxes ax = footprint_axes(fp, w, h);
   Probes pr;
-  pr.lod = lod_from_width(ax.major);  // -inf for J = 0, +inf for NaN / inf
   if (ax.finite() && ax.major > 0.0) {
     const double ratio = ax.minor > 0.0 ? ax.major / ax.minor : std::numeric_limits<double>::infinity();
     // A ratio within 1e-9 of an integer is that integer: the closed-form axes carry ~1e-15 of rounding,
     // and a rotated 4:1 footprint must not get 5 probes.
     pr.n = ratio >= double(max_aniso_) ? max_aniso_ : std::max(1, int(std::ceil(ratio * (1.0 - 1e-9))));
-    pr.lod = std::log2(ax.major / pr.n);
+    pr.lod = log2_any(ax.major / pr.n);  // lod.h's table log2: no libm call (8 % of a lookup's profile)
+  } else {
+    pr.lod = lod_from_width(ax.major);  // -inf for J = 0, +inf for NaN / inf
   }
   if (pr.n > 1) pr.axis_uv = ax.major * ax.major_dir / glm::dvec2(w, h);
   return pr;
@@ -37,9 +38,7 @@ Texel AnisoFilter::lookup(const Footprint& fp, LookupStats* stats) const {
     stats->texels += (b.t > 0.0 ? 8LL : 4LL) * pr.n;
   }
   if (pr.n == 1) return trilinear_.at_lod(fp.uv, pr.lod, nullptr);
-  glm::dvec4 sum(0.0);
-  for (int k = 0; k < pr.n; ++k) sum += glm::dvec4(trilinear_.at_lod(probe_uv(fp, pr, k), pr.lod, nullptr));
-  return Texel(sum / double(pr.n));
+  return Texel(trilinear_.sum_along(fp.uv, pr.axis_uv, pr.n, pr.lod) / double(pr.n));
 }
 
 }  // namespace tt

@@ -33,7 +33,7 @@ class AnisoFilter final : public TextureFilter {
   };
   Probes probes(const Footprint& fp) const;
   static glm::dvec2 probe_uv(const Footprint& fp, const Probes& pr, int k) {
-    return fp.uv + ((k + 0.5) / pr.n - 0.5) * pr.axis_uv;
+    return probe_point(fp.uv, pr.axis_uv, k, pr.n);
   }
   const TrilinearFilter& trilinear() const { return trilinear_; }
 

@@ -48,30 +48,35 @@ namespace {
 inline __m128 load(const Texel& t) { return _mm_loadu_ps(&t.x); }
 inline __m128 lerp(__m128 a, __m128 b, __m128 t) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), t)); }
 
-// floor(x) for x in [-1, 2^62]: truncation and one compare (std::floor is a long sequence in the baseline
-// x86-64 build, which has no SSE4.1 rounding instruction). The same value: x here is never -0 (see below).
-inline int64_t floor_to_index(double x) {
-  const auto t = int64_t(x);  // towards zero
-  return t - int64_t(double(t) > x);
+// reduce_uv's repeat branch on both axes (the fast path's wrap), without the switch, in one SSE2 register
+// (u low). Tried: the reduction itself in packed lanes (a truncation pair, a compare and a range check);
+// the trilinear lookup got slower (33.4 -> 38.7 us per 1024 on the plane set), the aniso one faster
+// (185 -> 177), against 29.5 and 171 for this.
+inline __m128d reduce_repeat(glm::dvec2 uv) {
+  return _mm_set_pd(reduce_coordinate(uv.y, Wrap::Repeat), reduce_coordinate(uv.x, Wrap::Repeat));
 }
 
-// Bilinear at reduced uv on a fast level: sample_bilinear_reduced's operations in its order (the same bits;
-// tests/texture/texel_layout_test.cpp compares the two layouts and texel_format_test float32 with the
-// general path of the other formats), without the branches other storages and wrap modes need. The
-// level's tables (texture/level_parts.h) give both rows and both columns, wrapped, in either layout.
+// Bilinear at reduced (u, v) on a fast level: sample_bilinear_reduced's operations in its order, both axes
+// at once in SSE2 lanes (the same bits: tests/texture/trilinear_test.cpp compares this path with the
+// general one, tests/texture/texel_layout_test.cpp the two layouts), without the branches other storages
+// and wrap modes need. The level's tables (texture/level_parts.h) give both rows and both columns,
+// wrapped, in either layout.
 template <class Level>
-inline __m128 bilinear_fast(const Level& l, glm::dvec2 reduced) {
-  // reduced in [0, 1], so x in [-0.5, W - 0.5], and x = -0 would need reduced.x * W = -0.5.
-  const double x = reduced.x * l.width - 0.5, y = reduced.y * l.height - 0.5;
-  const int64_t x0 = floor_to_index(x), y0 = floor_to_index(y);
-  const double fx = double(x0), fy = double(y0);
-  const float tx = float(x - fx), ty = float(y - fy);
+inline __m128 bilinear_fast(const Level& l, __m128d reduced) {
+  // reduced in [0, 1], so x in [-0.5, W - 0.5] (W < 2^31: int32 lanes hold its floor).
+  const __m128d xy = _mm_sub_pd(_mm_mul_pd(reduced, _mm_loadu_pd(&l.width)), _mm_set1_pd(0.5));
+  const __m128i t = _mm_cvttpd_epi32(xy);  // towards zero
+  const __m128d below = _mm_cmpgt_pd(_mm_cvtepi32_pd(t), xy);
+  // floor: t - 1 where t > x (the mask's low words are -1 there)
+  const __m128i i0 = _mm_add_epi32(t, _mm_shuffle_epi32(_mm_castpd_si128(below), _MM_SHUFFLE(3, 3, 2, 0)));
+  const __m128 f = _mm_cvtpd_ps(_mm_sub_pd(xy, _mm_cvtepi32_pd(i0)));  // (tx, ty, 0, 0)
+  const int x0 = _mm_cvtsi128_si32(i0), y0 = _mm_cvtsi128_si32(_mm_srli_si128(i0, 4));
   const Texel* row_a = l.texels + l.rows[y0 + 1];
   const Texel* row_b = l.texels + l.rows[y0 + 2];
   const uint32_t ca = l.cols[x0 + 1], cb = l.cols[x0 + 2];
-  const __m128 vx = _mm_set1_ps(tx);
+  const __m128 vx = _mm_shuffle_ps(f, f, 0x00);
   const __m128 top = lerp(load(row_a[ca]), load(row_a[cb]), vx), bottom = lerp(load(row_b[ca]), load(row_b[cb]), vx);
-  return lerp(top, bottom, _mm_set1_ps(ty));
+  return lerp(top, bottom, _mm_shuffle_ps(f, f, 0x55));
 }
 
 }  // namespace
@@ -101,8 +106,7 @@ Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) con
   const LevelBlend b = blend_levels(lod, levels_);
   // The counting mode needs every read through note_read, and statistics the general path's bookkeeping.
   if (!fast_.empty() && !stats && !detail::active_counter) [[likely]] {
-    // reduce_uv's repeat branch on both axes (the fast path's wrap), without the switch.
-    const glm::dvec2 reduced{reduce_coordinate(uv.x, Wrap::Repeat), reduce_coordinate(uv.y, Wrap::Repeat)};
+    const __m128d reduced = reduce_repeat(uv);
     __m128 v = bilinear_fast(fast_[size_t(b.fine)], reduced);
     if (b.t != 0.0) v = lerp(v, bilinear_fast(fast_[size_t(b.coarse)], reduced), _mm_set1_ps(float(b.t)));
     Texel out;
@@ -110,6 +114,30 @@ Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) con
     return out;
   }
   return at_levels(b, reduce_uv(uv, wrap_), stats);
+}
+
+glm::dvec4 TrilinearFilter::sum_along(glm::dvec2 uv, glm::dvec2 axis, int n, double lod) const {
+  const LevelBlend b = blend_levels(lod, levels_);
+  if (!fast_.empty() && !detail::active_counter) [[likely]] {
+    const FastLevel &fine = fast_[size_t(b.fine)], &coarse = fast_[size_t(b.coarse)];
+    const __m128 t = _mm_set1_ps(float(b.t));
+    // glm's dvec4 += dvec4(Texel), two lanes at a time: each float widened exactly, each sum one rounding.
+    __m128d lo = _mm_setzero_pd(), hi = _mm_setzero_pd();
+    for (int k = 0; k < n; ++k) {
+      const __m128d reduced = reduce_repeat(probe_point(uv, axis, k, n));
+      __m128 v = bilinear_fast(fine, reduced);
+      if (b.t != 0.0) v = lerp(v, bilinear_fast(coarse, reduced), t);
+      lo = _mm_add_pd(lo, _mm_cvtps_pd(v));
+      hi = _mm_add_pd(hi, _mm_cvtps_pd(_mm_movehl_ps(v, v)));
+    }
+    glm::dvec4 sum;
+    _mm_storeu_pd(&sum.x, lo);
+    _mm_storeu_pd(&sum.z, hi);
+    return sum;
+  }
+  glm::dvec4 sum(0.0);
+  for (int k = 0; k < n; ++k) sum += glm::dvec4(at_levels(b, reduce_uv(probe_point(uv, axis, k, n), wrap_), nullptr));
+  return sum;
 }
 
 // Out of line, so the fast path above keeps its registers to itself.

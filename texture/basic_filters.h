@@ -55,6 +55,11 @@ class MipNearestFilter final : public TextureFilter {
   WrapMode wrap_;
 };
 
+// Point k of n spread evenly along `axis` (its full length) about uv: (k + 1/2) / n - 1/2 of the way.
+inline glm::dvec2 probe_point(glm::dvec2 uv, glm::dvec2 axis, int k, int n) {
+  return uv + ((k + 0.5) / n - 0.5) * axis;
+}
+
 class TrilinearFilter final : public TextureFilter {
  public:
   TrilinearFilter(TexturePtr tex, const FilterOptions& opt);
@@ -64,6 +69,9 @@ class TrilinearFilter final : public TextureFilter {
 
   // Trilinear at an explicit lod: the building block of the anisotropic probes.
   Texel at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const;
+  // The sum, in double and in the order k = 0 .. n-1, of at_lod(probe_point(uv, axis, k, n), lod): the
+  // anisotropic probes with the level choice made once.
+  glm::dvec4 sum_along(glm::dvec2 uv, glm::dvec2 axis, int n, double lod) const;
   const MipPyramid& pyramid() const { return *pyramid_; }
   WrapMode wrap() const { return wrap_; }
 
@@ -78,7 +86,7 @@ class TrilinearFilter final : public TextureFilter {
   // address tables of texture/level_parts.h, one cache line a level.
   struct FastLevel {
     const Texel* texels;
-    double width, height;
+    double width, height;  // adjacent: the bilinear read loads them as one SSE2 pair
     const uint32_t* rows;
     const uint32_t* cols;
   };

@@ -62,6 +62,13 @@ inline double lod_from_width(double width_texels) {
   return (kLog2Table.log2_c[i] + e) + r * p;
 }
 
+// log2 of any double: log2_normal for the positive normal finite ones, std::log2 (libm) for the rest
+// (0, subnormals, inf, NaN, negatives).
+[[gnu::always_inline]] inline double log2_any(double x) {
+  if (x >= std::numeric_limits<double>::min() && x <= std::numeric_limits<double>::max()) return log2_normal(x);
+  return std::log2(x);
+}
+
 // lod_from_width(footprint_width_texels(fp, w, h)) from the squared width: log2(|a|^2) / 2 skips both
 // square roots and differs from log2(|a|) by rounding alone (~1e-16). Zero, NaN and infinite widths give
 // what lod_from_width gives; squared widths that overflow (widths > 1e154) or underflow (< 1e-154) give

@@ -1,10 +1,13 @@
 // The GPU-style anisotropic filter: probe count and level from the singular values of J.
 #include <cmath>
+#include <cstring>
+#include <random>
 
 #include <gtest/gtest.h>
 
 #include "tests/support/random_image.h"
 #include "texture/aniso_filter.h"
+#include "texture/cache_lines.h"
 #include "texture/footprint_axes.h"
 
 namespace tt {
@@ -28,6 +31,32 @@ TEST(FootprintAxes, ShearedNeedleHasATinyMinorAxis) {
   FootprintAxes ax = footprint_axes(fp, 64, 64);
   EXPECT_NEAR(ax.major * ax.minor, 8 * 0.01, 1e-12);  // s1 * s2 = |det M|
   EXPECT_NEAR(ax.major, std::sqrt(128.0), 1e-3);     // the diagonal of the (degenerate) parallelogram
+}
+
+TEST(Aniso, FastProbeSumsGiveTheGeneralPathsBits) {
+  // Float32 levels under repeat wrap sum the probes on a path of their own; counting mode takes the general
+  // one (every read through note_read). Both must give the same bits, in both layouts, for footprints of
+  // every ratio up to past the clamp, at probe points far outside [0, 1] and at ones that reduce to 0 or 1.
+  TexturePtr tex = make_texture(test::random_image(67, 45, 13));
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> uv(-3.0, 3.0), e(-8.0, 2.0), turn(0.0, 6.283185307179586), ratio(1.0, 24.0);
+  for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled}) {
+    FilterOptions o;
+    o.texel_layout = layout;
+    AnisoFilter f(tex, o);
+    for (int i = 0; i < 3000; ++i) {
+      const double minor = std::exp2(e(rng)), major = minor * ratio(rng), a = turn(rng);
+      Footprint fp{{uv(rng), uv(rng)}, {major * std::cos(a), major * std::sin(a)}, {-minor * std::sin(a), minor * std::cos(a)}};
+      if (i % 50 == 0) fp.uv = {-1e-20, 1.0};
+      const Texel fast = f.lookup(fp, nullptr);
+      Texel general;
+      {
+        CacheLineCounter counting;
+        general = f.lookup(fp, nullptr);
+      }
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(std::memcmp(&general[c], &fast[c], sizeof(float)), 0) << i << " " << c;
+    }
+  }
 }
 
 TEST(Aniso, ProbeCountAndLevelFollowTheRatio) {

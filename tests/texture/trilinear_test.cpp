@@ -93,6 +93,16 @@ TEST(Lod, Log2NormalIsWithinItsRoundingBudgetOfLog2) {
   RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
+TEST(Lod, Log2AnyTakesTheTableForNormalsAndLibmForTheRest) {
+  for (double x : {1.0, 3.7, 1e-300, 1e300, std::numeric_limits<double>::min(), std::numeric_limits<double>::max()})
+    EXPECT_EQ(log2_any(x), log2_normal(x)) << x;
+  const double rest[] = {0.0, -0.0, std::numeric_limits<double>::denorm_min(), 1e-310,
+                         std::numeric_limits<double>::infinity()};
+  for (double x : rest) EXPECT_EQ(log2_any(x), std::log2(x)) << x;
+  EXPECT_TRUE(std::isnan(log2_any(std::nan(""))));
+  EXPECT_TRUE(std::isnan(log2_any(-1.0)));
+}
+
 TEST(Trilinear, FastPathGivesTheGeneralPathsBits) {
   // Float32 levels under repeat wrap take a path of their own unless statistics are asked for; both must
   // give the same bits (the same operations in the same order), in both layouts, including footprints of
