@@ -71,9 +71,9 @@ inline __m128 bilinear_fast(const Level& l, __m128d reduced) {
   const __m128i i0 = _mm_add_epi32(t, _mm_shuffle_epi32(_mm_castpd_si128(below), _MM_SHUFFLE(3, 3, 2, 0)));
   const __m128 f = _mm_cvtpd_ps(_mm_sub_pd(xy, _mm_cvtepi32_pd(i0)));  // (tx, ty, 0, 0)
   const int x0 = _mm_cvtsi128_si32(i0), y0 = _mm_cvtsi128_si32(_mm_srli_si128(i0, 4));
-  const Texel* row_a = l.texels + l.rows[y0 + 1];
-  const Texel* row_b = l.texels + l.rows[y0 + 2];
-  const uint32_t ca = l.cols[x0 + 1], cb = l.cols[x0 + 2];
+  const Texel* row_a = l.texels + l.rows[y0];
+  const Texel* row_b = l.texels + l.rows[y0 + 1];
+  const uint32_t ca = l.cols[x0], cb = l.cols[x0 + 1];
   const __m128 vx = _mm_shuffle_ps(f, f, 0x00);
   const __m128 top = lerp(load(row_a[ca]), load(row_a[cb]), vx), bottom = lerp(load(row_b[ca]), load(row_b[cb]), vx);
   return lerp(top, bottom, _mm_shuffle_ps(f, f, 0x55));
@@ -88,7 +88,7 @@ TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
   if (wrap_.u != Wrap::Repeat || wrap_.v != Wrap::Repeat) return;
   for (int i = 0; i < levels_; ++i) {
     const Image& img = pyramid_->level(i);
-    std::optional<RepeatParts> p = img.format == TexelFormat::Float32 ? repeat_parts(img) : std::nullopt;
+    std::optional<LevelParts> p = img.format == TexelFormat::Float32 ? level_parts(img, wrap_) : std::nullopt;
     if (!p) {
       parts_.clear();
       return;
@@ -97,8 +97,8 @@ TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
   }
   for (int i = 0; i < levels_; ++i) {
     const Image& img = pyramid_->level(i);
-    fast_.push_back({img.texels.data(), double(img.width), double(img.height), parts_[size_t(i)].rows.data(),
-                     parts_[size_t(i)].cols.data()});
+    fast_.push_back({img.texels.data(), double(img.width), double(img.height), parts_[size_t(i)].row0(),
+                     parts_[size_t(i)].col0()});
   }
 }
 

@@ -87,10 +87,10 @@ class TrilinearFilter final : public TextureFilter {
   struct FastLevel {
     const Texel* texels;
     double width, height;  // adjacent: the bilinear read loads them as one SSE2 pair
-    const uint32_t* rows;
+    const uint32_t* rows;  // row(y) at rows[y], col(x) at cols[x] (LevelParts::row0, col0)
     const uint32_t* cols;
   };
-  std::vector<RepeatParts> parts_;
+  std::vector<LevelParts> parts_;
   std::vector<FastLevel> fast_;
   int levels_;  // pyramid_->levels(), kept (a division by sizeof(Image) a lookup)
 };

@@ -26,10 +26,9 @@ EwaFilter::EwaFilter(TexturePtr tex, const FilterOptions& opt)
   for (int k = 0; k < pyramid_->levels(); ++k) {
     const Image& img = pyramid_->level(k);
     level_scale_.emplace_back(double(img.width) / tex_->width(), double(img.height) / tex_->height());
-    // Tiled float32 lines are read in place through the level's parts (only the entries inside the level,
-    // which do not depend on the wrap); row-major ones by stride.
-    const bool tables = img.layout == TexelLayout::Tiled && img.format == TexelFormat::Float32;
-    parts_.push_back(tables ? repeat_parts(img) : std::nullopt);
+    // Float32 lines are read in place: row-major ones inside the level by stride, every other one (tiled,
+    // or wrapping round the level) through the level's parts under the filter's wrap modes.
+    parts_.push_back(img.format == TexelFormat::Float32 ? level_parts(img, wrap_) : std::nullopt);
   }
 }
 
@@ -146,8 +145,9 @@ void EwaFilter::block_sum(const Scan& s, simd::EwaBlockSum& r) const {
   v.exp2_scale = exp2_scale_;
   v.edge = edge_;
   alignas(32) float box[simd::kEwaBlockMax * simd::kEwaBlockMax * 4];
-  if (s.parts) {  // tiled float32, in place: the box as lines through the parts (the block kernel's bits)
-    const uint32_t* inner = (by_columns ? s.parts->rows : s.parts->cols).data() + 1 + s.i0;
+  const bool tiled_in_place = s.parts && img.layout == TexelLayout::Tiled;
+  if (tiled_in_place) {  // tiled float32, in place: the box as lines through the parts (the block kernel's bits)
+    const uint32_t* inner = (by_columns ? s.parts->row0() : s.parts->col0()) + s.i0;
     simd::EwaLine lines[simd::kEwaBlockMax];
     for (int o = 0; o < n_outer; ++o)
       lines[o] = {&img.texels[s.outer_part(s.o0 + o)].x, 4, n_inner, v.d0, v.e0 + float(o), inner};
@@ -169,7 +169,7 @@ void EwaFilter::block_sum(const Scan& s, simd::EwaBlockSum& r) const {
     v.inner_stride = 4;
     v.outer_stride = 4 * simd::kEwaBlockMax;
   }
-  if (!s.parts) block_kernel_(v, r);
+  if (!tiled_in_place) block_kernel_(v, r);
   if (detail::active_counter == nullptr) [[likely]]
     return;
   for (int o = 0; o < n_outer; ++o)  // counting mode: the texels inside the ellipse, as the line scan notes them
@@ -199,10 +199,13 @@ struct LineScratch {
 void EwaFilter::line_sum(const Scan& s, simd::EwaBlockSum& r) const {
   const Image& img = *s.img;
   const double a = s.a, B = s.B, c = s.c, ci = s.ci, co = s.co, inv_a = 1.0 / a;
-  // In place: float32 lines inside the level (row-major by stride, tiled through the level's parts).
-  // Everything else (wrapped lines, black ones, packed levels) is copied, decoded, first: the kernel then sums the same values in the same
-  // order whatever the storage.
+  // In place: float32 lines, row-major ones inside the level by stride, the others (tiled, or wrapping
+  // round the level) through the level's parts (texture/level_parts.h). Copied, decoded, first: black
+  // lines, lines leaving a black axis or longer than the parts reach, and packed levels. The kernel then
+  // sums the same values in the same order whatever the storage.
   const bool in_place = img.format == TexelFormat::Float32 && img.layout == TexelLayout::RowMajor;
+  const uint32_t* inner0 = s.parts ? (s.by_columns ? s.parts->row0() : s.parts->col0()) : nullptr;
+  const bool inner_black = s.wrap_inner == Wrap::Black;
   const ptrdiff_t in_place_stride = s.by_columns ? 4 * ptrdiff_t(img.width) : 4;
   const bool counting = detail::active_counter != nullptr;
   thread_local LineScratch x;
@@ -229,10 +232,10 @@ void EwaFilter::line_sum(const Scan& s, simd::EwaBlockSum& r) const {
     if (in_place && oi >= 0 && inside) {
       line.texels = &img.texels[s.outer_part(oi) + s.inner_part(i0)].x;
       line.stride = in_place_stride;
-    } else if (s.parts && oi >= 0 && inside) {  // tiled float32: the line's base and its parts
-      line.texels = &img.texels[s.outer_part(oi)].x;
+    } else if (inner0 && oi >= 0 && (inside || (!inner_black && i0 >= -s.n_inner - 1 && i1 <= 2 * s.n_inner))) {
+      line.texels = &img.texels[s.outer_part(oi)].x;  // the line's base, its positions' parts from the table
       line.stride = 4;
-      line.offsets = (s.by_columns ? s.parts->rows : s.parts->cols).data() + 1 + i0;
+      line.offsets = inner0 + i0;
     } else {
       const size_t at = x.copies.size();
       x.copies.resize(at + 4 * size_t(line.count), 0.0f);  // black texels stay 0

@@ -84,7 +84,7 @@ class EwaFilter final : public TextureFilter {
     double box_texels;  // texels in the bounding box (with the reconstruction term), for the cap
     Wrap wrap_inner, wrap_outer;
     bool by_columns;
-    const RepeatParts* parts;  // a float32 tiled level's address tables (read in place), else null
+    const LevelParts* parts;  // a float32 level's address tables under the wrap modes, else null
     // A texel's index in the level is outer_part(line) + inner_part(position along it).
     size_t outer_part(int64_t o) const { return by_columns ? img->col_part(o) : img->row_part(o); }
     size_t inner_part(int64_t i) const { return by_columns ? img->row_part(i) : img->col_part(i); }
@@ -119,7 +119,7 @@ class EwaFilter final : public TextureFilter {
   EwaBlockKernel block_kernel_;
   EwaLinesKernel lines_kernel_;
   std::vector<glm::dvec2> level_scale_;  // level k's size over level 0's, per axis
-  std::vector<std::optional<RepeatParts>> parts_;  // per level: the tables of a float32 tiled level
+  std::vector<std::optional<LevelParts>> parts_;  // per level: the tables of a float32 level
 };
 
 }  // namespace tt

@@ -1,15 +1,19 @@
 #pragma once
-// A level's address parts (texture/texel_layout.h) as two tables, under repeat wrap: the bilinear read's
-// two rows and two columns become four loads from adjacent entries, with no multiply, no Morton bits and
-// no wrap compare.
+// A level's address parts (texture/texel_layout.h) as two tables, one entry per row and per column index
+// a reader can ask for after the texture's wrap modes, in either layout:
 //
-//   rows[y + 1] = row_part(y mod H)   for y in [-1, H]      (H + 2 entries)
-//   cols[x + 1] = col_part(x mod W)   for x in [-1, W]      (W + 2 entries)
+//   row(y) = row_part(wrap_index(y, H, wrap.v))   for y in [-H - 1, 2H]
+//   col(x) = col_part(wrap_index(x, W, wrap.u))   for x in [-W - 1, 2W]
 //
-// A reduced coordinate (wrap.h: in [0, 1]) puts a bilinear read's first index x0 = floor(u W - 1/2) in
-// [-1, W - 1], so its texels are cols[x0 + 1] and cols[x0 + 2], both in the table. Parts are stored in 32
-// bits (a level of 2^32 slots or more has no tables). Both layouts get them, so the fast paths read
-// either in the same instructions and differ only in where the texels lie.
+// Why that range: a coordinate reduced by reduce_coordinate (wrap.h) lies in [0, 1] (repeat), [0, 2]
+// (mirror) or [-1, 2] (clamp), so a bilinear read's first index floor(u W - 1/2) and the one after it stay
+// inside; and an EWA line (texture/ewa_filter.h) of at most 3W + 2 positions from any start in the range
+// reads its texels through a pointer into the table, wrapped, instead of copying them. For a black axis
+// only the entries of [0, n) are parts (outside, wrap_index has no texel; the entries there repeat the
+// clamp's and must not be read). Trilinear's fast bilinear read: four loads from two pairs of adjacent
+// entries, no multiply, no Morton bits and no wrap compare.
+//
+// Entries are 32-bit: a level of 2^32 slots or more has no tables (level_parts returns nothing).
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -18,18 +22,25 @@
 
 namespace tt {
 
-struct RepeatParts {
-  std::vector<uint32_t> rows;
-  std::vector<uint32_t> cols;
+struct LevelParts {
+  std::vector<uint32_t> rows;  // row(y) at rows[y + H + 1]
+  std::vector<uint32_t> cols;  // col(x) at cols[x + W + 1]
+  // Pointers to row(0) and col(0): index them with y or x in the ranges above.
+  const uint32_t* row0() const { return rows.data() + (rows.size() - 2) / 3 + 1; }
+  const uint32_t* col0() const { return cols.data() + (cols.size() - 2) / 3 + 1; }
 };
 
-inline std::optional<RepeatParts> repeat_parts(const Image& img) {
+inline std::optional<LevelParts> level_parts(const Image& img, WrapMode wrap) {
   if (img.width <= 0 || img.height <= 0 || img.texels.size() > size_t(UINT32_MAX)) return std::nullopt;
-  RepeatParts p;
-  p.rows.resize(size_t(img.height) + 2);
-  p.cols.resize(size_t(img.width) + 2);
-  for (int64_t y = -1; y <= img.height; ++y) p.rows[size_t(y + 1)] = uint32_t(img.row_part(wrap_index(y, img.height, Wrap::Repeat)));
-  for (int64_t x = -1; x <= img.width; ++x) p.cols[size_t(x + 1)] = uint32_t(img.col_part(wrap_index(x, img.width, Wrap::Repeat)));
+  const auto axis = [](int64_t n, Wrap w, auto part) {
+    std::vector<uint32_t> t(size_t(3 * n + 2));
+    const Wrap tabulated = w == Wrap::Black ? Wrap::Clamp : w;
+    for (int64_t i = -n - 1; i <= 2 * n; ++i) t[size_t(i + n + 1)] = uint32_t(part(wrap_index(i, n, tabulated)));
+    return t;
+  };
+  LevelParts p;
+  p.rows = axis(img.height, wrap.v, [&](int64_t y) { return img.row_part(y); });
+  p.cols = axis(img.width, wrap.u, [&](int64_t x) { return img.col_part(x); });
   return p;
 }
 

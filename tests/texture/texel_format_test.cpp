@@ -228,10 +228,13 @@ TEST(TexelFormat, HalfLevelsOfRepresentableTexelsGiveFloat32Bits) {
   const MipPyramid check(img);
   for (int i = 0; i < check.levels(); ++i)  // the premise
     for (const Texel& t : check.level(i).texels) ASSERT_TRUE(same_bits(t, round_through(t, TexelFormat::Half)));
+  // Every wrap mode: packed levels copy (decode) EWA's lines that wrap round the level, float32 ones read
+  // them through the level's parts (texture/level_parts.h), so this also holds those tables to the copy.
   const auto fps = random_footprints(0.3, 5);  // up to ~10 texels: every level
   for (const char* f : kLevelFilters)
     for (TexelLayout l : kLayouts)
-      for (Wrap w : {Wrap::Repeat, Wrap::Black}) expect_same_bits(f, tex, tex, TexelFormat::Half, l, w, fps);
+      for (Wrap w : {Wrap::Repeat, Wrap::Clamp, Wrap::Mirror, Wrap::Black})
+        expect_same_bits(f, tex, tex, TexelFormat::Half, l, w, fps);
 }
 
 // Srgb8: the mean of distinct table values is (almost) never a table value, so only a constant image has
