@@ -232,7 +232,7 @@ void EwaFilter::line_sum(const Scan& s, simd::EwaBlockSum& r) const {
     if (in_place && oi >= 0 && inside) {
       line.texels = &img.texels[s.outer_part(oi) + s.inner_part(i0)].x;
       line.stride = in_place_stride;
-    } else if (inner0 && oi >= 0 && (inside || (!inner_black && i0 >= -s.n_inner - 1 && i1 <= 2 * s.n_inner))) {
+    } else if (inner0 && oi >= 0 && (inside || (!inner_black && LevelParts::covers(i0, i1, s.n_inner)))) {
       line.texels = &img.texels[s.outer_part(oi)].x;  // the line's base, its positions' parts from the table
       line.stride = 4;
       line.offsets = inner0 + i0;

@@ -2,13 +2,15 @@
 // A level's address parts (texture/texel_layout.h) as two tables, one entry per row and per column index
 // a reader can ask for after the texture's wrap modes, in either layout:
 //
-//   row(y) = row_part(wrap_index(y, H, wrap.v))   for y in [-H - 1, 2H]
-//   col(x) = col_part(wrap_index(x, W, wrap.u))   for x in [-W - 1, 2W]
+//   row(y) = row_part(wrap_index(y, H, wrap.v))   for y in [-H - 1 - M, 2H + M]
+//   col(x) = col_part(wrap_index(x, W, wrap.u))   for x in [-W - 1 - M, 2W + M],   M = kPartsMargin
 //
 // Why that range: a coordinate reduced by reduce_coordinate (wrap.h) lies in [0, 1] (repeat), [0, 2]
 // (mirror) or [-1, 2] (clamp), so a bilinear read's first index floor(u W - 1/2) and the one after it stay
-// inside; and an EWA line (texture/ewa_filter.h) of at most 3W + 2 positions from any start in the range
-// reads its texels through a pointer into the table, wrapped, instead of copying them. For a black axis
+// inside; and an EWA line (texture/ewa_filter.h) inside the range reads its texels through a pointer into
+// the table, wrapped, instead of copying them. The margin is for the coarsest levels, 1 or 2 texels wide,
+// whose EWA lines run over several periods (on the receding plane, the lines a copy was left with once the
+// range was [-n - 1, 2n]). For a black axis
 // only the entries of [0, n) are parts (outside, wrap_index has no texel; the entries there repeat the
 // clamp's and must not be read). Trilinear's fast bilinear read: four loads from two pairs of adjacent
 // entries, no multiply, no Morton bits and no wrap compare.
@@ -22,20 +24,25 @@
 
 namespace tt {
 
+inline constexpr int64_t kPartsMargin = 64;
+
 struct LevelParts {
-  std::vector<uint32_t> rows;  // row(y) at rows[y + H + 1]
-  std::vector<uint32_t> cols;  // col(x) at cols[x + W + 1]
+  std::vector<uint32_t> rows;  // row(y) at rows[y + H + 1 + M]
+  std::vector<uint32_t> cols;  // col(x) at cols[x + W + 1 + M]
   // Pointers to row(0) and col(0): index them with y or x in the ranges above.
-  const uint32_t* row0() const { return rows.data() + (rows.size() - 2) / 3 + 1; }
-  const uint32_t* col0() const { return cols.data() + (cols.size() - 2) / 3 + 1; }
+  const uint32_t* row0() const { return rows.data() + (rows.size() - 2 - 2 * kPartsMargin) / 3 + 1 + kPartsMargin; }
+  const uint32_t* col0() const { return cols.data() + (cols.size() - 2 - 2 * kPartsMargin) / 3 + 1 + kPartsMargin; }
+  // Whether positions first .. last of an axis of n texels are all in the table.
+  static bool covers(int64_t first, int64_t last, int64_t n) { return first >= -n - 1 - kPartsMargin && last <= 2 * n + kPartsMargin; }
 };
 
 inline std::optional<LevelParts> level_parts(const Image& img, WrapMode wrap) {
   if (img.width <= 0 || img.height <= 0 || img.texels.size() > size_t(UINT32_MAX)) return std::nullopt;
   const auto axis = [](int64_t n, Wrap w, auto part) {
-    std::vector<uint32_t> t(size_t(3 * n + 2));
+    std::vector<uint32_t> t(size_t(3 * n + 2 + 2 * kPartsMargin));
     const Wrap tabulated = w == Wrap::Black ? Wrap::Clamp : w;
-    for (int64_t i = -n - 1; i <= 2 * n; ++i) t[size_t(i + n + 1)] = uint32_t(part(wrap_index(i, n, tabulated)));
+    const int64_t first = -n - 1 - kPartsMargin;
+    for (int64_t i = first; i <= 2 * n + kPartsMargin; ++i) t[size_t(i - first)] = uint32_t(part(wrap_index(i, n, tabulated)));
     return t;
   };
   LevelParts p;
