@@ -15,13 +15,6 @@ Texel PointFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   return sample_nearest(tex_->base(), fp.uv, wrap_);
 }
 
-Texel BilinearFilter::lookup(const Footprint& fp, LookupStats* stats) const {
-  if (stats) {
-    stats->add_level(0, 1.0);
-    stats->texels += 4;
-  }
-  return sample_bilinear(tex_->base(), fp.uv, wrap_);
-}
 
 MipNearestFilter::MipNearestFilter(TexturePtr tex, const FilterOptions& opt)
     : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)), wrap_(opt.wrap) {}
@@ -48,12 +41,13 @@ namespace {
 inline __m128 load(const Texel& t) { return _mm_loadu_ps(&t.x); }
 inline __m128 lerp(__m128 a, __m128 b, __m128 t) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), t)); }
 
-// reduce_uv's repeat branch on both axes (the fast path's wrap), without the switch, in one SSE2 register
-// (u low). Tried: the reduction itself in packed lanes (a truncation pair, a compare and a range check);
+// reduce_uv in one SSE2 register (u low); repeat on both axes, the common case, without the switch. Tried: the reduction itself in packed lanes (a truncation pair, a compare and a range check);
 // the trilinear lookup got slower (33.4 -> 38.7 us per 1024 on the plane set), the aniso one faster
 // (185 -> 177), against 29.5 and 171 for this.
-inline __m128d reduce_repeat(glm::dvec2 uv) {
-  return _mm_set_pd(reduce_coordinate(uv.y, Wrap::Repeat), reduce_coordinate(uv.x, Wrap::Repeat));
+inline __m128d reduce_pair(glm::dvec2 uv, WrapMode w) {
+  if (w.u == Wrap::Repeat && w.v == Wrap::Repeat) [[likely]]
+    return _mm_set_pd(reduce_coordinate(uv.y, Wrap::Repeat), reduce_coordinate(uv.x, Wrap::Repeat));
+  return _mm_set_pd(reduce_coordinate(uv.y, w.v), reduce_coordinate(uv.x, w.u));
 }
 
 // Bilinear at reduced (u, v) on a fast level: sample_bilinear_reduced's operations in its order, both axes
@@ -61,9 +55,9 @@ inline __m128d reduce_repeat(glm::dvec2 uv) {
 // general one, tests/texture/texel_layout_test.cpp the two layouts), without the branches other storages
 // and wrap modes need. The level's tables (texture/level_parts.h) give both rows and both columns,
 // wrapped, in either layout.
-template <class Level>
-inline __m128 bilinear_fast(const Level& l, __m128d reduced) {
-  // reduced in [0, 1], so x in [-0.5, W - 0.5] (W < 2^31: int32 lanes hold its floor).
+inline __m128 bilinear_fast(const FastLevels::Level& l, __m128d reduced) {
+  // reduced in [0, 1] (repeat), [0, 2] (mirror) or [-1, 2] (clamp), so x in [-W - 0.5, 2W - 0.5] and x0 and
+  // x0 + 1 in the tables' range; |x| < 2^31, so int32 lanes hold the floor.
   const __m128d xy = _mm_sub_pd(_mm_mul_pd(reduced, _mm_loadu_pd(&l.width)), _mm_set1_pd(0.5));
   const __m128i t = _mm_cvttpd_epi32(xy);  // towards zero
   const __m128d below = _mm_cmpgt_pd(_mm_cvtepi32_pd(t), xy);
@@ -79,39 +73,60 @@ inline __m128 bilinear_fast(const Level& l, __m128d reduced) {
   return lerp(top, bottom, _mm_shuffle_ps(f, f, 0x55));
 }
 
+inline Texel store(__m128 v) {
+  Texel out;
+  _mm_storeu_ps(&out.x, v);
+  return out;
+}
+
+std::vector<const Image*> levels_of(const MipPyramid& p) {
+  std::vector<const Image*> out;
+  for (int i = 0; i < p.levels(); ++i) out.push_back(&p.level(i));
+  return out;
+}
+
 }  // namespace
 
-TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
-    : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)),
-      wrap_(opt.wrap), levels_(pyramid_->levels()) {
-  // The fast path: every level float32, repeat on both axes, every level's parts in 32 bits.
-  if (wrap_.u != Wrap::Repeat || wrap_.v != Wrap::Repeat) return;
-  for (int i = 0; i < levels_; ++i) {
-    const Image& img = pyramid_->level(i);
-    std::optional<LevelParts> p = img.format == TexelFormat::Float32 ? level_parts(img, wrap_) : std::nullopt;
+FastLevels::FastLevels(const std::vector<const Image*>& images, WrapMode wrap) {
+  if (wrap.u == Wrap::Black || wrap.v == Wrap::Black) return;  // outside reads no texel: the general path
+  for (const Image* img : images) {
+    std::optional<LevelParts> p = img->format == TexelFormat::Float32 ? level_parts(*img, wrap) : std::nullopt;
     if (!p) {
       parts_.clear();
       return;
     }
     parts_.push_back(std::move(*p));
   }
-  for (int i = 0; i < levels_; ++i) {
-    const Image& img = pyramid_->level(i);
-    fast_.push_back({img.texels.data(), double(img.width), double(img.height), parts_[size_t(i)].row0(),
-                     parts_[size_t(i)].col0()});
-  }
+  for (size_t i = 0; i < images.size(); ++i)
+    levels_.push_back({images[i]->texels.data(), double(images[i]->width), double(images[i]->height),
+                       parts_[i].row0(), parts_[i].col0()});
 }
+
+BilinearFilter::BilinearFilter(TexturePtr tex, const FilterOptions& opt)
+    : tex_(std::move(tex)), wrap_(opt.wrap), fast_({&tex_->base()}, wrap_) {}
+
+Texel BilinearFilter::lookup(const Footprint& fp, LookupStats* stats) const {
+  if (!fast_.empty() && !stats && !detail::active_counter) [[likely]]
+    return store(bilinear_fast(fast_[0], reduce_pair(fp.uv, wrap_)));
+  if (stats) {
+    stats->add_level(0, 1.0);
+    stats->texels += 4;
+  }
+  return sample_bilinear(tex_->base(), fp.uv, wrap_);
+}
+
+TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
+    : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)),
+      wrap_(opt.wrap), fast_(levels_of(*pyramid_), wrap_), levels_(pyramid_->levels()) {}
 
 Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const {
   const LevelBlend b = blend_levels(lod, levels_);
   // The counting mode needs every read through note_read, and statistics the general path's bookkeeping.
   if (!fast_.empty() && !stats && !detail::active_counter) [[likely]] {
-    const __m128d reduced = reduce_repeat(uv);
+    const __m128d reduced = reduce_pair(uv, wrap_);
     __m128 v = bilinear_fast(fast_[size_t(b.fine)], reduced);
     if (b.t != 0.0) v = lerp(v, bilinear_fast(fast_[size_t(b.coarse)], reduced), _mm_set1_ps(float(b.t)));
-    Texel out;
-    _mm_storeu_ps(&out.x, v);
-    return out;
+    return store(v);
   }
   return at_levels(b, reduce_uv(uv, wrap_), stats);
 }
@@ -119,12 +134,12 @@ Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) con
 glm::dvec4 TrilinearFilter::sum_along(glm::dvec2 uv, glm::dvec2 axis, int n, double lod) const {
   const LevelBlend b = blend_levels(lod, levels_);
   if (!fast_.empty() && !detail::active_counter) [[likely]] {
-    const FastLevel &fine = fast_[size_t(b.fine)], &coarse = fast_[size_t(b.coarse)];
+    const FastLevels::Level &fine = fast_[size_t(b.fine)], &coarse = fast_[size_t(b.coarse)];
     const __m128 t = _mm_set1_ps(float(b.t));
     // glm's dvec4 += dvec4(Texel), two lanes at a time: each float widened exactly, each sum one rounding.
     __m128d lo = _mm_setzero_pd(), hi = _mm_setzero_pd();
     for (int k = 0; k < n; ++k) {
-      const __m128d reduced = reduce_repeat(probe_point(uv, axis, k, n));
+      const __m128d reduced = reduce_pair(probe_point(uv, axis, k, n), wrap_);
       __m128 v = bilinear_fast(fine, reduced);
       if (b.t != 0.0) v = lerp(v, bilinear_fast(coarse, reduced), t);
       lo = _mm_add_pd(lo, _mm_cvtps_pd(v));

@@ -8,6 +8,7 @@
 //                Blending is continuous at every level boundary, 0 -> 1 included (pbrt-v4 returns level
 //                0 unblended for lod < 1).
 #include <optional>
+#include <vector>
 
 #include "texture/filter.h"
 #include "texture/level_parts.h"
@@ -15,6 +16,30 @@
 #include "texture/texture.h"
 
 namespace tt {
+
+// Bilinear reads of float32 images without the general path's branches (basic_filters.cpp): each image's
+// texels, size and address tables (texture/level_parts.h) under the filter's wrap modes. Empty unless
+// every image is float32, neither axis wraps to black, and every image's parts fit in 32 bits. Not
+// copyable: the levels point into the tables.
+class FastLevels {
+ public:
+  struct Level {
+    const Texel* texels;
+    double width, height;  // adjacent: the bilinear read loads them as one SSE2 pair
+    const uint32_t* rows;  // row(y) at rows[y], col(x) at cols[x] (LevelParts::row0, col0)
+    const uint32_t* cols;
+  };
+  FastLevels() = default;
+  FastLevels(const std::vector<const Image*>& images, WrapMode wrap);
+  FastLevels(const FastLevels&) = delete;
+  FastLevels& operator=(const FastLevels&) = delete;
+  bool empty() const { return levels_.empty(); }
+  const Level& operator[](size_t i) const { return levels_[i]; }
+
+ private:
+  std::vector<LevelParts> parts_;
+  std::vector<Level> levels_;
+};
 
 class PointFilter final : public TextureFilter {
  public:
@@ -30,7 +55,7 @@ class PointFilter final : public TextureFilter {
 
 class BilinearFilter final : public TextureFilter {
  public:
-  BilinearFilter(TexturePtr tex, const FilterOptions& opt) : tex_(std::move(tex)), wrap_(opt.wrap) {}
+  BilinearFilter(TexturePtr tex, const FilterOptions& opt);
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
   std::string_view name() const override { return "bilinear"; }
   size_t bytes() const override { return tex_->base().bytes(); }
@@ -40,6 +65,7 @@ class BilinearFilter final : public TextureFilter {
  private:
   TexturePtr tex_;
   WrapMode wrap_;
+  FastLevels fast_;  // the base, when it takes the fast read
 };
 
 class MipNearestFilter final : public TextureFilter {
@@ -82,16 +108,7 @@ class TrilinearFilter final : public TextureFilter {
   TexturePtr tex_;
   const MipPyramid* pyramid_;
   WrapMode wrap_;
-  // The fast path's levels (every level float32, repeat wrap; empty otherwise): texels, size and the
-  // address tables of texture/level_parts.h, one cache line a level.
-  struct FastLevel {
-    const Texel* texels;
-    double width, height;  // adjacent: the bilinear read loads them as one SSE2 pair
-    const uint32_t* rows;  // row(y) at rows[y], col(x) at cols[x] (LevelParts::row0, col0)
-    const uint32_t* cols;
-  };
-  std::vector<LevelParts> parts_;
-  std::vector<FastLevel> fast_;
+  FastLevels fast_;  // every level, when they take the fast read
   int levels_;  // pyramid_->levels(), kept (a division by sizeof(Image) a lookup)
 };
 

@@ -9,6 +9,7 @@
 
 #include "tests/support/random_image.h"
 #include "texture/basic_filters.h"
+#include "texture/filter_registry.h"
 #include "texture/lod.h"
 #include "texture/texel_layout.h"
 #include "texture/sample.h"
@@ -112,9 +113,11 @@ TEST(Trilinear, FastPathGivesTheGeneralPathsBits) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> uv(-3.0, 3.0), e(-12.0, 4.0);
   const double edges[] = {-1e-20, -0.0, 0.0, 1.0, -1.0, 2.0, std::nextafter(1.0, 0.0), 1e-300, -1e-300};
-  for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled}) {
+  for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled})
+  for (Wrap wrap : {Wrap::Repeat, Wrap::Clamp, Wrap::Mirror, Wrap::Black}) {
     FilterOptions o;
     o.texel_layout = layout;
+    o.wrap = {wrap, wrap == Wrap::Black ? Wrap::Repeat : wrap};
     TrilinearFilter f(tex, o);
     for (int i = 0; i < 3000; ++i) {
       const double w = i % 100 == 0 ? 0.0 : i % 100 == 1 ? 1e300 : i % 100 == 2 ? std::nan("") : std::exp2(e(rng));
@@ -122,7 +125,29 @@ TEST(Trilinear, FastPathGivesTheGeneralPathsBits) {
       if (i < 81) fp.uv = {edges[i % 9], edges[i / 9]};
       LookupStats st;
       const Texel general = f.lookup(fp, &st), fast = f.lookup(fp, nullptr);
-      for (int c = 0; c < 4; ++c) ASSERT_EQ(std::memcmp(&general[c], &fast[c], sizeof(float)), 0) << i << " " << c;
+      for (int c = 0; c < 4; ++c)
+        ASSERT_EQ(std::memcmp(&general[c], &fast[c], sizeof(float)), 0) << i << " " << c << " wrap " << int(wrap);
+    }
+  }
+}
+
+TEST(Bilinear, FastPathGivesTheGeneralPathsBits) {
+  // The same for bilinear on level 0 (the general path: statistics asked for), every wrap mode.
+  TexturePtr tex = make_texture(test::random_image(37, 23, 17));
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> uv(-3.0, 3.0);
+  const double edges[] = {-1e-20, -0.0, 0.0, 1.0, -1.0, 2.0, std::nextafter(1.0, 0.0), 1e300, std::nan("")};
+  for (Wrap wrap : {Wrap::Repeat, Wrap::Clamp, Wrap::Mirror, Wrap::Black}) {
+    FilterOptions o;
+    o.wrap = {wrap, wrap == Wrap::Mirror ? Wrap::Clamp : wrap};
+    auto f = make_filter("bilinear", tex, o);
+    for (int i = 0; i < 3000; ++i) {
+      Footprint fp{{uv(rng), uv(rng)}, {0.0, 0.0}, {0.0, 0.0}};
+      if (i < 81) fp.uv = {edges[i % 9], edges[i / 9]};
+      LookupStats st;
+      const Texel general = f->lookup(fp, &st), fast = f->lookup(fp, nullptr);
+      for (int c = 0; c < 4; ++c)
+        ASSERT_EQ(std::memcmp(&general[c], &fast[c], sizeof(float)), 0) << i << " " << c << " wrap " << int(wrap);
     }
   }
 }
