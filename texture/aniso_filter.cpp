@@ -9,18 +9,24 @@
 namespace tt {
 
 AnisoFilter::AnisoFilter(TexturePtr tex, const FilterOptions& opt)
-    : tex_(tex), trilinear_(std::move(tex), opt), max_aniso_(std::max(1, opt.max_aniso)) {}
+    : tex_(tex), trilinear_(std::move(tex), opt), max_aniso_(std::max(1, opt.max_aniso)) {
+  for (int n = 0; n <= max_aniso_; ++n) log2_n_.push_back(n == 0 ? 0.0 : std::log2(double(n)));
+}
 
 AnisoFilter::Probes AnisoFilter::probes(const Footprint& fp) const {
   const int w = tex_->width(), h = tex_->height();
   const FootprintAxes ax = footprint_axes(fp, w, h);
   Probes pr;
   if (ax.finite() && ax.major > 0.0) {
-    const double ratio = ax.minor > 0.0 ? ax.major / ax.minor : std::numeric_limits<double>::infinity();
+    // s1 / s2 = s1^2 / |det M| (one division, not two after a square root: the lod waits on this chain,
+    // and every probe on the lod).
+    const double ratio = ax.det > 0.0 ? ax.major2 / ax.det : std::numeric_limits<double>::infinity();
     // A ratio within 1e-9 of an integer is that integer: the closed-form axes carry ~1e-15 of rounding,
     // and a rotated 4:1 footprint must not get 5 probes.
     pr.n = ratio >= double(max_aniso_) ? max_aniso_ : std::max(1, int(std::ceil(ratio * (1.0 - 1e-9))));
-    pr.lod = log2_any(ax.major / pr.n);  // lod.h's table log2: no libm call (8 % of a lookup's profile)
+    // log2(s1 / n) as log2(s1^2) / 2 - log2(n): lod.h's table log2 (no libm call) on s1^2, in parallel
+    // with the probe count, and log2(n) from a table made once.
+    pr.lod = 0.5 * log2_any(ax.major2) - log2_n_[size_t(pr.n)];
   } else {
     pr.lod = lod_from_width(ax.major);  // -inf for J = 0, +inf for NaN / inf
   }

@@ -11,6 +11,8 @@
 // s1 / N of it. When N is clamped the probes are too few to cover the axis at their level and the
 // result aliases less than trilinear but more than EWA; that is the clamp's documented trade.
 // NaN or infinite J read the coarsest level (the texture's average) at uv; J = 0 reads level 0.
+#include <vector>
+
 #include "texture/basic_filters.h"
 #include "texture/filter.h"
 #include "texture/texture.h"
@@ -41,6 +43,7 @@ class AnisoFilter final : public TextureFilter {
   TexturePtr tex_;
   TrilinearFilter trilinear_;
   int max_aniso_;
+  std::vector<double> log2_n_;  // log2(n), n = 0 .. max_aniso_ (entry 0 unused)
 };
 
 }  // namespace tt

@@ -119,7 +119,9 @@ TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
     : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)),
       wrap_(opt.wrap), fast_(levels_of(*pyramid_), wrap_), levels_(pyramid_->levels()) {}
 
-Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const {
+// at_lod's body, inlined into lookup as well: no call, argument moves or spill of the blend (trilinear
+// plane 29.5 -> 29.2 us per 1024).
+[[gnu::always_inline]] inline Texel TrilinearFilter::at_lod_inline(glm::dvec2 uv, double lod, LookupStats* stats) const {
   const LevelBlend b = blend_levels(lod, levels_);
   // The counting mode needs every read through note_read, and statistics the general path's bookkeeping.
   if (!fast_.empty() && !stats && !detail::active_counter) [[likely]] {
@@ -156,6 +158,8 @@ glm::dvec4 TrilinearFilter::sum_along(glm::dvec2 uv, glm::dvec2 axis, int n, dou
 }
 
 // Out of line, so the fast path above keeps its registers to itself.
+Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const { return at_lod_inline(uv, lod, stats); }
+
 [[gnu::noinline]] Texel TrilinearFilter::at_levels(const LevelBlend& b, glm::dvec2 reduced, LookupStats* stats) const {
   Texel fine = sample_bilinear_reduced(pyramid_->level(b.fine), reduced, wrap_);
   if (b.t == 0.0) {
@@ -177,7 +181,7 @@ glm::dvec4 TrilinearFilter::sum_along(glm::dvec2 uv, glm::dvec2 axis, int n, dou
 Texel TrilinearFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   const double lod = footprint_lod(fp, tex_->width(), tex_->height());
   if (stats) stats->lod = lod;
-  return at_lod(fp.uv, lod, stats);
+  return at_lod_inline(fp.uv, lod, stats);
 }
 
 }  // namespace tt

@@ -102,6 +102,7 @@ class TrilinearFilter final : public TextureFilter {
   WrapMode wrap() const { return wrap_; }
 
  private:
+  Texel at_lod_inline(glm::dvec2 uv, double lod, LookupStats* stats) const;
   // at_lod's general path: any storage, wrap and layout, counting mode and statistics.
   Texel at_levels(const LevelBlend& b, glm::dvec2 reduced, LookupStats* stats) const;
 

@@ -25,6 +25,8 @@ namespace tt {
 struct FootprintAxes {
   double major = 0.0;        // s1, level-0 texels; +inf when J is NaN or infinite
   double minor = 0.0;        // s2 <= s1
+  double major2 = 0.0;       // s1^2 (the larger eigenvalue of M M^T, before its square root)
+  double det = 0.0;          // |det M| = s1 s2
   glm::dvec2 major_dir{1.0, 0.0};  // unit vector in texel space (x right, y down the rows)
   bool finite() const { return std::isfinite(major); }
 };
@@ -50,8 +52,10 @@ inline FootprintAxes footprint_axes(const Footprint& fp, int w, int h) {
   const double root = axes_hypot(half_diff, b);
   const double l1 = 0.5 * (a + c) + root;
   r.major = std::sqrt(l1);
+  r.major2 = l1;
   if (!(r.major > 0.0)) return r;  // J = 0
-  r.minor = std::min(r.major, std::abs(m00 * m11 - m01 * m10) / r.major);
+  r.det = std::abs(m00 * m11 - m01 * m10);
+  r.minor = std::min(r.major, r.det / r.major);
   // Eigenvector of M M^T for l1, from whichever row of (M M^T - l1 I) is better conditioned.
   glm::dvec2 v = a >= c ? glm::dvec2(l1 - c, b) : glm::dvec2(b, l1 - a);
   const double len = axes_hypot(v.x, v.y);
