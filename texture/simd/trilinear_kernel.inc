@@ -240,7 +240,9 @@ double top_width2(const tt::simd::PyramidView& p) {
 void footprint_block(const tt::simd::PyramidView& p, double top_w2, const double* const* f, int m, Block& b,
                      float* out) {
   for (int o = 0; o < kBlock; o += V::kLanes) {
-    const D lod = lod_from_axes(p, top_w2, V::load(f[2] + o), V::load(f[3] + o), V::load(f[4] + o), V::load(f[5] + o));
+    // One level (the bilinear filter's view): every lod reads level 0 alone, so none is computed.
+    const D lod = p.count == 1 ? V::set1(0.0)
+                               : lod_from_axes(p, top_w2, V::load(f[2] + o), V::load(f[3] + o), V::load(f[4] + o), V::load(f[5] + o));
     setup_lanes(p, V::load(f[0] + o), V::load(f[1] + o), lod, b, o);
   }
   finish(p, b, m, out);
