@@ -258,7 +258,7 @@ def ratio_section():
     if f:
         lines += ["## Ratios measured side by side", "",
                   "Medians of `filters_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true` "
-                  "for these four filters alone "
+                  "for the filters of this table and the next alone "
                   "(`bench/results/filters_ratios.json`; lookups/s on a 1024² noise texture; sets in "
                   "`bench/filters_bench.cpp`). Targets: trilinear ours/OIIO >= 4, ewa / oiio-aniso (max_aniso 16) >= 2, "
                   "2-thread scaling >= 1.8."
@@ -290,6 +290,52 @@ def ratio_section():
                       f"repetitions): 1 thread {render1 / 1e6:.2f} M rays/s against {raw1 / 1e6:.2f} M "
                       f"({render1 / raw1:.0%}; {target})"
                       + (f", 2-thread scaling {render2 / render1:.2f}x (target 1.8x)." if render2 else "."), ""]
+    return lines
+
+
+# The speed issue's limits: what a minimal in-memory implementation reached on the issue writer's machine
+# (receding-plane footprints, one thread, scan order), ns a lookup; and its targets against OIIO.
+LIMITS = [  # (label, filters_ratios / batch_bench run, limit ns, OIIO run, OIIO target)
+    ("bilinear", "lookups/bilinear/plane/real_time/threads:1", 5.7, None, None),
+    ("trilinear", "lookups/trilinear/plane/real_time/threads:1", 16.0, "lookups/oiio-trilinear/plane/real_time/threads:1", 8.0),
+    ("aniso (16 probes at most)", "lookups/aniso/plane/real_time/threads:1", 56.0, "lookups/oiio-aniso/plane/real_time/threads:1", 8.0),
+    ("ewa, against OIIO's Aniso 16", "lookups/ewa/plane/real_time/threads:1", 138.0, "lookups/oiio-aniso/plane/real_time/threads:1", 4.0),
+    ("sat", "lookups/sat/plane/real_time/threads:1", 21.0, None, None),
+    ("batched trilinear, AVX-512", "batch/trilinear/plane/avx512", 6.3, "lookups/oiio-trilinear/plane", 20.0),
+    ("batched aniso, AVX-512", "batch/aniso/plane/avx512", 22.0, None, None),
+]
+
+
+def limits_section():
+    """The speed issue's targets: each filter's ns a lookup against the stated limits, ours against OIIO in
+    the same run, and 2-thread scaling."""
+    f, b = medians("filters_ratios"), medians("batch_bench")
+    if not f:
+        return []
+    ns = lambda runs, run: 1e9 / runs[run]["items_per_second"] if run in runs else None  # noqa: E731
+    lines = ["## Against the machine's limits", "",
+             "The speed issue's limits are what a minimal in-memory implementation reached on its writer's machine "
+             "(2048² RGBA float pyramid, receding-plane footprints, one thread, scan order); its targets are each of "
+             "ours within 1.5x of them, ours against OIIO as stated, and 2-thread scaling >= 1.9. Ours are the plane "
+             "set's medians on this machine (1024² texture): scalar rows from `bench/results/filters_ratios.json`, "
+             "batched ones and the OIIO row beside them from `bench/results/batch_bench.json` (each ratio from one "
+             "run). What limits each filter: docs/simd.md (\"Where a lookup's time goes\") and docs/cache.md.", "",
+             "| filter | ns a lookup | limit ns | ours / limit (target <= 1.5) | OIIO ns | OIIO / ours | target | 2 threads / 1 (target >= 1.9) |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for label_, run, limit, oiio, target in LIMITS:
+        runs = b if run.startswith("batch/") else f
+        ours = ns(runs, run)
+        if ours is None:
+            continue
+        theirs = ns(runs, oiio) if oiio else None
+        vs_oiio = f"{theirs:.1f} | {theirs / ours:.2f}x | {target:g}x" if theirs else "| |"
+        scaling = ""
+        if "threads:1" in run:
+            one = f[run]["items_per_second"]
+            two = f.get(run.replace("threads:1", "threads:2"), {}).get("items_per_second")
+            scaling = f"{two / one:.2f}x" if two else ""
+        lines.append(f"| {label_} | {ours:.1f} | {limit:g} | {ours / limit:.2f} | {vs_oiio} | {scaling} |")
+    lines.append("")
     return lines
 
 
@@ -346,6 +392,7 @@ def main():
                f"![{scene}: crops, reference and each 1-spp filter, heatmaps below]({sheet.relative_to(DOCS)})", ""]
     md += mip_section({s: [r for r in rows if r["pixel_filter"] == "box"] for s, rows in all_rows.items()})
     md += ratio_section()
+    md += limits_section()
     micro = micro_table()
     if micro:
         md += ["## Micro-benchmarks", "", "From `bench/results/filters_bench.json` (Google Benchmark, medians).", ""] + micro

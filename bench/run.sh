@@ -35,7 +35,7 @@ done
 # takes many minutes, over which a shared machine's load changes; the repetitions are interleaved at random,
 # so a slow spell falls on ours and OIIO's alike.
 cat /proc/loadavg > "$root/bench/results/loadavg-ratios.txt"
-"$root/$build/bench/filters_bench" --benchmark_filter='lookups/(trilinear|oiio-trilinear|ewa|oiio-aniso)/' \
+"$root/$build/bench/filters_bench" --benchmark_filter='^lookups/(bilinear|trilinear|oiio-trilinear|aniso|ewa|oiio-aniso|sat)/' \
   --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \
   --benchmark_out="$root/bench/results/filters_ratios.json" --benchmark_out_format=json >/dev/null
 # Cache behaviour (docs/cache.md): simulated misses of a fixed workload per filter, set and layout, and
