@@ -260,7 +260,7 @@ def ratio_section():
                   "Medians of `filters_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true` "
                   "for the filters of this table and the next alone "
                   "(`bench/results/filters_ratios.json`; lookups/s on a 1024² noise texture; sets in "
-                  "`bench/filters_bench.cpp`). Targets: trilinear ours/OIIO >= 4, ewa / oiio-aniso (max_aniso 16) >= 2, "
+                  "`bench/filters_bench.cpp`). The benchmark issue's targets: trilinear ours/OIIO >= 4, ewa / oiio-aniso (max_aniso 16) >= 2, "
                   "2-thread scaling >= 1.8."
                   + (f" Load average (1, 5, 15 min) when they started: {' '.join(load.read_text().split()[:3])} on "
                      f"{os.cpu_count()} cores; a second thread can only scale when a core is free." if load.exists() else ""),

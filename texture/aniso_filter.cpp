@@ -10,7 +10,7 @@ namespace tt {
 
 AnisoFilter::AnisoFilter(TexturePtr tex, const FilterOptions& opt)
     : tex_(tex), trilinear_(std::move(tex), opt), max_aniso_(std::max(1, opt.max_aniso)) {
-  for (int n = 0; n <= max_aniso_; ++n) log2_n_.push_back(n == 0 ? 0.0 : std::log2(double(n)));
+  for (int n = 0; n <= std::min(max_aniso_, kLog2Table); ++n) log2_n_.push_back(n == 0 ? 0.0 : std::log2(double(n)));
 }
 
 AnisoFilter::Probes AnisoFilter::probes(const Footprint& fp) const {
@@ -26,7 +26,8 @@ AnisoFilter::Probes AnisoFilter::probes(const Footprint& fp) const {
     pr.n = ratio >= double(max_aniso_) ? max_aniso_ : std::max(1, int(std::ceil(ratio * (1.0 - 1e-9))));
     // log2(s1 / n) as log2(s1^2) / 2 - log2(n): lod.h's table log2 (no libm call) on s1^2, in parallel
     // with the probe count, and log2(n) from a table made once.
-    pr.lod = 0.5 * log2_any(ax.major2) - log2_n_[size_t(pr.n)];
+    const double log2_n = size_t(pr.n) < log2_n_.size() ? log2_n_[size_t(pr.n)] : std::log2(double(pr.n));
+    pr.lod = 0.5 * log2_any(ax.major2) - log2_n;
   } else {
     pr.lod = lod_from_width(ax.major);  // -inf for J = 0, +inf for NaN / inf
   }

@@ -27,7 +27,8 @@ class AnisoFilter final : public TextureFilter {
   size_t bytes() const override { return trilinear_.bytes(); }
 
   // What a lookup reads: n probes, all trilinear at `lod`, at probe_uv(fp, k) for k = 0 .. n-1, averaged
-  // in double (n = 1: the one probe at fp.uv). lookup and the batched lookup both follow this plan.
+  // in double (n = 1: the one probe at fp.uv). lookup (through TrilinearFilter::sum_along) and the batched
+  // lookup both follow this plan.
   struct Probes {
     int n = 1;
     double lod = 0.0;
@@ -43,7 +44,8 @@ class AnisoFilter final : public TextureFilter {
   TexturePtr tex_;
   TrilinearFilter trilinear_;
   int max_aniso_;
-  std::vector<double> log2_n_;  // log2(n), n = 0 .. max_aniso_ (entry 0 unused)
+  static constexpr int kLog2Table = 1024;  // the command line's largest max_aniso; beyond it, libm's log2
+  std::vector<double> log2_n_;  // log2(n), n = 0 .. min(max_aniso_, kLog2Table) (entry 0 unused)
 };
 
 }  // namespace tt

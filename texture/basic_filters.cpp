@@ -56,8 +56,9 @@ inline __m128d reduce_pair(glm::dvec2 uv, WrapMode w) {
 // and wrap modes need. The level's tables (texture/level_parts.h) give both rows and both columns,
 // wrapped, in either layout.
 inline __m128 bilinear_fast(const FastLevels::Level& l, __m128d reduced) {
-  // reduced in [0, 1] (repeat), [0, 2] (mirror) or [-1, 2] (clamp), so x in [-W - 0.5, 2W - 0.5] and x0 and
-  // x0 + 1 in the tables' range; |x| < 2^31, so int32 lanes hold the floor.
+  // reduced in [0, 1] (repeat), [0, 2] (mirror; or a tiny negative u that gives x = -0.5 all the same) or
+  // [-1, 2] (clamp), so x in [-W - 0.5, 2W - 0.5] and x0 and x0 + 1 in the tables' range; W < 2^30
+  // (FastLevels::kMaxSide), so int32 lanes hold the floor and x0 + 1.
   const __m128d xy = _mm_sub_pd(_mm_mul_pd(reduced, _mm_loadu_pd(&l.width)), _mm_set1_pd(0.5));
   const __m128i t = _mm_cvttpd_epi32(xy);  // towards zero
   const __m128d below = _mm_cmpgt_pd(_mm_cvtepi32_pd(t), xy);
@@ -90,7 +91,8 @@ std::vector<const Image*> levels_of(const MipPyramid& p) {
 FastLevels::FastLevels(const std::vector<const Image*>& images, WrapMode wrap) {
   if (wrap.u == Wrap::Black || wrap.v == Wrap::Black) return;  // outside reads no texel: the general path
   for (const Image* img : images) {
-    std::optional<LevelParts> p = img->format == TexelFormat::Float32 ? level_parts(*img, wrap) : std::nullopt;
+    const bool fits = img->format == TexelFormat::Float32 && img->width < kMaxSide && img->height < kMaxSide;
+    std::optional<LevelParts> p = fits ? level_parts(*img, wrap) : std::nullopt;
     if (!p) {
       parts_.clear();
       return;
@@ -132,6 +134,8 @@ TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
   }
   return at_levels(b, reduce_uv(uv, wrap_), stats);
 }
+
+glm::dvec2 probe_point(glm::dvec2 uv, glm::dvec2 axis, int k, int n) { return uv + ((k + 0.5) / n - 0.5) * axis; }
 
 glm::dvec4 TrilinearFilter::sum_along(glm::dvec2 uv, glm::dvec2 axis, int n, double lod) const {
   const LevelBlend b = blend_levels(lod, levels_);

@@ -19,7 +19,8 @@ namespace tt {
 
 // Bilinear reads of float32 images without the general path's branches (basic_filters.cpp): each image's
 // texels, size and address tables (texture/level_parts.h) under the filter's wrap modes. Empty unless
-// every image is float32, neither axis wraps to black, and every image's parts fit in 32 bits. Not
+// every image is float32 and narrower and shorter than kMaxSide, neither axis wraps to black, and every
+// image's parts fit in 32 bits. Not
 // copyable: the levels point into the tables.
 class FastLevels {
  public:
@@ -31,6 +32,8 @@ class FastLevels {
   };
   FastLevels() = default;
   FastLevels(const std::vector<const Image*>& images, WrapMode wrap);
+  // Sides below this: the read's texel coordinates, in [-W - 1/2, 2W - 1/2], stay within int32 lanes.
+  static constexpr int kMaxSide = 1 << 30;
   FastLevels(const FastLevels&) = delete;
   FastLevels& operator=(const FastLevels&) = delete;
   bool empty() const { return levels_.empty(); }
@@ -82,9 +85,10 @@ class MipNearestFilter final : public TextureFilter {
 };
 
 // Point k of n spread evenly along `axis` (its full length) about uv: (k + 1/2) / n - 1/2 of the way.
-inline glm::dvec2 probe_point(glm::dvec2 uv, glm::dvec2 axis, int k, int n) {
-  return uv + ((k + 0.5) / n - 0.5) * axis;
-}
+// Defined in basic_filters.cpp, which is built without floating-point contraction: the scalar probes
+// (sum_along) and the batched ones (batch_lookup.cpp, default flags) then get the same points in every
+// build, -march=native included, where an inline copy could become a fused multiply-add in one unit.
+glm::dvec2 probe_point(glm::dvec2 uv, glm::dvec2 axis, int k, int n);
 
 class TrilinearFilter final : public TextureFilter {
  public:
@@ -93,7 +97,7 @@ class TrilinearFilter final : public TextureFilter {
   std::string_view name() const override { return "trilinear"; }
   size_t bytes() const override { return pyramid_->bytes(); }
 
-  // Trilinear at an explicit lod: the building block of the anisotropic probes.
+  // Trilinear at an explicit lod (the one-probe anisotropic lookup's, and the batched probes' definition).
   Texel at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const;
   // The sum, in double and in the order k = 0 .. n-1, of at_lod(probe_point(uv, axis, k, n), lod): the
   // anisotropic probes with the level choice made once.

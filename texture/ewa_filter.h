@@ -49,10 +49,12 @@
 //   - Small ellipses: a level whose box is at most kBlockSide (8) texels along its lines and 8 lines,
 //     inside the level, takes the box whole (no span: isotropic footprints have ~16 lines of 0-3 texels
 //     a lookup, where the span's square root, rounding and loop exit cost more than the texels).
-// Row-major float32 lines are read in place; wrapped or black lines and tiled or packed levels are
-// copied (and decoded) first, so every layout, storage and counting mode sums the same values in the
-// same order (tests/texture/texel_layout_test.cpp), and the choice between box and span depends on
-// geometry only.
+// Float32 lines are read in place: row-major ones inside the level by stride, tiled ones and lines that
+// wrap round the level through the level's address tables (texture/level_parts.h). Black lines, lines
+// leaving a black axis or beyond the tables' reach, and packed levels are copied (and decoded) first.
+// Every layout, storage and counting mode sums the same values in the same order
+// (tests/texture/texel_layout_test.cpp, texel_format_test.cpp), and the choice between box and span
+// depends on geometry only.
 #include <optional>
 #include <vector>
 

@@ -6,7 +6,8 @@
 //   col(x) = col_part(wrap_index(x, W, wrap.u))   for x in [-W - 1 - M, 2W + M],   M = kPartsMargin
 //
 // Why that range: a coordinate reduced by reduce_coordinate (wrap.h) lies in [0, 1] (repeat), [0, 2]
-// (mirror) or [-1, 2] (clamp), so a bilinear read's first index floor(u W - 1/2) and the one after it stay
+// (mirror, but for a negative u so small that it comes back as itself, where u W - 1/2 is -1/2 all the
+// same) or [-1, 2] (clamp), so a bilinear read's first index floor(u W - 1/2) and the one after it stay
 // inside; and an EWA line (texture/ewa_filter.h) inside the range reads its texels through a pointer into
 // the table, wrapped, instead of copying them. The margin is for the coarsest levels, 1 or 2 texels wide,
 // whose EWA lines run over several periods (on the receding plane, the lines a copy was left with once the

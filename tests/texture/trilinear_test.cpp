@@ -105,8 +105,9 @@ TEST(Lod, Log2AnyTakesTheTableForNormalsAndLibmForTheRest) {
 }
 
 TEST(Trilinear, FastPathGivesTheGeneralPathsBits) {
-  // Float32 levels under repeat wrap take a path of their own unless statistics are asked for; both must
-  // give the same bits (the same operations in the same order), in both layouts, including footprints of
+  // Float32 levels under repeat, clamp and mirror wrap (either axis; black takes the general path) take a
+  // path of their own unless statistics are asked for; both must give the same bits (the same operations
+  // in the same order), in both layouts, including footprints of
   // zero, huge and NaN width, uv far outside [0, 1], and the coordinates whose reduction lands on 0 or 1
   // (-1e-20 reduces to exactly 1: the fast path's address tables must reach x0 + 1 = W there).
   TexturePtr tex = make_texture(test::random_image(67, 45, 11));
@@ -114,10 +115,12 @@ TEST(Trilinear, FastPathGivesTheGeneralPathsBits) {
   std::uniform_real_distribution<double> uv(-3.0, 3.0), e(-12.0, 4.0);
   const double edges[] = {-1e-20, -0.0, 0.0, 1.0, -1.0, 2.0, std::nextafter(1.0, 0.0), 1e-300, -1e-300};
   for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled})
-  for (Wrap wrap : {Wrap::Repeat, Wrap::Clamp, Wrap::Mirror, Wrap::Black}) {
+  for (const WrapMode wrap : {WrapMode{Wrap::Repeat, Wrap::Repeat}, WrapMode{Wrap::Clamp, Wrap::Clamp},
+                              WrapMode{Wrap::Mirror, Wrap::Mirror}, WrapMode{Wrap::Repeat, Wrap::Clamp},
+                              WrapMode{Wrap::Mirror, Wrap::Repeat}}) {
     FilterOptions o;
     o.texel_layout = layout;
-    o.wrap = {wrap, wrap == Wrap::Black ? Wrap::Repeat : wrap};
+    o.wrap = wrap;
     TrilinearFilter f(tex, o);
     for (int i = 0; i < 3000; ++i) {
       const double w = i % 100 == 0 ? 0.0 : i % 100 == 1 ? 1e300 : i % 100 == 2 ? std::nan("") : std::exp2(e(rng));
@@ -126,18 +129,20 @@ TEST(Trilinear, FastPathGivesTheGeneralPathsBits) {
       LookupStats st;
       const Texel general = f.lookup(fp, &st), fast = f.lookup(fp, nullptr);
       for (int c = 0; c < 4; ++c)
-        ASSERT_EQ(std::memcmp(&general[c], &fast[c], sizeof(float)), 0) << i << " " << c << " wrap " << int(wrap);
+        ASSERT_EQ(std::memcmp(&general[c], &fast[c], sizeof(float)), 0)
+            << i << " " << c << " wrap " << int(wrap.u) << "," << int(wrap.v);
     }
   }
 }
 
 TEST(Bilinear, FastPathGivesTheGeneralPathsBits) {
-  // The same for bilinear on level 0 (the general path: statistics asked for), every wrap mode.
+  // The same for bilinear on level 0 (the general path: statistics asked for), every wrap mode but black
+  // (whose fast path does not exist), mirror with clamp as well.
   TexturePtr tex = make_texture(test::random_image(37, 23, 17));
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> uv(-3.0, 3.0);
   const double edges[] = {-1e-20, -0.0, 0.0, 1.0, -1.0, 2.0, std::nextafter(1.0, 0.0), 1e300, std::nan("")};
-  for (Wrap wrap : {Wrap::Repeat, Wrap::Clamp, Wrap::Mirror, Wrap::Black}) {
+  for (Wrap wrap : {Wrap::Repeat, Wrap::Clamp, Wrap::Mirror}) {
     FilterOptions o;
     o.wrap = {wrap, wrap == Wrap::Mirror ? Wrap::Clamp : wrap};
     auto f = make_filter("bilinear", tex, o);
