@@ -145,13 +145,10 @@ void EwaFilter::block_sum(const Scan& s, simd::EwaBlockSum& r) const {
   v.exp2_scale = exp2_scale_;
   v.edge = edge_;
   alignas(32) float box[simd::kEwaBlockMax * simd::kEwaBlockMax * 4];
-  const bool tiled_in_place = s.parts && img.layout == TexelLayout::Tiled;
-  if (tiled_in_place) {  // tiled float32, in place: the box as lines through the parts (the block kernel's bits)
-    const uint32_t* inner = (by_columns ? s.parts->row0() : s.parts->col0()) + s.i0;
-    simd::EwaLine lines[simd::kEwaBlockMax];
-    for (int o = 0; o < n_outer; ++o)
-      lines[o] = {&img.texels[s.outer_part(s.o0 + o)].x, 4, n_inner, v.d0, v.e0 + float(o), inner};
-    lines_kernel_({lines, n_outer, v.a, v.b, v.c, v.exp2_scale, v.edge, r.inside}, r);
+  if (s.parts && img.layout == TexelLayout::Tiled) {  // tiled float32, in place through the level's parts
+    v.texels = &img.texels[0].x;
+    v.inner_offsets = (by_columns ? s.parts->row0() : s.parts->col0()) + s.i0;
+    v.outer_offsets = (by_columns ? s.parts->col0() : s.parts->row0()) + s.o0;
   } else if (img.format == TexelFormat::Float32 && img.layout == TexelLayout::RowMajor) {  // read in place
     const ptrdiff_t row = 4 * ptrdiff_t(img.width);
     v.texels = &img.texels[s.outer_part(s.o0) + s.inner_part(s.i0)].x;
@@ -169,7 +166,7 @@ void EwaFilter::block_sum(const Scan& s, simd::EwaBlockSum& r) const {
     v.inner_stride = 4;
     v.outer_stride = 4 * simd::kEwaBlockMax;
   }
-  if (!tiled_in_place) block_kernel_(v, r);
+  block_kernel_(v, r);
   if (detail::active_counter == nullptr) [[likely]]
     return;
   for (int o = 0; o < n_outer; ++o)  // counting mode: the texels inside the ellipse, as the line scan notes them

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <vector>
 
@@ -157,6 +158,42 @@ TEST(EwaBlock, Avx2KernelEqualsScalarBitForBit) {
     ASSERT_EQ(std::bit_cast<uint32_t>(a.wsum), std::bit_cast<uint32_t>(b.wsum)) << trial;
   }
   EXPECT_GT(checked_inside, 20000);  // the random ellipses do cover their boxes
+}
+
+// A box's texels moved to scrambled places (lines 64 texels apart, positions in a shuffled order, as a
+// tiled level's parts place them) and read through offsets: on every path, the strided box's bits.
+TEST(EwaBlock, OffsetsGiveTheStridedBoxsBits) {
+  std::mt19937 rng(31);
+  for (SimdPath path : {SimdPath::Scalar, SimdPath::Avx2}) {
+    if (!simd_path_supported(path)) continue;
+    const EwaBlockKernel kernel = ewa_block_kernel(path);
+    for (int trial = 0; trial < 2000; ++trial) {
+      const Box box = random_box(rng, 1 + trial % simd::kEwaBlockMax, 1 + (trial / 8) % simd::kEwaBlockMax, trial % 2 ? 1 : 3);
+      const int ni = box.v.n_inner, no = box.v.n_outer;
+      std::vector<uint32_t> inner(32), outer(static_cast<size_t>(no));
+      std::iota(inner.begin(), inner.end(), 0u);
+      std::shuffle(inner.begin(), inner.end(), rng);
+      inner.resize(size_t(ni));
+      for (int o = 0; o < no; ++o) outer[size_t(o)] = uint32_t(64 * o);
+      std::vector<float> moved(size_t(4 * 64 * no), 7.0f);
+      for (int o = 0; o < no; ++o)
+        for (int k = 0; k < ni; ++k)
+          for (int ch = 0; ch < 4; ++ch)
+            moved[4 * (outer[size_t(o)] + inner[size_t(k)]) + size_t(ch)] =
+                box.v.texels[o * box.v.outer_stride + k * box.v.inner_stride + ch];
+      simd::EwaBlockView v = box.v;
+      v.texels = moved.data();
+      v.inner_offsets = inner.data();
+      v.outer_offsets = outer.data();
+      simd::EwaBlockSum a, b;
+      kernel(box.v, a);
+      kernel(v, b);
+      ASSERT_EQ(a.count, b.count) << trial;
+      for (int o = 0; o < no; ++o) ASSERT_EQ(a.inside[o], b.inside[o]) << trial;
+      for (int ch = 0; ch < 4; ++ch) ASSERT_EQ(std::bit_cast<uint32_t>(a.sum[ch]), std::bit_cast<uint32_t>(b.sum[ch])) << trial;
+      ASSERT_EQ(std::bit_cast<uint32_t>(a.wsum), std::bit_cast<uint32_t>(b.wsum)) << trial;
+    }
+  }
 }
 
 // Lines of any length and start: n lines of 1-40 positions about a random ellipse's centre, each with its

@@ -61,9 +61,19 @@ namespace {
 using tt::simd::EwaBlockSum;
 using tt::simd::EwaBlockView;
 
-// The kernel for lines of 2 * kPairs - 1 or 2 * kPairs texels, the pairs unrolled; kContiguous: texels
-// adjacent along the lines (inner_stride 4).
-template <int kPairs, bool kContiguous>
+// How a box's texels are addressed: adjacent along the lines (inner_stride 4), strided, or through the
+// view's offsets.
+enum Access { kContiguous, kStrided, kOffsets };
+
+// Two texels of a line through the view's offsets: positions k and k + 1, the second zero past the end.
+__m256 load_pair_offsets(const float* line, const uint32_t* inner, int k, bool second) {
+  const __m128 lo = _mm_loadu_ps(line + 4 * ptrdiff_t(inner[k]));
+  if (!second) return _mm256_zextps128_ps256(lo);
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(lo), _mm_loadu_ps(line + 4 * ptrdiff_t(inner[k + 1])), 1);
+}
+
+// The kernel for lines of 2 * kPairs - 1 or 2 * kPairs texels, the pairs unrolled.
+template <int kPairs, Access kAccess>
 void block(const EwaBlockView& v, EwaBlockSum& out) {
   const __m256 lane = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256 d = _mm256_add_ps(_mm256_set1_ps(v.d0), lane);
@@ -72,7 +82,7 @@ void block(const EwaBlockView& v, EwaBlockSum& out) {
   const __m256 in_line = _mm256_cmp_ps(lane, _mm256_set1_ps(float(v.n_inner)), _CMP_LT_OQ);
   const __m256 ad = _mm256_mul_ps(_mm256_set1_ps(v.a), d);
   const bool last_pair_full = v.n_inner == 2 * kPairs;
-  const ptrdiff_t step = kContiguous ? 4 : v.inner_stride;
+  const ptrdiff_t step = kAccess == kContiguous ? 4 : v.inner_stride;
   __m256 acc[kPairs];
   for (int p = 0; p < kPairs; ++p) acc[p] = zero;
   __m256 wacc = zero;
@@ -87,11 +97,12 @@ void block(const EwaBlockView& v, EwaBlockSum& out) {
     const __m256 w = _mm256_and_ps(_mm256_max_ps(_mm256_sub_ps(exp2_block(_mm256_mul_ps(x, scale)), edge), zero), in);
     wacc = _mm256_add_ps(wacc, w);
     count += __builtin_popcount(unsigned(bits));
-    const float* line = v.texels + o * v.outer_stride;
+    const float* line = kAccess == kOffsets ? v.texels + 4 * ptrdiff_t(v.outer_offsets[o]) : v.texels + o * v.outer_stride;
     for (int p = 0; p < kPairs; ++p) {
       const __m256i spread = _mm256_setr_epi32(2 * p, 2 * p, 2 * p, 2 * p, 2 * p + 1, 2 * p + 1, 2 * p + 1, 2 * p + 1);
       const bool second = p + 1 < kPairs || last_pair_full;
-      const __m256 tex = load_pair(line + 2 * p * step, step, second);
+      const __m256 tex = kAccess == kOffsets ? load_pair_offsets(line, v.inner_offsets, 2 * p, second)
+                                             : load_pair(line + 2 * p * step, step, second);
       const __m256 prod = _mm256_and_ps(_mm256_mul_ps(_mm256_permutevar8x32_ps(w, spread), tex),
                                         _mm256_permutevar8x32_ps(in, spread));
       acc[p] = _mm256_add_ps(acc[p], prod);
@@ -104,13 +115,13 @@ void block(const EwaBlockView& v, EwaBlockSum& out) {
   finish(s, wacc, count, out);
 }
 
-template <bool kContiguous>
+template <Access kAccess>
 void block_any(const EwaBlockView& v, EwaBlockSum& out) {
   switch ((v.n_inner + 1) / 2) {
-    case 1: return block<1, kContiguous>(v, out);
-    case 2: return block<2, kContiguous>(v, out);
-    case 3: return block<3, kContiguous>(v, out);
-    default: return block<4, kContiguous>(v, out);
+    case 1: return block<1, kAccess>(v, out);
+    case 2: return block<2, kAccess>(v, out);
+    case 3: return block<3, kAccess>(v, out);
+    default: return block<4, kAccess>(v, out);
   }
 }
 
@@ -173,8 +184,9 @@ void ewa_lines_avx2(const EwaLinesView& v, EwaBlockSum& out) {
 
 
 void ewa_block_avx2(const EwaBlockView& v, EwaBlockSum& out) {
-  if (v.inner_stride == 4) return block_any<true>(v, out);
-  block_any<false>(v, out);
+  if (v.inner_offsets) return block_any<kOffsets>(v, out);
+  if (v.inner_stride == 4) return block_any<kContiguous>(v, out);
+  block_any<kStrided>(v, out);
 }
 
 }  // namespace tt::simd

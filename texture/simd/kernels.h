@@ -81,6 +81,10 @@ struct EwaBlockView {
   float a, b, c, d0, e0;
   float exp2_scale;         // -alpha log2(e): exp(-alpha r^2) = 2^(exp2_scale r^2)
   float edge;               // exp(-alpha) as the kernels compute it (ewa_block_edge), subtracted: w(1) = 0
+  // Null, or texel (o, k) at texels + 4 (outer_offsets[o] + inner_offsets[k]), the strides unused: a tiled
+  // level read in place through its part tables (texture/level_parts.h). Both or neither.
+  const uint32_t* inner_offsets = nullptr;
+  const uint32_t* outer_offsets = nullptr;
 };
 
 // The weight's 2^f polynomial (texture/ewa_block.h), constant term first, and the shift that rounds a
