@@ -15,7 +15,6 @@ Texel PointFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   return sample_nearest(tex_->base(), fp.uv, wrap_);
 }
 
-
 MipNearestFilter::MipNearestFilter(TexturePtr tex, const FilterOptions& opt)
     : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)), wrap_(opt.wrap) {}
 
@@ -41,9 +40,10 @@ namespace {
 inline __m128 load(const Texel& t) { return _mm_loadu_ps(&t.x); }
 inline __m128 lerp(__m128 a, __m128 b, __m128 t) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), t)); }
 
-// reduce_uv in one SSE2 register (u low); repeat on both axes, the common case, without the switch. Tried: the reduction itself in packed lanes (a truncation pair, a compare and a range check);
-// the trilinear lookup got slower (33.4 -> 38.7 us per 1024 on the plane set), the aniso one faster
-// (185 -> 177), against 29.5 and 171 for this.
+// reduce_uv in one SSE2 register (u low); repeat on both axes, the common case, without the switch.
+// Tried: the reduction itself in packed lanes (a truncation pair, a compare and a range check); the
+// trilinear lookup got slower (33.4 -> 38.7 us per 1024 on the plane set), the aniso one faster (185 ->
+// 177), against 29.5 and 171 for this.
 inline __m128d reduce_pair(glm::dvec2 uv, WrapMode w) {
   if (w.u == Wrap::Repeat && w.v == Wrap::Repeat) [[likely]]
     return _mm_set_pd(reduce_coordinate(uv.y, Wrap::Repeat), reduce_coordinate(uv.x, Wrap::Repeat));
@@ -161,9 +161,9 @@ glm::dvec4 TrilinearFilter::sum_along(glm::dvec2 uv, glm::dvec2 axis, int n, dou
   return sum;
 }
 
-// Out of line, so the fast path above keeps its registers to itself.
 Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const { return at_lod_inline(uv, lod, stats); }
 
+// Out of line, so the fast path above keeps its registers to itself.
 [[gnu::noinline]] Texel TrilinearFilter::at_levels(const LevelBlend& b, glm::dvec2 reduced, LookupStats* stats) const {
   Texel fine = sample_bilinear_reduced(pyramid_->level(b.fine), reduced, wrap_);
   if (b.t == 0.0) {

@@ -20,8 +20,7 @@ namespace tt {
 // Bilinear reads of float32 images without the general path's branches (basic_filters.cpp): each image's
 // texels, size and address tables (texture/level_parts.h) under the filter's wrap modes. Empty unless
 // every image is float32 and narrower and shorter than kMaxSide, neither axis wraps to black, and every
-// image's parts fit in 32 bits. Not
-// copyable: the levels point into the tables.
+// image's parts fit in 32 bits. Not copyable: the levels point into the tables.
 class FastLevels {
  public:
   struct Level {

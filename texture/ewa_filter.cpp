@@ -147,8 +147,8 @@ void EwaFilter::block_sum(const Scan& s, simd::EwaBlockSum& r) const {
   alignas(32) float box[simd::kEwaBlockMax * simd::kEwaBlockMax * 4];
   if (s.parts && img.layout == TexelLayout::Tiled) {  // tiled float32, in place through the level's parts
     v.texels = &img.texels[0].x;
-    v.inner_offsets = (by_columns ? s.parts->row0() : s.parts->col0()) + s.i0;
-    v.outer_offsets = (by_columns ? s.parts->col0() : s.parts->row0()) + s.o0;
+    v.inner_offsets = s.inner_parts() + s.i0;
+    v.outer_offsets = s.outer_parts() + s.o0;
   } else if (img.format == TexelFormat::Float32 && img.layout == TexelLayout::RowMajor) {  // read in place
     const ptrdiff_t row = 4 * ptrdiff_t(img.width);
     v.texels = &img.texels[s.outer_part(s.o0) + s.inner_part(s.i0)].x;
@@ -201,7 +201,7 @@ void EwaFilter::line_sum(const Scan& s, simd::EwaBlockSum& r) const {
   // lines, lines leaving a black axis or longer than the parts reach, and packed levels. The kernel then
   // sums the same values in the same order whatever the storage.
   const bool in_place = img.format == TexelFormat::Float32 && img.layout == TexelLayout::RowMajor;
-  const uint32_t* inner0 = s.parts ? (s.by_columns ? s.parts->row0() : s.parts->col0()) : nullptr;
+  const uint32_t* inner0 = s.parts ? s.inner_parts() : nullptr;
   const bool inner_black = s.wrap_inner == Wrap::Black;
   const ptrdiff_t in_place_stride = s.by_columns ? 4 * ptrdiff_t(img.width) : 4;
   const bool counting = detail::active_counter != nullptr;
@@ -229,7 +229,7 @@ void EwaFilter::line_sum(const Scan& s, simd::EwaBlockSum& r) const {
     if (in_place && oi >= 0 && inside) {
       line.texels = &img.texels[s.outer_part(oi) + s.inner_part(i0)].x;
       line.stride = in_place_stride;
-    } else if (inner0 && oi >= 0 && (inside || (!inner_black && LevelParts::covers(i0, i1, s.n_inner)))) {
+    } else if (inner0 && oi >= 0 && (inside || (!inner_black && parts_cover(i0, i1, s.n_inner)))) {
       line.texels = &img.texels[s.outer_part(oi)].x;  // the line's base, its positions' parts from the table
       line.stride = 4;
       line.offsets = inner0 + i0;

@@ -90,6 +90,9 @@ class EwaFilter final : public TextureFilter {
     // A texel's index in the level is outer_part(line) + inner_part(position along it).
     size_t outer_part(int64_t o) const { return by_columns ? img->col_part(o) : img->row_part(o); }
     size_t inner_part(int64_t i) const { return by_columns ? img->row_part(i) : img->col_part(i); }
+    // The same from the level's tables (parts non-null): pointers to the parts of line 0 and position 0.
+    const uint32_t* outer_parts() const { return by_columns ? parts->col0() : parts->row0(); }
+    const uint32_t* inner_parts() const { return by_columns ? parts->row0() : parts->col0(); }
   };
   // The scan of `level` for the level-0 quadratic form e0 (symmetric 2x2: xx, xy, yy) about uv, whose
   // coordinates reduced by the wrap modes are `reduced`.

@@ -11,9 +11,8 @@
 // inside; and an EWA line (texture/ewa_filter.h) inside the range reads its texels through a pointer into
 // the table, wrapped, instead of copying them. The margin is for the coarsest levels, 1 or 2 texels wide,
 // whose EWA lines run over several periods (on the receding plane, the lines a copy was left with once the
-// range was [-n - 1, 2n]). For a black axis
-// only the entries of [0, n) are parts (outside, wrap_index has no texel; the entries there repeat the
-// clamp's and must not be read). Trilinear's fast bilinear read: four loads from two pairs of adjacent
+// range was [-n - 1, 2n]). For a black axis only the entries of [0, n) are parts (outside, wrap_index has
+// no texel; the entries there repeat the clamp's and must not be read). Trilinear's fast bilinear read: four loads from two pairs of adjacent
 // entries, no multiply, no Morton bits and no wrap compare.
 //
 // Entries are 32-bit: a level of 2^32 slots or more has no tables (level_parts returns nothing).
@@ -27,26 +26,30 @@ namespace tt {
 
 inline constexpr int64_t kPartsMargin = 64;
 
+// The first index an axis of n texels tabulates, and whether positions first .. last are all tabulated.
+inline int64_t parts_first(int64_t n) { return -n - 1 - kPartsMargin; }
+inline bool parts_cover(int64_t first, int64_t last, int64_t n) { return first >= parts_first(n) && last <= 2 * n + kPartsMargin; }
+
 struct LevelParts {
-  std::vector<uint32_t> rows;  // row(y) at rows[y + H + 1 + M]
-  std::vector<uint32_t> cols;  // col(x) at cols[x + W + 1 + M]
+  std::vector<uint32_t> rows;  // row(y) at rows[y - parts_first(H)]
+  std::vector<uint32_t> cols;  // col(x) at cols[x - parts_first(W)]
+  int64_t width = 0, height = 0;
   // Pointers to row(0) and col(0): index them with y or x in the ranges above.
-  const uint32_t* row0() const { return rows.data() + (rows.size() - 2 - 2 * kPartsMargin) / 3 + 1 + kPartsMargin; }
-  const uint32_t* col0() const { return cols.data() + (cols.size() - 2 - 2 * kPartsMargin) / 3 + 1 + kPartsMargin; }
-  // Whether positions first .. last of an axis of n texels are all in the table.
-  static bool covers(int64_t first, int64_t last, int64_t n) { return first >= -n - 1 - kPartsMargin && last <= 2 * n + kPartsMargin; }
+  const uint32_t* row0() const { return rows.data() - parts_first(height); }
+  const uint32_t* col0() const { return cols.data() - parts_first(width); }
 };
 
 inline std::optional<LevelParts> level_parts(const Image& img, WrapMode wrap) {
   if (img.width <= 0 || img.height <= 0 || img.texels.size() > size_t(UINT32_MAX)) return std::nullopt;
   const auto axis = [](int64_t n, Wrap w, auto part) {
-    std::vector<uint32_t> t(size_t(3 * n + 2 + 2 * kPartsMargin));
     const Wrap tabulated = w == Wrap::Black ? Wrap::Clamp : w;
-    const int64_t first = -n - 1 - kPartsMargin;
-    for (int64_t i = first; i <= 2 * n + kPartsMargin; ++i) t[size_t(i - first)] = uint32_t(part(wrap_index(i, n, tabulated)));
+    std::vector<uint32_t> t;
+    for (int64_t i = parts_first(n); i <= 2 * n + kPartsMargin; ++i) t.push_back(uint32_t(part(wrap_index(i, n, tabulated))));
     return t;
   };
   LevelParts p;
+  p.width = img.width;
+  p.height = img.height;
   p.rows = axis(img.height, wrap.v, [&](int64_t y) { return img.row_part(y); });
   p.cols = axis(img.width, wrap.u, [&](int64_t x) { return img.col_part(x); });
   return p;

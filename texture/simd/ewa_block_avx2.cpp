@@ -25,13 +25,6 @@ __m256 load_pair(const float* first, ptrdiff_t inner_stride, bool second) {
   return _mm256_insertf128_ps(_mm256_castps128_ps256(lo), _mm_loadu_ps(first + inner_stride), 1);
 }
 
-// The same through a line's offsets: positions k and k + 1, the second zero past the line's end.
-__m256 load_pair_at(const tt::simd::EwaLine& line, int k, bool second) {
-  const __m128 lo = _mm_loadu_ps(line.texels + 4 * ptrdiff_t(line.offsets[k]));
-  if (!second) return _mm256_zextps128_ps256(lo);
-  return _mm256_insertf128_ps(_mm256_castps128_ps256(lo), _mm_loadu_ps(line.texels + 4 * ptrdiff_t(line.offsets[k + 1])), 1);
-}
-
 // The summed pairs s (texel lanes 2p in the low half, 2p + 1 in the high one) and the weight lanes, combined
 // as ewa_block.cpp's combine_lanes combines them.
 void finish(__m256 s, __m256 wacc, int count, tt::simd::EwaBlockSum& out) {
@@ -65,7 +58,8 @@ using tt::simd::EwaBlockView;
 // view's offsets.
 enum Access { kContiguous, kStrided, kOffsets };
 
-// Two texels of a line through the view's offsets: positions k and k + 1, the second zero past the end.
+// Two texels of a line through offsets (a box's inner ones, or a line's): positions k and k + 1 at line + 4
+// inner[k] and line + 4 inner[k + 1], the second zero past the line's end.
 __m256 load_pair_offsets(const float* line, const uint32_t* inner, int k, bool second) {
   const __m128 lo = _mm_loadu_ps(line + 4 * ptrdiff_t(inner[k]));
   if (!second) return _mm256_zextps128_ps256(lo);
@@ -148,7 +142,7 @@ inline int lines_chunk(const tt::simd::EwaLinesView& v, const tt::simd::EwaLine&
   const float* first = line.texels + ptrdiff_t(j) * step;
   for (int p = 0; p < pairs; ++p) {
     const __m256i spread = _mm256_setr_epi32(2 * p, 2 * p, 2 * p, 2 * p, 2 * p + 1, 2 * p + 1, 2 * p + 1, 2 * p + 1);
-    const __m256 tex = kOffsets ? load_pair_at(line, j + 2 * p, 2 * p + 1 < remaining)
+    const __m256 tex = kOffsets ? load_pair_offsets(line.texels, line.offsets, j + 2 * p, 2 * p + 1 < remaining)
                                 : load_pair(first + 2 * p * step, step, 2 * p + 1 < remaining);
     const __m256 prod = _mm256_and_ps(_mm256_mul_ps(_mm256_permutevar8x32_ps(w, spread), tex),
                                       _mm256_permutevar8x32_ps(in, spread));
