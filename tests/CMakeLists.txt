@@ -16,6 +16,12 @@ function(tt_test_suite name dir)
 endfunction()
 
 tt_test_suite(texture_tests texture texture OpenImageIO::OpenImageIO)
+# The single lookups' fast reads come in two builds too (texture/basic_filters.h, FastLevels; the AVX2 one
+# where the CPU has it): the tests that hold them to the general path's bits run again on the baseline one.
+if(TARGET texture_tests)
+  gtest_discover_tests(texture_tests TEST_PREFIX "scalar:" TEST_FILTER "Trilinear.*:Bilinear.*:Aniso.*:TexelLayout.*"
+                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT TT_SIMD=scalar)
+endif()
 tt_test_suite(tracer_tests tracer tracer_core)
 # The packet path's lane kernels come in three builds (tracer/lane_kernels.h) and a run takes the widest
 # the CPU has: its bit-for-bit tests run again under each narrower one (they skip where the CPU lacks it).

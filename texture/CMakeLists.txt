@@ -9,7 +9,7 @@ target_link_libraries(texture PUBLIC glm::glm TBB::tbb PRIVATE OpenImageIO::Open
 # -ffp-contract=off: the kernels must round like the scalar path (no fused multiply-add).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set(tt_simd_avx2 ${CMAKE_CURRENT_SOURCE_DIR}/simd/trilinear_avx2.cpp ${CMAKE_CURRENT_SOURCE_DIR}/simd/sat_avx2.cpp
-                    ${CMAKE_CURRENT_SOURCE_DIR}/simd/ewa_block_avx2.cpp)
+                    ${CMAKE_CURRENT_SOURCE_DIR}/simd/ewa_block_avx2.cpp ${CMAKE_CURRENT_SOURCE_DIR}/simd/fast_read_avx2.cpp)
   set(tt_simd_avx512 ${CMAKE_CURRENT_SOURCE_DIR}/simd/trilinear_avx512.cpp)
   target_sources(texture PRIVATE ${tt_simd_avx2} ${tt_simd_avx512})
   set_source_files_properties(${tt_simd_avx2} PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")

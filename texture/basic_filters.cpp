@@ -1,7 +1,13 @@
 #include "texture/basic_filters.h"
 
-#include <xmmintrin.h>
+#include <bit>
 
+#include <emmintrin.h>
+#if defined(__SSE4_1__)
+#include <smmintrin.h>
+#endif
+
+#include "texture/batch_lookup.h"
 #include "texture/lod.h"
 #include "texture/sample.h"
 
@@ -34,11 +40,7 @@ Texel MipNearestFilter::lookup(const Footprint& fp, LookupStats* stats) const {
 
 namespace {
 
-// A texel's four channels in one SSE register (baseline x86-64). glm's vec4 arithmetic compiles to four
-// scalar operations a line here; the packed ones round each lane exactly as those do (IEEE single, no
-// fused multiply-add in the baseline instruction set), so the results are the same bits.
-inline __m128 load(const Texel& t) { return _mm_loadu_ps(&t.x); }
-inline __m128 lerp(__m128 a, __m128 b, __m128 t) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), t)); }
+#include "texture/fast_read.inc"
 
 // reduce_uv in one SSE2 register (u low); repeat on both axes, the common case, without the switch.
 // Tried: the reduction itself in packed lanes (a truncation pair, a compare and a range check); the
@@ -50,34 +52,11 @@ inline __m128d reduce_pair(glm::dvec2 uv, WrapMode w) {
   return _mm_set_pd(reduce_coordinate(uv.y, w.v), reduce_coordinate(uv.x, w.u));
 }
 
-// Bilinear at reduced (u, v) on a fast level: sample_bilinear_reduced's operations in its order, both axes
-// at once in SSE2 lanes (the same bits: tests/texture/trilinear_test.cpp compares this path with the
-// general one, tests/texture/texel_layout_test.cpp the two layouts), without the branches other storages
-// and wrap modes need. The level's tables (texture/level_parts.h) give both rows and both columns,
-// wrapped, in either layout.
-inline __m128 bilinear_fast(const FastLevels::Level& l, __m128d reduced) {
-  // reduced in [0, 1] (repeat), [0, 2] (mirror; or a tiny negative u that gives x = -0.5 all the same) or
-  // [-1, 2] (clamp), so x in [-W - 0.5, 2W - 0.5] and x0 and x0 + 1 in the tables' range; W < 2^30
-  // (FastLevels::kMaxSide), so int32 lanes hold the floor and x0 + 1.
-  const __m128d xy = _mm_sub_pd(_mm_mul_pd(reduced, _mm_loadu_pd(&l.width)), _mm_set1_pd(0.5));
-  const __m128i t = _mm_cvttpd_epi32(xy);  // towards zero
-  const __m128d below = _mm_cmpgt_pd(_mm_cvtepi32_pd(t), xy);
-  // floor: t - 1 where t > x (the mask's low words are -1 there)
-  const __m128i i0 = _mm_add_epi32(t, _mm_shuffle_epi32(_mm_castpd_si128(below), _MM_SHUFFLE(3, 3, 2, 0)));
-  const __m128 f = _mm_cvtpd_ps(_mm_sub_pd(xy, _mm_cvtepi32_pd(i0)));  // (tx, ty, 0, 0)
-  const int x0 = _mm_cvtsi128_si32(i0), y0 = _mm_cvtsi128_si32(_mm_srli_si128(i0, 4));
-  const Texel* row_a = l.texels + l.rows[y0];
-  const Texel* row_b = l.texels + l.rows[y0 + 1];
-  const uint32_t ca = l.cols[x0], cb = l.cols[x0 + 1];
-  const __m128 vx = _mm_shuffle_ps(f, f, 0x00);
-  const __m128 top = lerp(load(row_a[ca]), load(row_a[cb]), vx), bottom = lerp(load(row_b[ca]), load(row_b[cb]), vx);
-  return lerp(top, bottom, _mm_shuffle_ps(f, f, 0x55));
-}
-
+// A register's texel as lookup returns it, its halves in two xmm registers (simd::TexelBits): a store and
+// two reloads otherwise.
 inline Texel store(__m128 v) {
-  Texel out;
-  _mm_storeu_ps(&out.x, v);
-  return out;
+  return std::bit_cast<Texel>(
+      simd::TexelBits{_mm_cvtsd_f64(_mm_castps_pd(v)), _mm_cvtsd_f64(_mm_castps_pd(_mm_movehl_ps(v, v)))});
 }
 
 std::vector<const Image*> levels_of(const MipPyramid& p) {
@@ -88,7 +67,11 @@ std::vector<const Image*> levels_of(const MipPyramid& p) {
 
 }  // namespace
 
-FastLevels::FastLevels(const std::vector<const Image*>& images, WrapMode wrap) {
+static_assert(int(Wrap::Repeat) == 0 && int(Wrap::Clamp) == 1 && int(Wrap::Mirror) == 2,
+              "simd::FastRead's wrap codes are tt::Wrap's values");
+static_assert(sizeof(Footprint) == 6 * sizeof(double), "the AVX2 read takes a footprint as 6 doubles");
+
+FastLevels::FastLevels(const std::vector<const Image*>& images, WrapMode wrap) : wrap_(wrap) {
   if (wrap.u == Wrap::Black || wrap.v == Wrap::Black) return;  // outside reads no texel: the general path
   for (const Image* img : images) {
     const bool fits = img->format == TexelFormat::Float32 && img->width < kMaxSide && img->height < kMaxSide;
@@ -100,14 +83,33 @@ FastLevels::FastLevels(const std::vector<const Image*>& images, WrapMode wrap) {
     parts_.push_back(std::move(*p));
   }
   for (size_t i = 0; i < images.size(); ++i)
-    levels_.push_back({images[i]->texels.data(), double(images[i]->width), double(images[i]->height),
+    levels_.push_back({&images[i]->texels.data()->x, double(images[i]->width), double(images[i]->height),
                        parts_[i].row0(), parts_[i].col0()});
+#if TT_X86_KERNELS
+  wide_ = !levels_.empty() && active_simd_path() != SimdPath::Scalar;
+#endif
+}
+
+simd::FastRead FastLevels::read(int width, int height) const {
+  return {levels_.data(), int32_t(levels_.size()), width, height, int32_t(wrap_.u), int32_t(wrap_.v)};
 }
 
 BilinearFilter::BilinearFilter(TexturePtr tex, const FilterOptions& opt)
-    : tex_(std::move(tex)), wrap_(opt.wrap), fast_({&tex_->base()}, wrap_) {}
+    : tex_(std::move(tex)), wrap_(opt.wrap), fast_({&tex_->base()}, wrap_),
+      read_(fast_.read(tex_->width(), tex_->height())) {}
 
+// The AVX2 read alone in lookup, the rest out of line: one function for both made the compiler save three
+// registers and set up a frame on every call, the fast one included (27 of 230 instructions a trilinear
+// lookup).
 Texel BilinearFilter::lookup(const Footprint& fp, LookupStats* stats) const {
+#if TT_X86_KERNELS
+  if (fast_.wide() && !stats && !detail::active_counter) [[likely]]
+    return std::bit_cast<Texel>(simd::bilinear_read_avx2(read_, &fp.uv.x));
+#endif
+  return lookup_baseline(fp, stats);
+}
+
+[[gnu::noinline]] Texel BilinearFilter::lookup_baseline(const Footprint& fp, LookupStats* stats) const {
   if (!fast_.empty() && !stats && !detail::active_counter) [[likely]]
     return store(bilinear_fast(fast_[0], reduce_pair(fp.uv, wrap_)));
   if (stats) {
@@ -119,13 +121,18 @@ Texel BilinearFilter::lookup(const Footprint& fp, LookupStats* stats) const {
 
 TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
     : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)),
-      wrap_(opt.wrap), fast_(levels_of(*pyramid_), wrap_), levels_(pyramid_->levels()) {}
+      wrap_(opt.wrap), fast_(levels_of(*pyramid_), wrap_), read_(fast_.read(tex_->width(), tex_->height())),
+      levels_(pyramid_->levels()) {}
 
 // at_lod's body, inlined into lookup as well: no call, argument moves or spill of the blend (trilinear
 // plane 29.5 -> 29.2 us per 1024).
 [[gnu::always_inline]] inline Texel TrilinearFilter::at_lod_inline(glm::dvec2 uv, double lod, LookupStats* stats) const {
-  const LevelBlend b = blend_levels(lod, levels_);
   // The counting mode needs every read through note_read, and statistics the general path's bookkeeping.
+#if TT_X86_KERNELS
+  if (fast_.wide() && !stats && !detail::active_counter) [[likely]]
+    return std::bit_cast<Texel>(simd::trilinear_at_lod_read_avx2(read_, &uv.x, lod));
+#endif
+  const LevelBlend b = blend_levels(lod, levels_);
   if (!fast_.empty() && !stats && !detail::active_counter) [[likely]] {
     const __m128d reduced = reduce_pair(uv, wrap_);
     __m128 v = bilinear_fast(fast_[size_t(b.fine)], reduced);
@@ -138,6 +145,13 @@ TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
 glm::dvec2 probe_point(glm::dvec2 uv, glm::dvec2 axis, int k, int n) { return uv + ((k + 0.5) / n - 0.5) * axis; }
 
 glm::dvec4 TrilinearFilter::sum_along(glm::dvec2 uv, glm::dvec2 axis, int n, double lod) const {
+#if TT_X86_KERNELS
+  if (fast_.wide() && !detail::active_counter) [[likely]] {
+    glm::dvec4 sum;
+    simd::trilinear_sum_along_avx2(read_, &uv.x, &axis.x, n, lod, &sum.x);
+    return sum;
+  }
+#endif
   const LevelBlend b = blend_levels(lod, levels_);
   if (!fast_.empty() && !detail::active_counter) [[likely]] {
     const FastLevels::Level &fine = fast_[size_t(b.fine)], &coarse = fast_[size_t(b.coarse)];
@@ -183,6 +197,14 @@ Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) con
 }
 
 Texel TrilinearFilter::lookup(const Footprint& fp, LookupStats* stats) const {
+#if TT_X86_KERNELS
+  if (fast_.wide() && !stats && !detail::active_counter) [[likely]]
+    return std::bit_cast<Texel>(simd::trilinear_read_avx2(read_, &fp.uv.x));
+#endif
+  return lookup_baseline(fp, stats);
+}
+
+[[gnu::noinline]] Texel TrilinearFilter::lookup_baseline(const Footprint& fp, LookupStats* stats) const {
   const double lod = footprint_lod(fp, tex_->width(), tex_->height());
   if (stats) stats->lod = lod;
   return at_lod_inline(fp.uv, lod, stats);

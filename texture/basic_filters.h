@@ -13,6 +13,7 @@
 #include "texture/filter.h"
 #include "texture/level_parts.h"
 #include "texture/lod.h"
+#include "texture/simd/kernels.h"
 #include "texture/texture.h"
 
 namespace tt {
@@ -20,15 +21,13 @@ namespace tt {
 // Bilinear reads of float32 images without the general path's branches (basic_filters.cpp): each image's
 // texels, size and address tables (texture/level_parts.h) under the filter's wrap modes. Empty unless
 // every image is float32 and narrower and shorter than kMaxSide, neither axis wraps to black, and every
-// image's parts fit in 32 bits. Not copyable: the levels point into the tables.
+// image's parts fit in 32 bits. Not copyable: the levels point into the tables, and read() into the levels.
+//
+// Two builds of the read: baseline x86-64 (basic_filters.cpp) and, taken where the CPU has AVX2 (unless
+// TT_SIMD=scalar), texture/simd/fast_read_avx2.cpp, whose floors are single SSE4.1 instructions. Same bits.
 class FastLevels {
  public:
-  struct Level {
-    const Texel* texels;
-    double width, height;  // adjacent: the bilinear read loads them as one SSE2 pair
-    const uint32_t* rows;  // row(y) at rows[y], col(x) at cols[x] (LevelParts::row0, col0)
-    const uint32_t* cols;
-  };
+  using Level = simd::FastLevel;  // rows and cols from LevelParts::row0, col0
   FastLevels() = default;
   FastLevels(const std::vector<const Image*>& images, WrapMode wrap);
   // Sides below this: the read's texel coordinates, in [-W - 1/2, 2W - 1/2], stay within int32 lanes.
@@ -37,10 +36,16 @@ class FastLevels {
   FastLevels& operator=(const FastLevels&) = delete;
   bool empty() const { return levels_.empty(); }
   const Level& operator[](size_t i) const { return levels_[i]; }
+  // The levels as the AVX2 reads take them, level 0 being width x height for the lod.
+  simd::FastRead read(int width, int height) const;
+  // Whether the filters take the AVX2 reads (active_simd_path() is not scalar); false when empty.
+  bool wide() const { return wide_; }
 
  private:
   std::vector<LevelParts> parts_;
   std::vector<Level> levels_;
+  WrapMode wrap_;
+  bool wide_ = false;
 };
 
 class PointFilter final : public TextureFilter {
@@ -65,9 +70,12 @@ class BilinearFilter final : public TextureFilter {
   WrapMode wrap() const { return wrap_; }
 
  private:
+  Texel lookup_baseline(const Footprint& fp, LookupStats* stats) const;  // all but the AVX2 read
+
   TexturePtr tex_;
   WrapMode wrap_;
   FastLevels fast_;  // the base, when it takes the fast read
+  simd::FastRead read_{};  // fast_.read(), when fast_.wide()
 };
 
 class MipNearestFilter final : public TextureFilter {
@@ -105,6 +113,7 @@ class TrilinearFilter final : public TextureFilter {
   WrapMode wrap() const { return wrap_; }
 
  private:
+  Texel lookup_baseline(const Footprint& fp, LookupStats* stats) const;  // all but the AVX2 read
   Texel at_lod_inline(glm::dvec2 uv, double lod, LookupStats* stats) const;
   // at_lod's general path: any storage, wrap and layout, counting mode and statistics.
   Texel at_levels(const LevelBlend& b, glm::dvec2 reduced, LookupStats* stats) const;
@@ -113,6 +122,7 @@ class TrilinearFilter final : public TextureFilter {
   const MipPyramid* pyramid_;
   WrapMode wrap_;
   FastLevels fast_;  // every level, when they take the fast read
+  simd::FastRead read_{};  // fast_.read(), when fast_.wide()
   int levels_;  // pyramid_->levels(), kept (a division by sizeof(Image) a lookup)
 };
 

@@ -46,21 +46,9 @@ inline double lod_from_width(double width_texels) {
 // the same level and weight to the bit, and that neither waits on a division before its address.
 // Always inlined, as footprint_lod below: each caller compiles its own copy under its own floating-point
 // flags, so no unit's copy (a -march=native build may contract it into FMAs) stands in for
-// basic_filters.cpp's, which is built with -ffp-contract=off like the kernels.
-[[gnu::always_inline]] inline double log2_normal(double x) {
-  uint64_t bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  const double e = double(int64_t(bits >> 52)) - 1023.0;
-  const uint64_t mantissa = (bits & 0x000FFFFFFFFFFFFFull) | 0x3FF0000000000000ull;
-  double m;
-  std::memcpy(&m, &mantissa, sizeof m);
-  const size_t i = size_t(((bits >> 44) & 0xFF) + 1) >> 1;  // 0 .. 128
-  const double r = m * kLog2Table.inv_c[i] - 1.0;
-  const double* a = kLog2Table.a;
-  const double r2 = r * r, r4 = r2 * r2;
-  const double p = ((a[1] + a[2] * r) + r2 * (a[3] + a[4] * r)) + r4 * ((a[5] + a[6] * r) + r2 * a[7]);
-  return (kLog2Table.log2_c[i] + e) + r * p;
-}
+// basic_filters.cpp's, which is built with -ffp-contract=off like the kernels. Its body is in an .inc of
+// its own, which texture/simd/fast_read_avx2.cpp includes too, inside an anonymous namespace.
+#include "texture/log2_normal.inc"
 
 // log2 of any double: log2_normal for the positive normal finite ones, std::log2 (libm) for the rest
 // (0, subnormals, inf, NaN, negatives).

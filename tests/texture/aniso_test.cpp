@@ -36,16 +36,18 @@ TEST(FootprintAxes, ShearedNeedleHasATinyMinorAxis) {
 TEST(Aniso, FastProbeSumsGiveTheGeneralPathsBits) {
   // Float32 levels under repeat, clamp and mirror wrap sum the probes on a path of their own; counting mode
   // takes the general one (every read through note_read). Both must give the same bits, in both layouts
-  // and those wraps, for footprints of every ratio up to past the clamp, at probe points far outside
-  // [0, 1] and at ones that reduce to 0 or 1.
+  // and those wraps (mixed too), for footprints of every ratio up to past the clamp, at probe points far
+  // outside [0, 1] and at ones that reduce to 0 or 1.
   TexturePtr tex = make_texture(test::random_image(67, 45, 13));
   std::mt19937 rng(29);
   std::uniform_real_distribution<double> uv(-3.0, 3.0), e(-8.0, 2.0), turn(0.0, 6.283185307179586), ratio(1.0, 24.0);
   for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled})
-  for (Wrap wrap : {Wrap::Repeat, Wrap::Clamp, Wrap::Mirror}) {
+  for (const WrapMode wrap : {WrapMode{Wrap::Repeat, Wrap::Repeat}, WrapMode{Wrap::Clamp, Wrap::Clamp},
+                              WrapMode{Wrap::Mirror, Wrap::Mirror}, WrapMode{Wrap::Clamp, Wrap::Mirror},
+                              WrapMode{Wrap::Repeat, Wrap::Mirror}}) {
     FilterOptions o;
     o.texel_layout = layout;
-    o.wrap = {wrap, wrap};
+    o.wrap = wrap;
     AnisoFilter f(tex, o);
     for (int i = 0; i < 3000; ++i) {
       const double minor = std::exp2(e(rng)), major = minor * ratio(rng), a = turn(rng);

@@ -108,12 +108,15 @@ TEST(Trilinear, FastPathGivesTheGeneralPathsBits) {
   // Float32 levels under repeat, clamp and mirror wrap (either axis; black takes the general path) take a
   // path of their own unless statistics are asked for; both must give the same bits (the same operations
   // in the same order), in both layouts, including footprints of
-  // zero, huge and NaN width, uv far outside [0, 1], and the coordinates whose reduction lands on 0 or 1
-  // (-1e-20 reduces to exactly 1: the fast path's address tables must reach x0 + 1 = W there).
+  // zero, huge and NaN width, uv far outside [0, 1], the coordinates whose reduction lands on 0 or 1
+  // (-1e-20 reduces to exactly 1: the fast path's address tables must reach x0 + 1 = W there), and
+  // infinite and NaN ones (reduced to 1, 0 and 0 on every axis that is not black).
   TexturePtr tex = make_texture(test::random_image(67, 45, 11));
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> uv(-3.0, 3.0), e(-12.0, 4.0);
-  const double edges[] = {-1e-20, -0.0, 0.0, 1.0, -1.0, 2.0, std::nextafter(1.0, 0.0), 1e-300, -1e-300};
+  const double inf = std::numeric_limits<double>::infinity();
+  const double edges[] = {-1e-20, -0.0, 0.0, 1.0, -1.0, 2.0, std::nextafter(1.0, 0.0), 1e-300, -1e-300, inf, -inf, std::nan("")};
+  constexpr int kEdges = std::size(edges);
   for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled})
   for (const WrapMode wrap : {WrapMode{Wrap::Repeat, Wrap::Repeat}, WrapMode{Wrap::Clamp, Wrap::Clamp},
                               WrapMode{Wrap::Mirror, Wrap::Mirror}, WrapMode{Wrap::Repeat, Wrap::Clamp},
@@ -125,7 +128,7 @@ TEST(Trilinear, FastPathGivesTheGeneralPathsBits) {
     for (int i = 0; i < 3000; ++i) {
       const double w = i % 100 == 0 ? 0.0 : i % 100 == 1 ? 1e300 : i % 100 == 2 ? std::nan("") : std::exp2(e(rng));
       Footprint fp{{uv(rng), uv(rng)}, {w, 0.3 * w}, {-0.2 * w, 0.7 * w}};
-      if (i < 81) fp.uv = {edges[i % 9], edges[i / 9]};
+      if (i < kEdges * kEdges) fp.uv = {edges[i % kEdges], edges[i / kEdges]};
       LookupStats st;
       const Texel general = f.lookup(fp, &st), fast = f.lookup(fp, nullptr);
       for (int c = 0; c < 4; ++c)
@@ -137,18 +140,20 @@ TEST(Trilinear, FastPathGivesTheGeneralPathsBits) {
 
 TEST(Bilinear, FastPathGivesTheGeneralPathsBits) {
   // The same for bilinear on level 0 (the general path: statistics asked for), every wrap mode but black
-  // (whose fast path does not exist), mirror with clamp as well.
+  // (whose fast path does not exist), mirror with clamp as well, infinite coordinates included.
   TexturePtr tex = make_texture(test::random_image(37, 23, 17));
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> uv(-3.0, 3.0);
-  const double edges[] = {-1e-20, -0.0, 0.0, 1.0, -1.0, 2.0, std::nextafter(1.0, 0.0), 1e300, std::nan("")};
+  const double inf = std::numeric_limits<double>::infinity();
+  const double edges[] = {-1e-20, -0.0, 0.0, 1.0, -1.0, 2.0, std::nextafter(1.0, 0.0), 1e300, std::nan(""), inf, -inf, 1e308};
+  constexpr int kEdges = std::size(edges);
   for (Wrap wrap : {Wrap::Repeat, Wrap::Clamp, Wrap::Mirror}) {
     FilterOptions o;
     o.wrap = {wrap, wrap == Wrap::Mirror ? Wrap::Clamp : wrap};
     auto f = make_filter("bilinear", tex, o);
     for (int i = 0; i < 3000; ++i) {
       Footprint fp{{uv(rng), uv(rng)}, {0.0, 0.0}, {0.0, 0.0}};
-      if (i < 81) fp.uv = {edges[i % 9], edges[i / 9]};
+      if (i < kEdges * kEdges) fp.uv = {edges[i % kEdges], edges[i / kEdges]};
       LookupStats st;
       const Texel general = f->lookup(fp, &st), fast = f->lookup(fp, nullptr);
       for (int c = 0; c < 4; ++c)

@@ -130,4 +130,39 @@ struct EwaLinesView {
 
 void ewa_lines_avx2(const EwaLinesView& v, EwaBlockSum& out);  // out.inside is not written
 
+// The single lookups' fast read (texture/basic_filters.h, FastLevels): one float32 level, its size and its
+// address tables (texture/level_parts.h) under the filter's wrap modes.
+struct FastLevel {
+  const float* texels;   // 4 floats a texel
+  double width, height;  // adjacent: the read loads them as one SSE2 pair
+  const uint32_t* rows;  // texel (x, y) at texels + 4 (rows[y] + cols[x]), x and y in the tables' range
+  const uint32_t* cols;
+};
+
+// A filter's fast levels, finest first, and what the lookup needs besides.
+struct FastRead {
+  const FastLevel* levels;
+  int32_t count;
+  int32_t width, height;   // level 0, for the lod
+  int32_t wrap_u, wrap_v;  // tt::Wrap's values: 0 repeat, 1 clamp, 2 mirror (never 3, black)
+};
+
+// A texel's four floats as the bits of two doubles, (r, g) and (b, a): returned in two xmm registers, as
+// tt::Texel is (two SSE eightbytes), so that a filter's lookup passes the result on with std::bit_cast and
+// no store and reload (a returned __m128 would be spilled and reloaded to split it).
+struct TexelBits {
+  double lo, hi;
+};
+
+// The fast reads with SSE4.1's floor and AVX's three-operand forms (texture/simd/fast_read_avx2.cpp), bit
+// for bit basic_filters.cpp's baseline ones; the filters take them where the CPU has AVX2.
+//   bilinear_read_avx2        BilinearFilter::lookup at uv = (uv[0], uv[1]), on levels[0]
+//   trilinear_read_avx2       TrilinearFilter::lookup of the footprint fp (tt::Footprint's 6 doubles)
+//   trilinear_at_lod_read_avx2 TrilinearFilter::at_lod
+//   trilinear_sum_along_avx2  TrilinearFilter::sum_along, into sum[0..3]
+TexelBits bilinear_read_avx2(const FastRead& r, const double* uv);
+TexelBits trilinear_read_avx2(const FastRead& r, const double* fp);
+TexelBits trilinear_at_lod_read_avx2(const FastRead& r, const double* uv, double lod);
+void trilinear_sum_along_avx2(const FastRead& r, const double* uv, const double* axis, int n, double lod, double* sum);
+
 }  // namespace tt::simd
