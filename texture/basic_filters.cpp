@@ -142,7 +142,16 @@ TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
   return at_levels(b, reduce_uv(uv, wrap_), stats);
 }
 
-glm::dvec2 probe_point(glm::dvec2 uv, glm::dvec2 axis, int k, int n) { return uv + ((k + 0.5) / n - 0.5) * axis; }
+// uv + s axis component by component, scalar: GCC's SLP vectoriser paired the halves through the stack
+// (two 8-byte stores, then a 16-byte load, which no store forwards: a stall a probe, a third of the
+// batched aniso lookup's profile on an AMD EPYC). Clang does not pair them.
+#if defined(__GNUC__) && !defined(__clang__)
+[[gnu::optimize("no-tree-slp-vectorize")]]
+#endif
+glm::dvec2 probe_point(glm::dvec2 uv, glm::dvec2 axis, int k, int n) {
+  const double s = (k + 0.5) / n - 0.5;
+  return {uv.x + s * axis.x, uv.y + s * axis.y};
+}
 
 glm::dvec4 TrilinearFilter::sum_along(glm::dvec2 uv, glm::dvec2 axis, int n, double lod) const {
 #if TT_X86_KERNELS
