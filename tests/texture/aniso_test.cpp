@@ -1,6 +1,7 @@
 // The GPU-style anisotropic filter: probe count and level from the singular values of J.
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -37,7 +38,7 @@ TEST(Aniso, FastProbeSumsGiveTheGeneralPathsBits) {
   // Float32 levels under repeat, clamp and mirror wrap sum the probes on a path of their own; counting mode
   // takes the general one (every read through note_read). Both must give the same bits, in both layouts
   // and those wraps (mixed too), for footprints of every ratio up to past the clamp, at probe points far
-  // outside [0, 1] and at ones that reduce to 0 or 1.
+  // outside [0, 1], at ones that reduce to 0 or 1, and at infinite and NaN centres.
   TexturePtr tex = make_texture(test::random_image(67, 45, 13));
   std::mt19937 rng(29);
   std::uniform_real_distribution<double> uv(-3.0, 3.0), e(-8.0, 2.0), turn(0.0, 6.283185307179586), ratio(1.0, 24.0);
@@ -53,6 +54,8 @@ TEST(Aniso, FastProbeSumsGiveTheGeneralPathsBits) {
       const double minor = std::exp2(e(rng)), major = minor * ratio(rng), a = turn(rng);
       Footprint fp{{uv(rng), uv(rng)}, {major * std::cos(a), major * std::sin(a)}, {-minor * std::sin(a), minor * std::cos(a)}};
       if (i % 50 == 0) fp.uv = {-1e-20, 1.0};
+      if (i % 50 == 1) fp.uv = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+      if (i % 50 == 2) fp.uv = {0.25, std::nan("")};
       const Texel fast = f.lookup(fp, nullptr);
       Texel general;
       {
