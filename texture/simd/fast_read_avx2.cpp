@@ -82,6 +82,9 @@ inline tt::simd::TexelBits bits(__m128 v) {
   return {_mm_cvtsd_f64(_mm_castps_pd(v)), _mm_cvtsd_f64(_mm_castps_pd(_mm_movehl_ps(v, v)))};
 }
 
+// Tried: both levels' reads in one pass of 256-bit registers (fine low, coarse high): 215 -> 210 simulated
+// instructions, but slower (CPU us per 1024 on the plane set 30.3 -> 32.6): the inserts and permutes join
+// what were two independent chains.
 inline __m128 at_blend(const FastRead& r, const double* uv, Blend b) {
   const __m128d reduced = reduce(r, _mm_loadu_pd(uv));
   __m128 v = bilinear_fast(r.levels[b.fine], reduced);
