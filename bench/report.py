@@ -315,7 +315,9 @@ def limits_section():
     ns = lambda runs, run: 1e9 / runs[run]["items_per_second"] if run in runs else None  # noqa: E731
     lines = ["## Against the machine's limits", "",
              "The speed issue's limits are what a minimal in-memory implementation reached on its writer's machine "
-             "(2048² RGBA float pyramid, receding-plane footprints, one thread, scan order); its targets are each of "
+             "(an Intel Xeon with AVX-512, as `bench/results/cpu.txt` named on 2026-12-14; on any other machine the "
+             "ours / limit column compares two machines) (2048² RGBA float pyramid, receding-plane footprints, one "
+             "thread, scan order); its targets are each of "
              "ours within 1.5x of them, ours against OIIO as stated, and 2-thread scaling >= 1.9. Ours are the plane "
              "set's medians on this machine (1024² texture): scalar rows from `bench/results/filters_ratios.json`, "
              "batched ones and the OIIO row beside them from `bench/results/batch_bench.json` (each ratio from one "
