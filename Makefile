@@ -30,6 +30,13 @@ test: build
 # The sanitizer builds use -O1 with line tables only (-g1: stack traces keep their files and lines): on the
 # heaviest files (scene_schema.cpp, cmd_footprint.cpp, texture_cli_test.cpp) that compiles in 57 % of the
 # time -O2 -g takes, and CI's time goes mostly to building.
+# Left out under the sanitizers: the scene-quality suites, which assert image-quality numbers (the Release
+# run holds them) by rendering the shipped scenes with every filter and their references. Under the
+# sanitizers the same scenes still render (PacketRender.SameBitsInArraysOnEveryShippedSceneAndFilter: five
+# filters, both paths), every filter still runs in the texture suites, and reference renders in the
+# merge and reference-cache tests. They were ~165 of the sanitizer run's ~1130 test CPU-seconds, which
+# kept .ci/run over its 30 minutes on a slower machine (an AMD EPYC, 1896 s on 2026-12-22).
+SAN_SKIP := ^Scenes/SceneQuality\.|^SceneQualityCentred\.
 SAN_BUILD_TYPE := -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
 ASAN_OPTIONS_CI := detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0:fast_unwind_on_malloc=0
 LSAN_OPTIONS_CI := suppressions=$(CURDIR)/tests/sanitizer/lsan.supp:print_suppressions=0
@@ -37,7 +44,7 @@ sanitize: deps
 	@cmake -S . -B $(ASAN_BUILD) $(CMAKE_GEN) $(SAN_BUILD_TYPE) -DTT_SANITIZE=ON -DTT_BENCH=OFF >/dev/null
 	@cmake --build $(ASAN_BUILD) -j $(JOBS)
 	@ASAN_OPTIONS=$(ASAN_OPTIONS_CI) LSAN_OPTIONS=$(LSAN_OPTIONS_CI) UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
+	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -E '$(SAN_SKIP)'
 
 # The sweep's references and renders run on Dask (bench/scale_out.py): a LocalCluster on this machine
 # unless DASK_SCHEDULER names a scheduler (tcp://host:8786), or none to keep them in one process.

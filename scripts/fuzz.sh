@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan) in their own folder, replays every kept
-# regression input, then fuzzes each target for FUZZ_SECONDS (default 60) from its committed corpus.
+# regression input, then fuzzes every target at once for FUZZ_SECONDS (default 60) from its committed corpus.
 # Any crash, sanitizer report, timeout or memory blow-up fails the script; the input is left in the
 # build folder (crash-*, timeout-*, oom-*) to be copied into tests/fuzz/regressions/<target>/.
 #   FUZZ_BUILD=build-fuzz FUZZ_SECONDS=60 JOBS=2 scripts/fuzz.sh [target...]
@@ -21,6 +21,9 @@ cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 # and system codecs leak at exit; neither is ours to fix here (the Makefile's sanitize target does the same).
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:new_delete_type_mismatch=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# Kept inputs first, target by target; then every target fuzzes at once, each for FUZZ_SECONDS of wall
+# time (libFuzzer runs one process a target, so one at a time left a core idle: three targets share two
+# cores, and .ci/run gives them 45 s each for the 30 CPU-seconds each had when they took turns).
 for t in "${targets[@]}"; do
   exe="$build/tests/fuzz/$t"
   # Kept inputs are replayed strictly: fuzz_image loads with a 64 MiB texture budget, so one allocation
@@ -37,11 +40,24 @@ for t in "${targets[@]}"; do
     "$exe" -runs=1 -rss_limit_mb=2048 -malloc_limit_mb=$replay_limit "${regressions[@]}" >/dev/null 2>"$build/$t-regressions.log" ||
       { cat "$build/$t-regressions.log"; exit 1; }
   fi
+done
+declare -A pids
+for t in "${targets[@]}"; do
   work="$build/corpus/$t"  # new inputs go here, so the committed seed corpus stays small and reviewed
   mkdir -p "$work"
   echo "fuzz: $t: ${seconds} s"
-  "$exe" "$work" "tests/fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -max_len=65536 -artifact_prefix="$build/$t-" -print_final_stats=1 2>"$build/$t.log" ||
-    { tail -n 60 "$build/$t.log"; echo "fuzz: $t failed; input kept as $build/$t-*" >&2; exit 1; }
-  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/$t.log" | sed "s/^/fuzz: $t: /"
+  "$build/tests/fuzz/$t" "$work" "tests/fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -max_len=65536 -artifact_prefix="$build/$t-" -print_final_stats=1 2>"$build/$t.log" &
+  pids[$t]=$!
 done
+failed=0
+for t in "${targets[@]}"; do
+  if wait "${pids[$t]}"; then
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/$t.log" | sed "s/^/fuzz: $t: /"
+  else
+    tail -n 60 "$build/$t.log"
+    echo "fuzz: $t failed; input kept as $build/$t-*" >&2
+    failed=1
+  fi
+done
+exit $failed

@@ -12,6 +12,8 @@ function(tt_test_suite name dir)
   target_compile_definitions(${name} PRIVATE TT_TRACER_EXE="$<TARGET_FILE:tracer>"
                                              TT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              TT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # GoogleTest and nlohmann-json, which most test files include, parsed once a suite.
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

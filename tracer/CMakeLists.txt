@@ -11,6 +11,9 @@ target_compile_definitions(tracer_core PUBLIC TT_SOURCE_DIR="${PROJECT_SOURCE_DI
 
 add_executable(tracer main.cpp ${command_sources})
 target_link_libraries(tracer PRIVATE tracer_core CLI11::CLI11)
+# The heavy third-party headers every command includes, parsed once (compile time is most of CI's; no file
+# of this target has options of its own, so one header serves them all).
+target_precompile_headers(tracer PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <OpenImageIO/imageio.h>)
 
 # The scene schema, embedded at build time (docs/scene.schema.json is the one source of truth).
 set(tt_schema_header ${CMAKE_CURRENT_BINARY_DIR}/generated/tracer/scene_schema_text.h)
