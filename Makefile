@@ -25,8 +25,11 @@ test: build
 # new_delete_type_mismatch is off because OpenImageIO 2.4's own TextureSystem::destroy frees the object
 # it made with a sized delete of the base class (inside libOpenImageIO, not in this project's code);
 # every other ASan check, leak detection included, stays on. Leaks inside OpenImageIO itself are listed in
-# tests/sanitizer/lsan.supp; matching them needs full malloc stacks (fast_unwind_on_malloc=0), because
-# the library has no frame pointers.
+# tests/sanitizer/lsan.supp. Allocation stacks are ASan's fast (frame-pointer) ones: the full unwinder,
+# which the PNG reader's suppression once needed to see through libraries built without frame pointers,
+# made every allocation of the sanitized runs slow (the CLI tests took 2.5x the CPU time) and that leak
+# no longer reproduces (lookup and render of tests/bad_inputs/images/truncated.png report none either
+# way). Should a suppressed leak return with a stack too short to match, the run fails and names it.
 # The sanitizer builds use -O1 with line tables only (-g1: stack traces keep their files and lines): on the
 # heaviest files (scene_schema.cpp, cmd_footprint.cpp, texture_cli_test.cpp) that compiles in 57 % of the
 # time -O2 -g takes, and CI's time goes mostly to building.
@@ -38,7 +41,7 @@ test: build
 # kept .ci/run over its 30 minutes on a slower machine (an AMD EPYC, 1896 s on 2026-12-22).
 SAN_SKIP := ^Scenes/SceneQuality\.|^SceneQualityCentred\.
 SAN_BUILD_TYPE := -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
-ASAN_OPTIONS_CI := detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0:fast_unwind_on_malloc=0
+ASAN_OPTIONS_CI := detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0
 LSAN_OPTIONS_CI := suppressions=$(CURDIR)/tests/sanitizer/lsan.supp:print_suppressions=0
 sanitize: deps
 	@cmake -S . -B $(ASAN_BUILD) $(CMAKE_GEN) $(SAN_BUILD_TYPE) -DTT_SANITIZE=ON -DTT_BENCH=OFF >/dev/null
