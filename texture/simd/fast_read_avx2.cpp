@@ -4,14 +4,15 @@
 // (the coordinate's period, then the texel's) is a truncation, a conversion back and a compare, and the
 // period's comes with a branch on |u| < 2^52. SSE4.1's roundpd takes both axes' floors in one
 // instruction, the VEX forms need no register copies, and the wrap modes and non-finite coordinates
-// become selects: 280 -> ~220 simulated instructions a trilinear lookup.
+// become selects: 280 -> 215 simulated instructions a trilinear lookup.
 //
 // The same operations in the same order as the baseline reads, so the same bits: the bilinear read and
 // the log2 are the baseline's own source (texture/fast_read.inc, texture/log2_normal.inc, included here
 // inside an anonymous namespace), the reduction and the lod below repeat texture/wrap.h's
-// reduce_coordinate and texture/lod.h's footprint_lod and blend_levels. tests/texture/trilinear_test.cpp
-// and bilinear_test.cpp compare each with the general path; ctest runs them under TT_SIMD=scalar as well.
-// Built with -mavx2 -ffp-contract=off; nothing here is inline code of the project's headers.
+// reduce_coordinate and texture/lod.h's footprint_lod and blend_levels. The fast-path tests
+// (tests/texture/trilinear_test.cpp, aniso_test.cpp) compare each with the general path; ctest runs them
+// under TT_SIMD=scalar as well. Built with -mavx2 -mfma -ffp-contract=off; nothing here is inline code of
+// the project's headers.
 #include <immintrin.h>
 
 #include <cstddef>
@@ -30,25 +31,6 @@ using tt::kLog2Table;
 using tt::simd::FastRead;
 
 constexpr int32_t kRepeat = 0, kClamp = 1, kMirror = 2;
-
-__m128d lane_mask(bool u, bool v) { return _mm_castsi128_pd(_mm_set_epi64x(v ? -1 : 0, u ? -1 : 0)); }
-
-// reduce_coordinate on both axes (u low): repeat u - floor(u), mirror u - 2 floor(u / 2), clamp into
-// [-1, 2]; NaN gives 0, +inf 1 and -inf 0 whatever the wrap.
-inline __m128d reduce(const FastRead& r, __m128d u) {
-  __m128d out = _mm_sub_pd(u, _mm_floor_pd(u));
-  if (r.wrap_u != kRepeat || r.wrap_v != kRepeat) [[unlikely]] {
-    const __m128d mirror = _mm_sub_pd(u, _mm_mul_pd(_mm_set1_pd(2.0), _mm_floor_pd(_mm_mul_pd(_mm_set1_pd(0.5), u))));
-    // u < -1 ? -1 : (u > 2 ? 2 : u), for finite u
-    const __m128d clamp = _mm_min_pd(_mm_max_pd(u, _mm_set1_pd(-1.0)), _mm_set1_pd(2.0));
-    out = _mm_blendv_pd(out, clamp, lane_mask(r.wrap_u == kClamp, r.wrap_v == kClamp));
-    out = _mm_blendv_pd(out, mirror, lane_mask(r.wrap_u == kMirror, r.wrap_v == kMirror));
-  }
-  const __m128d magnitude = _mm_andnot_pd(_mm_set1_pd(-0.0), u);
-  const __m128d finite = _mm_cmple_pd(magnitude, _mm_set1_pd(__DBL_MAX__));  // false for inf and NaN
-  const __m128d infinite = _mm_and_pd(_mm_cmpeq_pd(u, _mm_set1_pd(__builtin_inf())), _mm_set1_pd(1.0));
-  return _mm_blendv_pd(infinite, out, finite);
-}
 
 // blend_levels: the two levels around lod and the coarser one's weight.
 struct Blend {
@@ -82,18 +64,9 @@ inline tt::simd::TexelBits bits(__m128 v) {
   return {_mm_cvtsd_f64(_mm_castps_pd(v)), _mm_cvtsd_f64(_mm_castps_pd(_mm_movehl_ps(v, v)))};
 }
 
-// Tried: both levels' reads in one pass of 256-bit registers (fine low, coarse high): 215 -> 210 simulated
-// instructions, but slower (CPU us per 1024 on the plane set 30.3 -> 32.6): the inserts and permutes join
-// what were two independent chains.
-inline __m128 at_blend(const FastRead& r, const double* uv, Blend b) {
-  const __m128d reduced = reduce(r, _mm_loadu_pd(uv));
-  __m128 v = bilinear_fast(r.levels[b.fine], reduced);
-  if (b.t != 0.0) v = lerp(v, bilinear_fast(r.levels[b.coarse], reduced), _mm_set1_ps(float(b.t)));
-  return v;
-}
-
-// Two probes at once, probe 0 in the low 128 bits (u, v) and probe 1 in the high: reduce above, lane for
-// lane.
+// reduce_coordinate on two points at once, (u, v) of the first in the low 128 bits and of the second in
+// the high: repeat u - floor(u), mirror u - 2 floor(u / 2), clamp into [-1, 2]; NaN gives 0, +inf 1 and
+// -inf 0 whatever the wrap.
 inline __m256d lane_mask_pair(bool u, bool v) {
   return _mm256_castsi256_pd(_mm256_set_epi64x(v ? -1 : 0, u ? -1 : 0, v ? -1 : 0, u ? -1 : 0));
 }
@@ -112,6 +85,21 @@ inline __m256d reduce_pair(const FastRead& r, __m256d u) {
   const __m256d infinite =
       _mm256_and_pd(_mm256_cmp_pd(u, _mm256_set1_pd(__builtin_inf()), _CMP_EQ_OQ), _mm256_set1_pd(1.0));
   return _mm256_blendv_pd(infinite, out, finite);
+}
+
+// The same for one point (u low).
+inline __m128d reduce(const FastRead& r, __m128d u) {
+  return _mm256_castpd256_pd128(reduce_pair(r, _mm256_set_m128d(u, u)));
+}
+
+// Tried: both levels' reads in one pass of 256-bit registers (fine low, coarse high): 215 -> 210 simulated
+// instructions, but slower (CPU us per 1024 on the plane set 30.3 -> 32.6): the inserts and permutes join
+// what were two independent chains.
+inline __m128 at_blend(const FastRead& r, const double* uv, Blend b) {
+  const __m128d reduced = reduce(r, _mm_loadu_pd(uv));
+  __m128 v = bilinear_fast(r.levels[b.fine], reduced);
+  if (b.t != 0.0) v = lerp(v, bilinear_fast(r.levels[b.coarse], reduced), _mm_set1_ps(float(b.t)));
+  return v;
 }
 
 inline __m256 lerp8(__m256 a, __m256 b, __m256 t) { return _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(b, a), t)); }
