@@ -7,12 +7,15 @@
 //                            tiled over TBB the same way, doing nothing with the hits
 //   BM_RawIntersect16/threads:T the same rays through rtcIntersect16 (coherent flag) in the render's
 //                            packets (8 x 8 blocks, two rows a packet), doing nothing with the hits
+//   BM_RawIntersect8/threads:T  the same through rtcIntersect8, a row a packet (the render's packets where
+//                            AVX-512 is not the SIMD path: EmbreeScene::packet_width)
 // All report rays/s; the ratio BM_Render / BM_RawIntersect is worked out from the medians (docs/simd.md,
 // "Packets"). Targets: BM_Render >= 50% of BM_RawIntersect on one thread (>= 1.5x with packets, the
 // issue's aim), and BM_Render on two threads >= 1.8x one thread.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <type_traits>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -138,23 +141,30 @@ void BM_RawIntersect(benchmark::State& state) {
   });
 }
 
-void BM_RawIntersect16(benchmark::State& state) {
+// The same rays in Embree packets of W (8 or 16), kBlock * kBlock / W a block, with the coherent flag.
+template <int W>
+void raw_packets(benchmark::State& state) {
+  using Packet = std::conditional_t<W == 8, RTCRayHit8, RTCRayHit16>;
   SceneDescription s = plane_scene();
   EmbreeScene scene(s);
   const std::vector<RTCRay> rays = camera_rays(s);
-  alignas(64) int valid[16];
-  std::fill(valid, valid + 16, -1);
+  alignas(64) int valid[W];
+  std::fill(valid, valid + W, -1);
   raw_bench(state, RTC_INTERSECT_CONTEXT_FLAG_COHERENT, [&](RTCIntersectContext& ctx, int x0, int y0) {
     for (int by = y0; by < y0 + kTile; by += kBlock) {
       for (int bx = x0; bx < x0 + kTile; bx += kBlock) {
-        for (int base = 0; base < kBlock * kBlock; base += 16) {
-          alignas(64) RTCRayHit16 rh;
-          for (int i = 0; i < 16; ++i) {
+        for (int base = 0; base < kBlock * kBlock; base += W) {
+          alignas(64) Packet rh;
+          for (int i = 0; i < W; ++i) {
             const int lane = base + i;
             set_packet_lane(rh.ray, i, rays[size_t(by + lane / kBlock) * kW + bx + lane % kBlock]);
             rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
           }
-          rtcIntersect16(valid, scene.handle(), &ctx, &rh);
+          if constexpr (W == 8) {
+            rtcIntersect8(valid, scene.handle(), &ctx, &rh);
+          } else {
+            rtcIntersect16(valid, scene.handle(), &ctx, &rh);
+          }
           benchmark::DoNotOptimize(rh.hit.geomID[0]);
         }
       }
@@ -162,12 +172,16 @@ void BM_RawIntersect16(benchmark::State& state) {
   });
 }
 
+void BM_RawIntersect8(benchmark::State& state) { raw_packets<8>(state); }
+void BM_RawIntersect16(benchmark::State& state) { raw_packets<16>(state); }
+
 BENCHMARK(BM_Render)
     ->ArgNames({"threads", "packets"})
     ->ArgsProduct({{1, 2}, {0, 1}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RawIntersect)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RawIntersect8)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RawIntersect16)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

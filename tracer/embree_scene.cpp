@@ -5,11 +5,13 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "texture/batch_lookup.h"
 #include "texture/error.h"
 #include "texture/parallel.h"
 #include "tracer/lane_kernels.h"
@@ -129,6 +131,11 @@ EmbreeScene::EmbreeScene(const SceneDescription& scene) {
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw Error("Embree: cannot create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
   scene_ = rtcNewScene(device_);
+  // Embree emulates a packet wider than the CPU's vectors: on an AVX2 machine rtcIntersect16 ran at 0.70x
+  // the rate of rtcIntersect8 on the same rays (bench/render_bench.cpp, BM_RawIntersect8 / 16). The width
+  // follows the SIMD path, so TT_SIMD=avx2 or scalar on an AVX-512 machine also runs the 8-wide packets.
+  const bool native16 = rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) != 0;
+  packet_width_ = native16 && active_simd_path() == SimdPath::Avx512 ? 16 : 8;
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
   // Robust (watertight) traversal and intersection: without it a ray through a shared edge can pass
   // between the two triangles, and the single-ray and packet kernels (intersect_packet) disagree on which
@@ -385,10 +392,27 @@ namespace {
 // down the single path.
 constexpr double kEdgeMargin = 1e-4;
 
-// One rtcIntersect16 with the coherent flag of a packet whose rays are filled: each lane's id and hit are
-// set here, as both fills below need them.
-void intersect16(RTCScene scene, const int* valid, RTCRayHit16& rh) {
-  for (int i = 0; i < EmbreeScene::kPacket; ++i) {
+// Embree's packet of W rays and hits, W = 8 or 16.
+template <int W>
+struct PacketOf;
+template <>
+struct PacketOf<8> {
+  using Type = RTCRayHit8;
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, Type* rh) { rtcIntersect8(valid, s, c, rh); }
+};
+template <>
+struct PacketOf<16> {
+  using Type = RTCRayHit16;
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, Type* rh) { rtcIntersect16(valid, s, c, rh); }
+};
+template <int W>
+using Packet = typename PacketOf<W>::Type;
+
+// One rtcIntersect8 or 16 with the coherent flag of a packet whose rays are filled: each lane's id and
+// hit are set here, as both fills below need them.
+template <int W>
+void intersect_filled(RTCScene scene, const int* valid, Packet<W>& rh) {
+  for (int i = 0; i < W; ++i) {
     rh.ray.id[i] = unsigned(i);
     rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
@@ -397,14 +421,15 @@ void intersect16(RTCScene scene, const int* valid, RTCRayHit16& rh) {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  rtcIntersect16(valid, scene, &ctx, &rh);
+  PacketOf<W>::intersect(valid, scene, &ctx, &rh);
 }
 
-// rays[0 .. lanes) through one rtcIntersect16 with the coherent flag, each lane as intersect()'s first
-// attempt would trace it; lanes past `lanes` are masked off.
-void trace16(RTCScene scene, const Ray* rays, int lanes, RTCRayHit16& rh) {
-  alignas(64) int valid[EmbreeScene::kPacket];
-  for (int i = 0; i < EmbreeScene::kPacket; ++i) {
+// rays[0 .. lanes) through one packet with the coherent flag, each lane as intersect()'s first attempt
+// would trace it; lanes past `lanes` are masked off.
+template <int W>
+void trace_packet(RTCScene scene, const Ray* rays, int lanes, Packet<W>& rh) {
+  alignas(64) int valid[W];
+  for (int i = 0; i < W; ++i) {
     valid[i] = i < lanes ? -1 : 0;
     // Masked lanes still get a well-formed ray (Embree does not read them, but nothing undefined is
     // left in the packet either).
@@ -412,22 +437,22 @@ void trace16(RTCScene scene, const Ray* rays, int lanes, RTCRayHit16& rh) {
     const RTCRayHit one = make_rayhit(r, float(std::max(r.tmin, 0.0)));
     set_packet_lane(rh.ray, i, one.ray);
   }
-  intersect16(scene, valid, rh);
+  intersect_filled<W>(scene, valid, rh);
 }
 
-// trace16 for the camera rays in lanes base .. base + n - 1 (n <= kPacket; tmin 0, tmax 1e300:
+// trace_packet for the camera rays in lanes base .. base + n - 1 (n <= W; tmin 0, tmax 1e300:
 // make_rayhit's tnear 0 and tfar FLT_MAX), filled field by field from the arrays.
-void trace16(RTCScene scene, const RayLanes& lanes, int base, int n, RTCRayHit16& rh) {
-  static_assert(kLanes % EmbreeScene::kPacket == 0);
-  constexpr int kP = EmbreeScene::kPacket;
-  alignas(64) int valid[kP];
+template <int W>
+void trace_packet(RTCScene scene, const RayLanes& lanes, int base, int n, Packet<W>& rh) {
+  static_assert(kLanes % W == 0);
+  alignas(64) int valid[W];
   // Field by field, so that a full packet's conversions are plain loops the compiler turns into vector
   // code; in a partial one the masked lanes repeat the last ray.
   auto fill = [&](float* to, const double* from) {
-    if (n == kP) {
-      for (int i = 0; i < kP; ++i) to[i] = float(from[base + i]);
+    if (n == W) {
+      for (int i = 0; i < W; ++i) to[i] = float(from[base + i]);
     } else {
-      for (int i = 0; i < kP; ++i) to[i] = float(from[base + std::min(i, n - 1)]);
+      for (int i = 0; i < W; ++i) to[i] = float(from[base + std::min(i, n - 1)]);
     }
   };
   fill(rh.ray.org_x, lanes.o[0]);
@@ -436,7 +461,7 @@ void trace16(RTCScene scene, const RayLanes& lanes, int base, int n, RTCRayHit16
   fill(rh.ray.dir_x, lanes.d[0]);
   fill(rh.ray.dir_y, lanes.d[1]);
   fill(rh.ray.dir_z, lanes.d[2]);
-  for (int i = 0; i < kP; ++i) {
+  for (int i = 0; i < W; ++i) {
     valid[i] = i < n ? -1 : 0;
     rh.ray.tnear[i] = 0.0f;
     rh.ray.tfar[i] = std::numeric_limits<float>::max();
@@ -444,7 +469,26 @@ void trace16(RTCScene scene, const RayLanes& lanes, int base, int n, RTCRayHit16
     rh.ray.mask[i] = ~0u;
     rh.ray.flags[i] = 0;
   }
-  intersect16(scene, valid, rh);
+  intersect_filled<W>(scene, valid, rh);
+}
+
+// Embree's ids for rays[0 .. n) (or lanes base .. base + n - 1 of a RayLanes), traced W at a time:
+// geom[i], prim[i] for ray i.
+template <int W, typename Rays>
+void trace_ids_w(RTCScene scene, const Rays& rays, int n, unsigned* geom, unsigned* prim) {
+  for (int base = 0; base < n; base += W) {
+    const int count = std::min(W, n - base);
+    alignas(64) Packet<W> rh;
+    if constexpr (std::is_same_v<Rays, RayLanes>) {
+      trace_packet<W>(scene, rays, base, count, rh);
+    } else {
+      trace_packet<W>(scene, rays + base, count, rh);
+    }
+    for (int k = 0; k < count; ++k) {
+      geom[base + k] = rh.hit.geomID[k];
+      prim[base + k] = rh.hit.primID[k];
+    }
+  }
 }
 
 }  // namespace
@@ -459,13 +503,27 @@ bool EmbreeScene::finish_lane(const Ray& r, unsigned geom, unsigned prim, Surfac
   return intersect(r, hit);
 }
 
+void EmbreeScene::set_packet_width(int w) {
+  if (w != 8 && w != 16) throw Error("Embree packet width " + std::to_string(w) + ": expected 8 or 16");
+  packet_width_ = w;
+}
+
 void EmbreeScene::intersect_packet(const Ray* rays, int n, SurfaceHit* hits, bool* found) const {
-  for (int base = 0; base < n; base += kPacket) {
-    const int lanes = std::min(kPacket, n - base);
-    alignas(64) RTCRayHit16 rh;
-    trace16(scene_, rays + base, lanes, rh);
-    for (int i = 0; i < lanes; ++i)
-      found[base + i] = finish_lane(rays[base + i], rh.hit.geomID[i], rh.hit.primID[i], hits[base + i]);
+  for (int base = 0; base < n; base += kLanes) {
+    const int count = std::min(kLanes, n - base);
+    unsigned geom[kLanes], prim[kLanes];
+    trace_ids(rays + base, count, geom, prim);
+    for (int i = 0; i < count; ++i)
+      found[base + i] = finish_lane(rays[base + i], geom[i], prim[i], hits[base + i]);
+  }
+}
+
+template <typename Rays>
+void EmbreeScene::trace_ids(const Rays& rays, int n, unsigned* geom, unsigned* prim) const {
+  if (packet_width_ == 8) {
+    trace_ids_w<8>(scene_, rays, n, geom, prim);
+  } else {
+    trace_ids_w<16>(scene_, rays, n, geom, prim);
   }
 }
 
@@ -487,18 +545,11 @@ void EmbreeScene::intersect_stream(const Ray* rays, int n, SurfaceHit* hits, boo
 void EmbreeScene::intersect_lanes(const RayLanes& lanes, int n, HitLanes& out) const {
   const Mesh* mesh[kLanes] = {};
   unsigned prim[kLanes] = {}, geom[kLanes];
-  for (int base = 0; base < n; base += kPacket) {
-    const int count = std::min(kPacket, n - base);
-    alignas(64) RTCRayHit16 rh;
-    trace16(scene_, lanes, base, count, rh);
-    for (int k = 0; k < count; ++k) {
-      const int i = base + k;
-      prim[i] = rh.hit.primID[k];
-      geom[i] = rh.hit.geomID[k];
-      if (geom[i] == RTC_INVALID_GEOMETRY_ID || geometries_[geom[i]].mesh < 0) continue;
-      const Mesh& m = meshes_[geometries_[geom[i]].mesh];
-      if (!m.bases.empty()) mesh[i] = &m;
-    }
+  trace_ids(lanes, n, geom, prim);
+  for (int i = 0; i < n; ++i) {
+    if (geom[i] == RTC_INVALID_GEOMETRY_ID || geometries_[geom[i]].mesh < 0) continue;
+    const Mesh& m = meshes_[geometries_[geom[i]].mesh];
+    if (!m.bases.empty()) mesh[i] = &m;
   }
   bool framed[kLanes];
   frame_lanes(lanes, n, mesh, prim, out, framed);

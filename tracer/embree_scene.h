@@ -42,9 +42,9 @@ class EmbreeScene {
   // The same, written into `hit` (every field) when there is one: the renderer's per-ray form, which
   // keeps the frame in the caller's storage instead of copying it out through the optional.
   bool intersect(const Ray& ray, SurfaceHit& hit) const;
-  // Up to kPacket rays at once, for coherent rays (the camera's): found[i] and hits[i] are what
-  // intersect(rays[i], hits[i]) gives, bit for bit (hits[i] unspecified where found[i] is false). The
-  // rays go through one rtcIntersect16 with the coherent flag (lanes past n masked off) and each lane's
+  // n rays at once, for coherent rays (the camera's): found[i] and hits[i] are what intersect(rays[i],
+  // hits[i]) gives, bit for bit (hits[i] unspecified where found[i] is false). The rays go through
+  // packets of packet_width() with the coherent flag (lanes past n masked off) and each lane's
   // Embree hit is refined as intersect() refines its first attempt: that refinement depends only on the
   // ray and the two ids. Embree's packet kernels do not repeat the single-ray kernel's float arithmetic,
   // so the two can disagree for rays within float precision of a triangle edge; a lane therefore goes
@@ -57,12 +57,10 @@ class EmbreeScene {
   // farther one. The scene's robust flag (watertight traversal and intersection in both kernels; see the
   // constructor) closes it at shared edges; at a boundary edge (no neighbouring triangle) with a surface
   // behind it, it stays possible in principle. tests/tracer/packet_intersect_test.cpp aims thousands of
-  // rays at edges of every shipped scene and finds no difference. n may exceed kPacket (taken kPacket at a
-  // time).
-  static constexpr int kPacket = 16;
+  // rays at edges of every shipped scene and finds no difference, at both widths.
   void intersect_packet(const Ray* rays, int n, SurfaceHit* hits, bool* found) const;
-  // intersect_packet for a block of n <= kLanes camera rays (ray_lanes.h; tmin 0, tmax 1e300): an
-  // rtcIntersect16 per kPacket lanes, then the lanes whose hit intersect_packet would take from the
+  // intersect_packet for a block of n <= kLanes camera rays (ray_lanes.h; tmin 0, tmax 1e300): a packet
+  // per packet_width() lanes, then the lanes whose hit intersect_packet would take from the
   // refinement of a triangle with a stored basis are refined and framed in the arrays (Frame lanes), the
   // rest by intersect_packet's per-lane code (Hit and Miss lanes). Every lane's hit has the bits of intersect().
   void intersect_lanes(const RayLanes& rays, int n, HitLanes& out) const;
@@ -81,6 +79,11 @@ class EmbreeScene {
   // any feature of the scene. Shadow rays go through rtcOccluded1, which has no double-precision check.
   double shadow_offset() const { return 1e4 * epsilon_; }
   RTCScene handle() const { return scene_; }
+  // The packets' width: 16 (rtcIntersect16) where Embree runs it natively and the SIMD path is AVX-512
+  // (active_simd_path(), TT_SIMD), else 8 (rtcIntersect8). Either gives the same hits; tests set it to
+  // run both on one CPU.
+  int packet_width() const { return packet_width_; }
+  void set_packet_width(int w);  // 8 or 16, else Error
 
  private:
   // What a triangle's frame needs that does not depend on where it is hit (see triangle_frame).
@@ -131,7 +134,12 @@ class EmbreeScene {
   void triangle_frame(const Mesh& m, unsigned prim, const TriangleBasis& basis, double t, double b1, double b2,
                       const Ray& ray, SurfaceHit& hit) const;
 
+  // Embree's ids for rays[0 .. n) (or lanes 0 .. n - 1 of a RayLanes) in packets of packet_width_.
+  template <typename Rays>
+  void trace_ids(const Rays& rays, int n, unsigned* geom, unsigned* prim) const;
+
   RTCDevice device_ = nullptr;
+  int packet_width_ = 16;
   RTCScene scene_ = nullptr;
   std::vector<Mesh> meshes_;
   std::vector<std::unique_ptr<AnalyticShape>> analytic_;

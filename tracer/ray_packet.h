@@ -1,11 +1,12 @@
 #pragma once
-// One ray into one lane of an Embree 16-wide packet (structure of arrays). The renderer's packets and the
-// benchmark's raw packets fill their lanes with it, so both hand rtcIntersect16 the same fields.
+// One ray into one lane of an Embree 8- or 16-wide packet (structure of arrays). The renderer's packets
+// and the benchmark's raw packets fill their lanes with it, so both hand Embree the same fields.
 #include <embree3/rtcore.h>
 
 namespace tt {
 
-inline void set_packet_lane(RTCRay16& packet, int lane, const RTCRay& r) {
+template <typename Packet>  // RTCRay4, RTCRay8 or RTCRay16
+inline void set_packet_lane(Packet& packet, int lane, const RTCRay& r) {
   packet.org_x[lane] = r.org_x;
   packet.org_y[lane] = r.org_y;
   packet.org_z[lane] = r.org_z;

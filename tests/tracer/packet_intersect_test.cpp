@@ -21,6 +21,8 @@
 
 #include "tests/support/same_bits.h"
 #include "tests/support/test_paths.h"
+#include "texture/batch_lookup.h"
+#include "texture/error.h"
 #include "tracer/embree_scene.h"
 #include "tracer/scene_file.h"
 
@@ -73,12 +75,14 @@ glm::dvec3 random_direction(std::mt19937& rng) {
   }
 }
 
-void every_lane_is_the_single_ray_result(const Batch& batch) {
+// width: the packets' (EmbreeScene::set_packet_width), or 0 for the scene's own choice.
+void every_lane_is_the_single_ray_result(const Batch& batch, int width = 0) {
   int scenes = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(test::source_dir()) / "scenes")) {
     if (entry.path().extension() != ".json") continue;
     const SceneDescription s = load_scene_file(entry.path().string());
-    const EmbreeScene geom(s);
+    EmbreeScene geom(s);
+    if (width) geom.set_packet_width(width);
     RTCBounds b;
     rtcGetSceneBounds(geom.handle(), &b);
     const glm::dvec3 lo{b.lower_x, b.lower_y, b.lower_z}, hi{b.upper_x, b.upper_y, b.upper_z};
@@ -163,9 +167,27 @@ void every_lane_is_the_single_ray_result(const Batch& batch) {
   EXPECT_GE(scenes, 8);
 }
 
-TEST(PacketIntersect, EveryLaneIsTheSingleRayResultOnEveryShippedScene) {
+// Both packet widths on whatever CPU runs the test (Embree emulates the one it lacks natively).
+TEST(PacketIntersect, EveryLaneIsTheSingleRayResultOnEveryShippedSceneIn8WidePackets) {
   every_lane_is_the_single_ray_result(
-      [](const EmbreeScene& g, const Ray* r, int n, SurfaceHit* h, bool* f) { g.intersect_packet(r, n, h, f); });
+      [](const EmbreeScene& g, const Ray* r, int n, SurfaceHit* h, bool* f) { g.intersect_packet(r, n, h, f); }, 8);
+}
+
+TEST(PacketIntersect, EveryLaneIsTheSingleRayResultOnEveryShippedSceneIn16WidePackets) {
+  every_lane_is_the_single_ray_result(
+      [](const EmbreeScene& g, const Ray* r, int n, SurfaceHit* h, bool* f) { g.intersect_packet(r, n, h, f); }, 16);
+}
+
+TEST(PacketIntersect, PacketWidthIs8Or16) {
+  SceneDescription s;
+  EmbreeScene geom(s);
+  // 16 only where AVX-512 is the path (Embree emulates 16-wide packets on narrower vectors).
+  EXPECT_EQ(geom.packet_width() == 16 ? SimdPath::Avx512 : active_simd_path(), active_simd_path());
+  if (active_simd_path() != SimdPath::Avx512) EXPECT_EQ(geom.packet_width(), 8);
+  geom.set_packet_width(16);
+  EXPECT_EQ(geom.packet_width(), 16);
+  EXPECT_THROW(geom.set_packet_width(4), Error);
+  EXPECT_EQ(geom.packet_width(), 16);
 }
 
 TEST(StreamIntersect, EveryRayIsTheSingleRayResultOnEveryShippedScene) {
