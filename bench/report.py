@@ -290,6 +290,14 @@ def ratio_section():
                       f"repetitions): 1 thread {render1 / 1e6:.2f} M rays/s against {raw1 / 1e6:.2f} M "
                       f"({render1 / raw1:.0%}; {target})"
                       + (f", 2-thread scaling {render2 / render1:.2f}x (target 1.8x)." if render2 else "."), ""]
+        raw8, raw16 = get("BM_RawIntersect8/threads:1/real_time"), get("BM_RawIntersect16/threads:1/real_time")
+        render1 = get("BM_Render/threads:1/packets:1/real_time")
+        if raw1 and raw8 and raw16 and render1:
+            lines += [f"The same rays through Embree's packets alone, 1 thread: `rtcIntersect8` {raw8 / 1e6:.2f} M rays/s "
+                      f"({raw8 / raw1:.2f}x `rtcIntersect1`), `rtcIntersect16` {raw16 / 1e6:.2f} M ({raw16 / raw1:.2f}x); "
+                      f"the render takes the 16-wide packets only where AVX-512 is the SIMD path and Embree runs them "
+                      f"natively. The speed issue's aim for the render is 1.5x raw `rtcIntersect1` "
+                      f"({1.5 * raw1 / 1e6:.2f} M rays/s); it is at {render1 / raw1:.2f}x.", ""]
     return lines
 
 
@@ -303,6 +311,9 @@ LIMITS = [  # (label, filters_ratios / batch_bench run, limit ns, OIIO run, OIIO
     ("sat", "lookups/sat/plane/real_time/threads:1", 21.0, None, None),
     ("batched trilinear, AVX-512", "batch/trilinear/plane/avx512", 6.3, "lookups/oiio-trilinear/plane", 20.0),
     ("batched aniso, AVX-512", "batch/aniso/plane/avx512", 22.0, None, None),
+    # The issue states its batched limits for AVX-512 only; on a machine without it these rows stand in.
+    ("batched trilinear, AVX2", "batch/trilinear/plane/avx2", None, "lookups/oiio-trilinear/plane", 20.0),
+    ("batched aniso, AVX2", "batch/aniso/plane/avx2", None, None, None),
 ]
 
 
@@ -312,7 +323,7 @@ def limits_section():
     f, b = medians("filters_ratios"), medians("batch_bench")
     if not f:
         return []
-    ns = lambda runs, run: 1e9 / runs[run]["items_per_second"] if run in runs else None  # noqa: E731
+    ns = lambda runs, run: 1e9 / runs[run]["items_per_second"] if runs.get(run, {}).get("items_per_second") else None  # noqa: E731
     lines = ["## Against the machine's limits", "",
              "The speed issue's limits are what a minimal in-memory implementation reached on its writer's machine "
              "(an Intel Xeon with AVX-512, as `bench/results/cpu.txt` named on 2026-12-14; on any other machine the "
@@ -327,7 +338,8 @@ def limits_section():
     for label_, run, limit, oiio, target in LIMITS:
         runs = b if run.startswith("batch/") else f
         ours = ns(runs, run)
-        if ours is None:
+        # A kernel the CPU lacks reports an error and no rate; an AVX2 row stands in only without AVX-512.
+        if ours is None or (limit is None and ns(runs, run.replace("/avx2", "/avx512")) is not None):
             continue
         theirs = ns(runs, oiio) if oiio else None
         vs_oiio = f"{theirs:.1f} | {theirs / ours:.2f}x | {target:g}x" if theirs else "| |"
@@ -336,7 +348,8 @@ def limits_section():
             one = f[run]["items_per_second"]
             two = f.get(run.replace("threads:1", "threads:2"), {}).get("items_per_second")
             scaling = f"{two / one:.2f}x" if two else ""
-        lines.append(f"| {label_} | {ours:.1f} | {limit:g} | {ours / limit:.2f} | {vs_oiio} | {scaling} |")
+        vs_limit = f"{limit:g} | {ours / limit:.2f}" if limit else "| "
+        lines.append(f"| {label_} | {ours:.1f} | {vs_limit} | {vs_oiio} | {scaling} |")
     lines.append("")
     return lines
 
