@@ -32,6 +32,18 @@ class Reader {
     v = uint32_t(b[0]) << 24 | uint32_t(b[1]) << 16 | uint32_t(b[2]) << 8 | uint32_t(b[3]);
     return true;
   }
+  bool u16_big(uint16_t& v) {  // big-endian (JPEG)
+    unsigned char b[2];
+    if (!in_.read(reinterpret_cast<char*>(b), 2)) return false;
+    v = uint16_t(b[0] << 8 | b[1]);
+    return true;
+  }
+  bool byte(unsigned char& v) {
+    char c;
+    if (!in_.get(c)) return false;
+    v = static_cast<unsigned char>(c);
+    return true;
+  }
   void skip(uint64_t n) { in_.seekg(std::streamoff(n), std::ios::cur); }
   void rewind() {
     in_.clear();
@@ -158,6 +170,70 @@ std::optional<std::string> exr_problem(Reader& r) {
   return std::nullopt;
 }
 
+uint16_t be16(const std::string& v, size_t at) { return uint16_t(uint8_t(v[at]) << 8 | uint8_t(v[at + 1])); }
+
+// Whether the segment's bytes from `at` on are all of `expected`'s first ones, to the segment's end: a
+// reader comparing them with `expected` would go on past that end.
+bool ends_inside(const std::string& segment, size_t at, const std::string& expected) {
+  const size_t n = segment.size() > at ? segment.size() - at : 0;
+  return n < expected.size() && segment.compare(at, n, expected, 0, n) == 0;
+}
+
+// An APP13 segment's data. OpenImageIO 2.4 reads the first Photoshop resource of a "Photoshop 3.0"
+// segment as: the signature (14 bytes with its null), "8BIM", a 2-byte id, 4 bytes it skips (the empty
+// name's 2 and the size's high half), the size's low 16 bits, then the IPTC-NAA block (id 0x0404) of
+// that size; it compares and reads these without the segment's length, and decodes the block's IIM
+// datasets (0x1C, record, dataset, 2-byte length, value) at the lengths they declare. Each read must fit.
+std::optional<std::string> photoshop_problem(const std::string& d) {
+  static const std::string kSignature("Photoshop 3.0\0", 14);
+  const std::string where = "JPEG APP13 (Photoshop 3.0) segment of " + std::to_string(d.size()) + " bytes";
+  if (ends_inside(d, 0, kSignature)) return where + " ends inside its signature";
+  if (d.compare(0, 14, kSignature) != 0) return std::nullopt;
+  if (ends_inside(d, 14, "8BIM")) return where + " ends inside its first resource's type";
+  if (d.compare(14, 4, "8BIM") != 0) return std::nullopt;
+  if (d.size() < 20) return where + " ends inside its first resource's id";
+  if (be16(d, 18) != 0x0404) return std::nullopt;
+  if (d.size() < 26) return where + " ends inside its IPTC block's header";
+  const size_t size = be16(d, 24), end = 26 + size;
+  if (end > d.size())
+    return "JPEG APP13 IPTC block declares " + std::to_string(size) + " bytes, but only " + std::to_string(d.size() - 26) +
+           " remain in the segment";
+  for (size_t at = 26; at < end && uint8_t(d[at]) == 0x1C;) {
+    if (at + 5 > end) return "JPEG APP13 IPTC block ends inside a dataset header at byte " + std::to_string(at - 26);
+    const size_t length = be16(d, at + 3);
+    if (at + 5 + length > end)
+      return "JPEG APP13 IPTC dataset " + std::to_string(uint8_t(d[at + 1])) + ":" + std::to_string(uint8_t(d[at + 2])) +
+             " declares " + std::to_string(length) + " bytes, but only " + std::to_string(end - at - 5) +
+             " remain in its block";
+    at += 5 + length;
+  }
+  return std::nullopt;
+}
+
+// JPEG: SOI, then segments (0xFF, a marker, a 2-byte big-endian length that counts itself, the data) up
+// to the start of the scan. Only APP13 segments are judged (photoshop_problem); a segment cut by the end
+// of the file, or bytes that are not a segment, are libjpeg's to report.
+std::optional<std::string> jpeg_problem(Reader& r) {
+  r.skip(2);
+  for (;;) {
+    unsigned char lead = 0, marker = 0xFF;
+    if (!r.byte(lead) || lead != 0xFF) return std::nullopt;
+    while (marker == 0xFF)  // fill bytes may come before a marker
+      if (!r.byte(marker)) return std::nullopt;
+    if (marker == 0xD9 || marker == 0xDA) return std::nullopt;  // end of image, start of scan
+    if (marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;  // no length
+    uint16_t length = 0;
+    if (!r.u16_big(length) || length < 2) return std::nullopt;
+    if (marker != 0xED) {
+      r.skip(length - 2u);
+      continue;
+    }
+    std::string data;
+    if (!r.bytes(data, length - 2u)) return std::nullopt;
+    if (auto problem = photoshop_problem(data)) return problem;
+  }
+}
+
 }  // namespace
 
 std::optional<std::string> declared_size_problem(const std::string& path) {
@@ -167,6 +243,7 @@ std::optional<std::string> declared_size_problem(const std::string& path) {
   r.rewind();
   if (magic == std::string("\x89PNG\r\n\x1a\n", 8)) return png_problem(r);
   if (magic.compare(0, 4, std::string("\x76\x2f\x31\x01", 4)) == 0) return exr_problem(r);
+  if (magic.compare(0, 3, "\xff\xd8\xff") == 0) return jpeg_problem(r);
   return std::nullopt;
 }
 

@@ -1,12 +1,13 @@
-// The walk over an image's declared record sizes that runs before OpenEXR or libpng sees the file: real
-// files pass, a size beyond the end of the file is named with both figures, an EXR cut inside its
-// header or whose attribute content disagrees with its size is reported, and other files are left to
-// their own readers.
+// The walk over an image's declared record sizes that runs before OpenEXR, libpng or OpenImageIO's JPEG
+// reader sees the file: real files pass, a size beyond the end of the file (or of its JPEG segment) is
+// named with both figures, an EXR cut inside its header or whose attribute content disagrees with its
+// size is reported, and other files are left to their own readers.
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
 
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,71 @@ TEST(DeclaredSizes, APngWhoseChunkClaimsMoreThanTheFileIsNamed) {
   const std::string lying = std::string("\x89PNG\r\n\x1a\n", 8) + be32(2130706525) + "tEXt" + "abcdef" + "crc!";
   ASSERT_TRUE(declared_size_problem(scratch("lying.png", lying)).has_value());
   EXPECT_EQ(*declared_size_problem(scratch("lying.png", lying)), "PNG chunk tEXt declares 2130706525 bytes, but only 6 remain in the file");
+}
+
+std::string be16(uint16_t v) { return std::string{char(v >> 8), char(v & 0xff)}; }
+
+// SOI, then one APP13 segment holding `data` (its length field counts itself).
+std::string jpeg_with_app13(const std::string& data) {
+  return std::string("\xff\xd8", 2) + std::string("\xff\xed", 2) + be16(uint16_t(data.size() + 2)) + data +
+         std::string("\xff\xd9", 2);
+}
+
+// "Photoshop 3.0", then an 8BIM resource 0x0404 (IPTC-NAA) with an empty name and `declared` as its size,
+// then `block`.
+std::string iptc_resource(uint16_t declared, const std::string& block) {
+  std::string r("Photoshop 3.0\0", 14);  // appended piece by piece: GCC 12 misreads the chained + (-Warray-bounds)
+  for (const std::string& part : {std::string("8BIM"), be16(0x0404), be16(0), be16(0), be16(declared), block}) r += part;
+  return r;
+}
+
+TEST(DeclaredSizes, AJpegWithIptcThatOpenImageIOWroteHasNoProblem) {
+  const std::string path = test::scratch_dir() + "/iptc-ok.jpg";
+  OIIO::ImageSpec spec(4, 2, 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("IPTC:Caption", "a caption long enough to be a dataset of its own");
+  auto out = OIIO::ImageOutput::create(path);
+  ASSERT_TRUE(out && out->open(path, spec));
+  const std::vector<unsigned char> texels(4 * 2 * 3, 128);
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, texels.data()));
+  out->close();
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_NE(bytes.find(std::string("Photoshop 3.0\0" "8BIM", 18)), std::string::npos) << "the walk had an IPTC block to read";
+  EXPECT_FALSE(declared_size_problem(path).has_value());
+}
+
+TEST(DeclaredSizes, AJpegIptcBlockLongerThanItsSegmentIsNamed) {
+  // The block declares 102 bytes; the segment holds 16 after the resource header (dataset 2:65, its
+  // 5-byte header declaring 97 bytes, then 11).
+  const std::string data = iptc_resource(102, std::string("\x1c\x02\x41\x00\x61" "OpenImageIO", 16));
+  const auto problem = declared_size_problem(scratch("iptc-long-block.jpg", jpeg_with_app13(data)));
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_EQ(*problem, "JPEG APP13 IPTC block declares 102 bytes, but only 16 remain in the segment");
+}
+
+TEST(DeclaredSizes, AJpegIptcDatasetLongerThanItsBlockIsNamed) {
+  // Dataset 2:120 declares 97 bytes of a block of 16 (5 of header, 11 of value).
+  const std::string block = std::string("\x1c\x02\x78\x00\x61", 5) + "OpenImageIO";
+  const auto problem = declared_size_problem(scratch("iptc-long-dataset.jpg", jpeg_with_app13(iptc_resource(16, block))));
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_EQ(*problem, "JPEG APP13 IPTC dataset 2:120 declares 97 bytes, but only 11 remain in its block");
+  // The same dataset at its true length passes.
+  const std::string fits = std::string("\x1c\x02\x78\x00\x0b", 5) + "OpenImageIO";
+  EXPECT_FALSE(declared_size_problem(scratch("iptc-ok-dataset.jpg", jpeg_with_app13(iptc_resource(16, fits)))).has_value());
+}
+
+TEST(DeclaredSizes, AJpegApp13CutInsideWhatOpenImageIOComparesIsNamed) {
+  // Each of these ends where OpenImageIO's reader would go on comparing or reading past the segment.
+  for (const std::string& data : {std::string("Photoshop 3"), std::string("Photoshop 3.0\0" "8B", 16),
+                                  std::string("Photoshop 3.0\0" "8BIM\x04", 19),
+                                  std::string("Photoshop 3.0\0" "8BIM\x04\x04\0\0\0", 23)}) {
+    SCOPED_TRACE(data.size());
+    EXPECT_TRUE(declared_size_problem(scratch("iptc-cut.jpg", jpeg_with_app13(data))).has_value());
+  }
+  // Other APP13 contents and other resources are not OpenImageIO's to decode: no problem.
+  EXPECT_FALSE(declared_size_problem(scratch("app13-other.jpg", jpeg_with_app13("Adobe_CM"))).has_value());
+  const std::string other_resource = std::string("Photoshop 3.0\0", 14) + "8BIM" + be16(0x03ed) + be16(0) + be16(0) + be16(500);
+  EXPECT_FALSE(declared_size_problem(scratch("app13-resolution.jpg", jpeg_with_app13(other_resource))).has_value());
 }
 
 TEST(DeclaredSizes, OtherFilesAreNotJudged) {

@@ -64,5 +64,19 @@ TEST(FuzzImageRegressions, ExrWithBrokenChunkOffsetIsAClearError) {
   }
 }
 
+// A JPEG whose APP13 IPTC block declares 102 bytes in a segment that holds 14 after the block's header.
+// OpenImageIO 2.4 copies the declared bytes out of libjpeg's copy of the segment (the fuzzer's
+// AddressSanitizer build caught the read past it); the walk before it now refuses the file.
+TEST(FuzzImageRegressions, JpegIptcBlockLongerThanItsSegmentIsAClearError) {
+  const std::string path = save_like_the_fuzzer(fs::path(test::source_dir()) / "tests/fuzz/regressions/fuzz_image/jpeg-iptc-block-overrun");
+  ASSERT_EQ(path.substr(path.size() - 4), ".jpg");
+  try {
+    load_texture(path, ColorSpaceChoice::Auto, kFuzzBudget);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": cannot read texture: JPEG APP13 IPTC block declares 102 bytes, but only 14 remain in the segment");
+  }
+}
+
 }  // namespace
 }  // namespace tt
