@@ -15,7 +15,6 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <type_traits>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -144,7 +143,6 @@ void BM_RawIntersect(benchmark::State& state) {
 // The same rays in Embree packets of W (8 or 16), kBlock * kBlock / W a block, with the coherent flag.
 template <int W>
 void raw_packets(benchmark::State& state) {
-  using Packet = std::conditional_t<W == 8, RTCRayHit8, RTCRayHit16>;
   SceneDescription s = plane_scene();
   EmbreeScene scene(s);
   const std::vector<RTCRay> rays = camera_rays(s);
@@ -154,17 +152,13 @@ void raw_packets(benchmark::State& state) {
     for (int by = y0; by < y0 + kTile; by += kBlock) {
       for (int bx = x0; bx < x0 + kTile; bx += kBlock) {
         for (int base = 0; base < kBlock * kBlock; base += W) {
-          alignas(64) Packet rh;
+          alignas(64) Packet<W> rh;
           for (int i = 0; i < W; ++i) {
             const int lane = base + i;
             set_packet_lane(rh.ray, i, rays[size_t(by + lane / kBlock) * kW + bx + lane % kBlock]);
             rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
           }
-          if constexpr (W == 8) {
-            rtcIntersect8(valid, scene.handle(), &ctx, &rh);
-          } else {
-            rtcIntersect16(valid, scene.handle(), &ctx, &rh);
-          }
+          PacketOf<W>::intersect(valid, scene.handle(), &ctx, &rh);
           benchmark::DoNotOptimize(rh.hit.geomID[0]);
         }
       }

@@ -392,22 +392,6 @@ namespace {
 // down the single path.
 constexpr double kEdgeMargin = 1e-4;
 
-// Embree's packet of W rays and hits, W = 8 or 16.
-template <int W>
-struct PacketOf;
-template <>
-struct PacketOf<8> {
-  using Type = RTCRayHit8;
-  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, Type* rh) { rtcIntersect8(valid, s, c, rh); }
-};
-template <>
-struct PacketOf<16> {
-  using Type = RTCRayHit16;
-  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, Type* rh) { rtcIntersect16(valid, s, c, rh); }
-};
-template <int W>
-using Packet = typename PacketOf<W>::Type;
-
 // One rtcIntersect8 or 16 with the coherent flag of a packet whose rays are filled: each lane's id and
 // hit are set here, as both fills below need them.
 template <int W>

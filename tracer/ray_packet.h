@@ -1,9 +1,26 @@
 #pragma once
-// One ray into one lane of an Embree 8- or 16-wide packet (structure of arrays). The renderer's packets
-// and the benchmark's raw packets fill their lanes with it, so both hand Embree the same fields.
+// Embree's 8- and 16-wide packets (structures of arrays) by width, and one ray into one lane of them. The
+// renderer's packets and the benchmark's raw packets are both built and traced with these, so both hand
+// Embree the same fields through the same call.
 #include <embree3/rtcore.h>
 
 namespace tt {
+
+// The packet of W rays and hits (W = 8 or 16) and its rtcIntersect call.
+template <int W>
+struct PacketOf;
+template <>
+struct PacketOf<8> {
+  using Type = RTCRayHit8;
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, Type* rh) { rtcIntersect8(valid, s, c, rh); }
+};
+template <>
+struct PacketOf<16> {
+  using Type = RTCRayHit16;
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, Type* rh) { rtcIntersect16(valid, s, c, rh); }
+};
+template <int W>
+using Packet = typename PacketOf<W>::Type;
 
 template <typename Packet>  // RTCRay4, RTCRay8 or RTCRay16
 inline void set_packet_lane(Packet& packet, int lane, const RTCRay& r) {
