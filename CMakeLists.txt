@@ -15,6 +15,8 @@ option(TT_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 # The sanitizer builds turn this off: the benchmarks are not tests, and the benchmark layer's Python tests
 # exercise the same tracer that the Release build's `make test` already runs them against.
 option(TT_BENCH "Build the benchmarks (bench/) and test the benchmark layer (tests/bench)" ON)
+# Like OIIO_BUILD_TESTS: GoogleTest is needed only with this on; `make render` turns both off.
+option(TT_BUILD_TESTS "Build the test suites (tests/) and register them with ctest" ON)
 
 add_compile_options(-Wall -Wextra)
 if(TT_SANITIZE)
@@ -40,8 +42,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(valijson REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(TinyGLTF REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+if(TT_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(TT_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
 
 # Debian's OpenImageIO config names /usr/include/opencv4 as an include directory even when OpenCV
 # is not installed, which makes every consumer fail to configure. Drop it.
@@ -55,14 +61,31 @@ foreach(tgt OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
   endforeach()
 endforeach()
 
+# Every folder of sources is a library of its own (texture/core, texture/filters, tracer/render, ...),
+# with an explicit source list and the folders it uses; docs/architecture.md draws the graph.
+# -ffp-contract is set per library: the scalar code the SIMD kernels repeat bit for bit is built
+# without fused multiply-add, whatever -march allows.
+function(tt_library name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "NO_CONTRACT" "" "SOURCES;PUBLIC;PRIVATE")
+  add_library(${name} STATIC ${arg_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})
+  if(arg_NO_CONTRACT)
+    target_compile_options(${name} PRIVATE -ffp-contract=off)
+  endif()
+endfunction()
+
 add_subdirectory(texture)
 add_subdirectory(tracer)
+add_subdirectory(cli)
 if(TT_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-enable_testing()
-add_subdirectory(tests)
+if(TT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
 if(TT_BENCH)
   add_subdirectory(bench)
 endif()

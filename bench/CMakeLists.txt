@@ -1,9 +1,8 @@
-# Micro-benchmarks (Google Benchmark): one executable per bench/*_bench.cpp.
-file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
-foreach(src ${bench_sources})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
+# Micro-benchmarks (Google Benchmark): one executable per file.
+foreach(name batch_bench filters_bench footprint_bench latency_bench layout_bench render_bench)
+  add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE tracer_core benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE TT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 
 # The oblique-view picture and error-table tool of docs/filters.md (not a benchmark: plain main).

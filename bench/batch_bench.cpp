@@ -1,4 +1,4 @@
-// Batched lookups (texture/batch_lookup.h) against single lookups and OIIO, 1 thread, in one run, on the
+// Batched lookups (texture/batch/batch_lookup.h) against single lookups and OIIO, 1 thread, in one run, on the
 // footprint sets of bench/lookup_sets.h (those of filters_bench). Results quoted in docs/simd.md from
 //   build/bench/batch_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Rows:
@@ -6,7 +6,7 @@
 //   batch/FILTER/SET/PATH     lookup_batch on 1024 consecutive footprints a call, PATH scalar (the
 //                             fallback loop), avx2 or avx512 (skipped when the CPU lacks it);
 //   batch-tiled/FILTER/SET/PATH  the same for trilinear and aniso on levels in the tiled layout
-//                             (texture/texel_layout.h), avx2 and avx512: the layout where lookups cost
+//                             (texture/core/texel_layout.h), avx2 and avx512: the layout where lookups cost
 //                             least arithmetic, so the lines a layout saves weigh most.
 // items/s is lookups per second of this thread's CPU time (every row is one thread, and on a shared
 // machine the wall clock also counts the time other processes had the core); every row walks its set in order from footprint 0 (the batch rows in whole chunks,
@@ -20,9 +20,9 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/lookup_sets.h"
-#include "texture/batch_lookup.h"
-#include "texture/filter_registry.h"
-#include "texture/texel_layout.h"
+#include "texture/batch/batch_lookup.h"
+#include "texture/filters/filter_registry.h"
+#include "texture/core/texel_layout.h"
 
 namespace tt {
 namespace {

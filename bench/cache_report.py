@@ -149,7 +149,7 @@ def cache_section(docs_dir):
           "scan and in random order); ratioK: random uv and orientation, minor axis 2 texels, major 2K texels.",
           ""]
     md += table(rates, misses)
-    md += ["", "The tiled layout (texture/texel_layout.h) against row-major, same rows. The counted and "
+    md += ["", "The tiled layout (texture/core/texel_layout.h) against row-major, same rows. The counted and "
            "simulated columns are exact for this build; the speed ratios come from one short run and scatter by "
            "about ±15 % on a loaded machine (docs/cache.md has an interleaved, repeated comparison).", ""]
     md += tiled_table(rates, misses)

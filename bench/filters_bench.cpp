@@ -12,11 +12,11 @@
 //
 // Cache behaviour (docs/cache.md): every lookups/ row also reports reads/lookup and lines/lookup, the texel
 // (or table node) reads and distinct 64-byte cache lines per lookup, counted once over the whole set in
-// counting mode (texture/counted_lookup.h), outside the timed loop. lookups-tiled/ rows are the same
-// filters on pyramid / rip-map levels in the tiled layout (texture/texel_layout.h).
+// counting mode (texture/measure/counted_lookup.h), outside the timed loop. lookups-tiled/ rows are the same
+// filters on pyramid / rip-map levels in the tiled layout (texture/core/texel_layout.h).
 //
 // Texel storage formats (docs/cache.md): lookups-format/FILTER/SET/FORMAT rows are trilinear, aniso and
-// ewa with pyramid levels in float32, half and srgb8 (texture/texel_format.h), one thread, side by side.
+// ewa with pyramid levels in float32, half and srgb8 (texture/core/texel_format.h), one thread, side by side.
 // Besides reads and lines they report `bytes` (the pyramid) and the colour error of the format against
 // float32 storage over the whole set: `rmse` and `max_abs` over R, G, B of every lookup (not timed).
 //   filters_bench --workload=FILTER,SET,LAYOUT,FIRST,COUNT
@@ -41,9 +41,9 @@
 #include <cstdio>
 
 #include "bench/lookup_sets.h"
-#include "texture/counted_lookup.h"
-#include "texture/error.h"
-#include "texture/filter_registry.h"
+#include "texture/measure/counted_lookup.h"
+#include "texture/core/error.h"
+#include "texture/filters/filter_registry.h"
 
 // Callgrind's client requests (no-ops outside valgrind); the build never needs valgrind's headers.
 #if __has_include(<valgrind/callgrind.h>)

@@ -17,13 +17,13 @@
 
 #include <tbb/global_control.h>
 
-#include "tracer/camera.h"
-#include "tracer/embree_scene.h"
-#include "tracer/footprint_chain.h"
-#include "tracer/integrator.h"
-#include "tracer/render.h"
-#include "tracer/scene_file.h"
-#include "tracer/specular.h"
+#include "tracer/geometry/camera.h"
+#include "tracer/geometry/embree_scene.h"
+#include "tracer/render/footprint_chain.h"
+#include "tracer/render/integrator.h"
+#include "tracer/render/render.h"
+#include "tracer/scene/scene_file.h"
+#include "tracer/geometry/specular.h"
 
 namespace tt {
 namespace {

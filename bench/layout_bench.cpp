@@ -17,7 +17,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/lookup_sets.h"
-#include "texture/filter_registry.h"
+#include "texture/filters/filter_registry.h"
 
 namespace tt {
 namespace {

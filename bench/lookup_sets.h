@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "bench/oblique_plane.h"
-#include "texture/filter_registry.h"
-#include "texture/texture.h"
+#include "texture/filters/filter_registry.h"
+#include "texture/prefilter/texture.h"
 
 namespace tt::bench {
 

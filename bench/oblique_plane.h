@@ -17,7 +17,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "texture/footprint.h"
+#include "texture/core/footprint.h"
 
 namespace tt::bench {
 

@@ -20,9 +20,9 @@
 #include <tbb/parallel_for.h>
 
 #include "bench/oblique_plane.h"
-#include "texture/color_space.h"
-#include "texture/filter_registry.h"
-#include "texture/lod.h"
+#include "texture/core/color_space.h"
+#include "texture/filters/filter_registry.h"
+#include "texture/core/lod.h"
 
 namespace tt {
 namespace {

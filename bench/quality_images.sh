@@ -3,7 +3,7 @@
 # 1 spp and its error heatmap, with the PSNR/SSIM table printed as Markdown rows.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-tracer=${1:-$root/build/tracer/tracer}
+tracer=${1:-$root/build/cli/tracer}
 out="$root/docs/img/quality"
 mkdir -p "$out"
 scene="$root/scenes/checker-plane.json"

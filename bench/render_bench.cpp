@@ -23,11 +23,11 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
-#include "tracer/camera.h"
-#include "tracer/embree_scene.h"
-#include "tracer/ray_packet.h"
-#include "tracer/render.h"
-#include "tracer/sampling.h"
+#include "tracer/geometry/camera.h"
+#include "tracer/geometry/embree_scene.h"
+#include "tracer/geometry/ray_packet.h"
+#include "tracer/render/render.h"
+#include "tracer/render/sampling.h"
 
 namespace tt {
 namespace {

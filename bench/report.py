@@ -140,7 +140,7 @@ def gaussian_headline_section(scenes):
     both against the Gaussian reference."""
     lines = ["## Headline with the Gaussian pixel filter", "",
              "The same comparison with the film's `gaussian` pixel filter (sigma 0.5 pixel cut at 1.5, "
-             "tracer/pixel_filter.h) for the reference, point sampling and the filters alike. `ewa` then uses "
+             "tracer/scene/pixel_filter.h) for the reference, point sampling and the filters alike. `ewa` then uses "
              "the kernel that is that filter in screen space (R = 1.5, alpha = 4.5; docs/filters.md) and its one "
              "sample sits at the pixel centre (`--samples centred`). Target: lower error than point at 64 spp, "
              "at least 10x faster.", "",
@@ -194,7 +194,7 @@ HEADLINE_READING = (
 def mip_section(scenes):
     """The pyramid low-pass filters: error with trilinear and ewa, and build time per megapixel."""
     lines = ["## Pyramid low-pass filters (`--mip-filter`)", "",
-             "Each pyramid and rip-map filter (`texture/mip_filter.h`) under `trilinear` and `ewa` at 1 spp. "
+             "Each pyramid and rip-map filter (`texture/prefilter/mip_filter.h`) under `trilinear` and `ewa` at 1 spp. "
              "Build time: `tracer texinfo --json --mip-filter NAME` on a 2048² noise texture, median of the runs, "
              "per megapixel of level 0.", ""]
     any_rows = False

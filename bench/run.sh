@@ -11,7 +11,7 @@ fi
 "$venv/bin/pip" install -q --disable-pip-version-check -r "$root/bench/requirements.txt"
 mkdir -p "$root/bench/results"
 if [ "${BENCH_SMOKE:-0}" = 1 ]; then
-  "$venv/bin/python" "$root/bench/sweep.py" --tracer "$root/$build/tracer/tracer" --smoke --out "$root/$build/bench-smoke"
+  "$venv/bin/python" "$root/bench/sweep.py" --tracer "$root/$build/cli/tracer" --smoke --out "$root/$build/bench-smoke"
   exit 0
 fi
 cat /proc/loadavg > "$root/bench/results/loadavg.txt"  # the report says how busy the machine was
@@ -45,5 +45,5 @@ if command -v valgrind >/dev/null; then
 else
   echo "bench: valgrind missing (scripts/install-deps.sh), cache measurement skipped" >&2
 fi
-"$venv/bin/python" "$root/bench/sweep.py" --tracer "$root/$build/tracer/tracer"
+"$venv/bin/python" "$root/bench/sweep.py" --tracer "$root/$build/cli/tracer"
 "$venv/bin/python" "$root/bench/report.py"

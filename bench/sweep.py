@@ -37,7 +37,7 @@ MIP_SCENES = ["zone-plate", "checker-plane"]
 MIP_FILTERS = ["box", "tent", "lanczos3", "kaiser"]
 MIP_TEXTURE_FILTERS = ["trilinear", "ewa"]
 MIP_BUILD_SIZE = 2048  # the noise texture whose structures' build time is measured, per megapixel
-# The film's Gaussian pixel filter (tracer/pixel_filter.h), with its own reference: point supersampling, and
+# The film's Gaussian pixel filter (tracer/scene/pixel_filter.h), with its own reference: point supersampling, and
 # the footprint filters with one sample at each pixel centre (ewa then uses the kernel matching the filter).
 GAUSSIAN_CONFIGS = ([("point", s, "box", "jittered", "gaussian") for s in SUPERSAMPLE_SPP] +
                     [(f, 1, "box", "centred", "gaussian") for f in ("ewa", "aniso", "trilinear", "sat")] +

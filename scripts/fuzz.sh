@@ -1,20 +1,19 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang (ASan + UBSan) in their own folder, replays every kept
-# regression input, then fuzzes every target at once for FUZZ_SECONDS (default 60) from its committed corpus.
+# Builds the libFuzzer targets in the sanitizer build's folder (clang, ASan + UBSan, every library
+# instrumented for libFuzzer: the Makefile's configure-asan), replays every kept regression input, then
+# fuzzes every target at once for FUZZ_SECONDS (default 60) from its committed corpus.
 # Any crash, sanitizer report, timeout or memory blow-up fails the script; the input is left in the
 # build folder (crash-*, timeout-*, oom-*) to be copied into tests/fuzz/regressions/<target>/.
-#   FUZZ_BUILD=build-fuzz FUZZ_SECONDS=60 JOBS=2 scripts/fuzz.sh [target...]
+#   FUZZ_BUILD=build-asan FUZZ_SECONDS=60 JOBS=2 scripts/fuzz.sh [target...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=${FUZZ_BUILD:-build-fuzz}
+build=${FUZZ_BUILD:-build-asan}
 seconds=${FUZZ_SECONDS:-60}
 jobs=${JOBS:-$(nproc)}
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_scene fuzz_image fuzz_lookup)
 
-# -O1 -g1 as the Makefile's other sanitizer builds: faster to build, and stack traces keep their lines.
-CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DTT_FUZZ=ON >/dev/null
+[ -f "$build/CMakeCache.txt" ] || make --no-print-directory configure-asan ASAN_BUILD="$build"
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 
 # OIIO 2.4's TextureSystem::destroy (at exit, oiio filter) trips new_delete_type_mismatch inside the library,
@@ -22,8 +21,7 @@ cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:new_delete_type_mismatch=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # Kept inputs first, target by target; then every target fuzzes at once, each for FUZZ_SECONDS of wall
-# time (libFuzzer runs one process a target, so one at a time left a core idle: three targets share two
-# cores, and .ci/run gives them 45 s each for the 30 CPU-seconds each had when they took turns).
+# time (libFuzzer runs one process a target: all at once keeps every core busy).
 for t in "${targets[@]}"; do
   exe="$build/tests/fuzz/$t"
   # Kept inputs are replayed strictly: fuzz_image loads with a 64 MiB texture budget, so one allocation

@@ -1,17 +1,26 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages the project builds, tests and renders with.
+# Installs the Debian 12 packages a step needs: `install-deps.sh` alone those that build and run the
+# tracer, and each group named after it those of one more step:
+#   tests   GoogleTest
+#   bench   Google Benchmark, Python for the sweep and its venv, valgrind (bench/cache_measure.sh)
+#   fuzz    clang and its sanitizer and libFuzzer runtimes (the sanitizer and fuzz builds)
 # Idempotent: when every package is present it installs nothing and touches no package list.
 set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
   libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libtbb-dev libglm-dev
-  libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libvalijson-dev
-  libtinyobjloader-dev libtinygltf-dev assimp-testmodels
-  python3 python3-venv
-  clang libclang-rt-14-dev
-  valgrind  # bench/cache_measure.sh: callgrind's cache simulation; its valgrind/callgrind.h is optional
+  libcli11-dev nlohmann-json3-dev libvalijson-dev libtinyobjloader-dev libtinygltf-dev
+  assimp-testmodels  # the models scenes/gltf-*.json and scenes/obj-spider.json render
 )
+for group in "$@"; do
+  case "$group" in
+    tests) packages+=(libgtest-dev) ;;
+    bench) packages+=(libbenchmark-dev python3 python3-venv valgrind) ;;
+    fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "install-deps: unknown group '$group' (expected tests, bench or fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -3,4 +3,4 @@
 # out/default.png (sRGB), in one render.
 set -euo pipefail
 build=${1:-build}
-"$build/tracer/tracer" render scenes/default.json -o out/default.exr -o out/default.png
+"$build/cli/tracer" render scenes/default.json -o out/default.exr -o out/default.png

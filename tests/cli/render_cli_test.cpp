@@ -123,7 +123,7 @@ TEST(RenderCli, MipFilterOfTheSceneFileAndItsOverride) {
 }
 
 // --texel-layout and --texel-format choose the levels' storage for every image texture: tiled gives the
-// row-major pixels (tests/tracer/texel_storage_render_test.cpp has the bound for half), the stats name
+// row-major pixels (tests/tracer/render/texel_storage_render_test.cpp has the bound for half), the stats name
 // both, and a bad name fails before the scene is read, listing the valid ones.
 TEST(RenderCli, TexelLayoutAndFormatOptions) {
   const std::string dir = test::scratch_dir();

@@ -8,8 +8,8 @@
 
 #include <unistd.h>
 
-#include "texture/error.h"
-#include "texture/texture.h"
+#include "texture/core/error.h"
+#include "texture/prefilter/texture.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;

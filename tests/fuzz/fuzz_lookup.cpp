@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "texture/error.h"
-#include "texture/filter_registry.h"
-#include "texture/texture.h"
-#include "tracer/footprint_parse.h"
+#include "texture/core/error.h"
+#include "texture/filters/filter_registry.h"
+#include "texture/prefilter/texture.h"
+#include "cli/footprint_parse.h"
 
 namespace {
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "texture/error.h"
-#include "tracer/scene_file.h"
+#include "texture/core/error.h"
+#include "tracer/scene/scene_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -2,7 +2,7 @@
 // Deterministic test images.
 #include <random>
 
-#include "texture/image.h"
+#include "texture/image/image.h"
 
 namespace tt::test {
 

@@ -8,7 +8,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "tracer/surface_hit.h"
+#include "tracer/geometry/surface_hit.h"
 
 namespace tt::test {
 

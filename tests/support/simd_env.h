@@ -1,12 +1,12 @@
 #pragma once
 // For tests that tests/CMakeLists.txt runs again under TT_SIMD=scalar and TT_SIMD=avx2 (the narrower kernel
 // builds the default run does not take), or that are run by hand under any TT_SIMD: whether it names a
-// path this CPU lacks, in which case the first kernel call would throw (texture/batch_lookup.h) and the
+// path this CPU lacks, in which case the first kernel call would throw (texture/batch/batch_lookup.h) and the
 // test skips instead.
 #include <cstdlib>
 #include <string>
 
-#include "texture/batch_lookup.h"
+#include "texture/core/simd_path.h"
 
 namespace tt::test {
 

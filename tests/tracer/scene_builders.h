@@ -2,8 +2,8 @@
 // Small SceneDescription builders for the renderer's tests (scenes written in C++, no files).
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "tracer/render.h"
-#include "tracer/scene_description.h"
+#include "tracer/render/render.h"
+#include "tracer/scene/scene_description.h"
 
 namespace tt::test {
 

@@ -1,9 +1,9 @@
-// EWA's small-ellipse block (texture/simd/kernels.h, texture/ewa_block.h) with 8 positions of a line in
+// EWA's small-ellipse block (texture/simd/kernels.h, texture/filters/ewa_block.h) with 8 positions of a line in
 // one 256-bit vector: r^2, the inside test and the weight of all 8 at once, then the texels two at a time
 // (one per 128-bit half). Built with -mavx2 -mfma -ffp-contract=off (texture/CMakeLists.txt); reached
 // only through ewa_block_kernel(), after the CPU check.
 //
-// The scalar kernel (texture/ewa_block.cpp) is the specification: every operation below is one of its
+// The scalar kernel (texture/filters/ewa_block.cpp) is the specification: every operation below is one of its
 // roundings in its order (no fused multiply-add), so the two agree bit for bit.
 #include <immintrin.h>
 

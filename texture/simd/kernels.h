@@ -1,5 +1,5 @@
 #pragma once
-// The boundary between the batched lookups (texture/batch_lookup.cpp, baseline x86-64) and the SIMD
+// The boundary between the batched lookups (texture/batch/batch_lookup.cpp, baseline x86-64) and the SIMD
 // kernels (texture/simd/*_avx2.cpp, *_avx512.cpp, compiled with those instruction sets).
 //
 // Only plain structs and function declarations cross it: nothing here may be an inline function, a
@@ -8,7 +8,7 @@
 // without) the CPU check. The kernels themselves keep every helper in an anonymous namespace.
 //
 // What the kernels read: float32 RGBA levels (16 bytes a texel, fewer than 2^31 stored), row-major
-// (texel (x, y) at y * W + x) or, for the trilinear kernels, every level tiled as texture/texel_layout.h
+// (texel (x, y) at y * W + x) or, for the trilinear kernels, every level tiled as texture/core/texel_layout.h
 // lays them out (8 x 8 tiles, Morton order inside); repeat wrap on both axes. batch_lookup.cpp checks
 // this before calling.
 #include <cstddef>
@@ -50,7 +50,7 @@ void trilinear_at_lod_avx2(const PyramidView& p, const double* u, const double* 
 void trilinear_at_lod_avx512(const PyramidView& p, const double* u, const double* v, const double* lod, size_t n,
                              float* out);
 
-// A summed-area table (texture/sat_table.h) as the sat kernel reads it.
+// A summed-area table (texture/prefilter/sat_table.h) as the sat kernel reads it.
 struct SatView {
   const void* nodes;  // (width + 1) x (height + 1) nodes, 4 channels each, of `kind`
   int32_t kind;       // 0: uint32, 1: uint64 (every entry below 2^52), 2: double
@@ -66,9 +66,9 @@ struct SatView {
 void sat_boxes_avx2(const SatView& t, const double* x1, const double* x2, const double* y1, const double* y2,
                     size_t n, float* out);
 
-// EWA's small-ellipse block (texture/ewa_block.h): Gaussian-weighted sums over a box of at most
-// kEwaBlockMax x kEwaBlockMax texels. The AVX2 kernel and the scalar one (texture/ewa_block.cpp) round
-// the same operations in the same order, so they agree bit for bit (tests/texture/ewa_block_test.cpp).
+// EWA's small-ellipse block (texture/filters/ewa_block.h): Gaussian-weighted sums over a box of at most
+// kEwaBlockMax x kEwaBlockMax texels. The AVX2 kernel and the scalar one (texture/filters/ewa_block.cpp) round
+// the same operations in the same order, so they agree bit for bit (tests/texture/filters/ewa_block_test.cpp).
 inline constexpr int kEwaBlockMax = 8;
 
 struct EwaBlockView {
@@ -82,12 +82,12 @@ struct EwaBlockView {
   float exp2_scale;         // -alpha log2(e): exp(-alpha r^2) = 2^(exp2_scale r^2)
   float edge;               // exp(-alpha) as the kernels compute it (ewa_block_edge), subtracted: w(1) = 0
   // Null, or texel (o, k) at texels + 4 (outer_offsets[o] + inner_offsets[k]), the strides unused: a tiled
-  // level read in place through its part tables (texture/level_parts.h). Both or neither.
+  // level read in place through its part tables (texture/prefilter/level_parts.h). Both or neither.
   const uint32_t* inner_offsets = nullptr;
   const uint32_t* outer_offsets = nullptr;
 };
 
-// The weight's 2^f polynomial (texture/ewa_block.h), constant term first, and the shift that rounds a
+// The weight's 2^f polynomial (texture/filters/ewa_block.h), constant term first, and the shift that rounds a
 // float to an integer.
 inline constexpr float kExp2Poly[6] = {1.0000001192092896f, 0.6931469440460205f, 0.24022121727466583f,
                                        0.05550742521882057f, 0.009675459936261177f, 0.0013266970636323094f};
@@ -102,7 +102,7 @@ struct EwaBlockSum {
 
 void ewa_block_avx2(const EwaBlockView& v, EwaBlockSum& out);
 
-// EWA's line scan (texture/ewa_block.h): lines of any length, each with its own start. Position k of a
+// EWA's line scan (texture/filters/ewa_block.h): lines of any length, each with its own start. Position k of a
 // line is d = d0 + k along it and e across; the sums are the block kernel's, position k accumulating in
 // lane k mod 8, so a set of lines of equal d0 and at most 8 positions gives the block kernel's bits.
 struct EwaLine {
@@ -111,7 +111,7 @@ struct EwaLine {
   int32_t count;        // positions, >= 1
   float d0, e;
   // Null, or position k's texel at texels + 4 offsets[k]: a line of a tiled level read in place, the
-  // offsets its column (or row) parts (texture/level_parts.h). The texels summed are the same.
+  // offsets its column (or row) parts (texture/prefilter/level_parts.h). The texels summed are the same.
   const uint32_t* offsets = nullptr;
 };
 
@@ -130,8 +130,8 @@ struct EwaLinesView {
 
 void ewa_lines_avx2(const EwaLinesView& v, EwaBlockSum& out);  // out.inside is not written
 
-// The single lookups' fast read (texture/basic_filters.h, FastLevels): one float32 level, its size and its
-// address tables (texture/level_parts.h) under the filter's wrap modes.
+// The single lookups' fast read (texture/filters/basic_filters.h, FastLevels): one float32 level, its size and its
+// address tables (texture/prefilter/level_parts.h) under the filter's wrap modes.
 struct FastLevel {
   const float* texels;   // 4 floats a texel
   double width, height;  // adjacent: the read loads them as one SSE2 pair

@@ -1,6 +1,6 @@
 // The sat kernel (texture/simd/kernels.h): box means from a summed-area table, one item at a time with
 // its 4 channels in a 256-bit vector of doubles. Built with -mavx2 -mfma -ffp-contract=off
-// (texture/CMakeLists.txt); called only after the CPU check of texture/batch_lookup.cpp.
+// (texture/CMakeLists.txt); called only after the CPU check of texture/batch/batch_lookup.cpp.
 //
 // The scalar path (SummedAreaTable::box_mean) splits each axis into integer intervals and takes exact
 // integer box differences before weighting them; this kernel interpolates the table at the four corners

@@ -1,6 +1,6 @@
 // The trilinear kernel for AVX2: 4 doubles a vector, blocks of 8 items.
 // Built with -mavx2 -mfma -ffp-contract=off (texture/CMakeLists.txt); called only after the CPU check
-// of texture/batch_lookup.cpp.
+// of texture/batch/batch_lookup.cpp.
 // GCC 12's intrinsics start some results from _mm*_undefined_*(), which its -Wuninitialized reports
 // at every use (GCC bug 105593); the values are fully written by the instruction.
 #if defined(__GNUC__) && !defined(__clang__)
@@ -12,7 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "texture/log2_table.h"  // constants only: no code to share with baseline units
+#include "texture/core/log2_table.h"  // constants only: no code to share with baseline units
 #include "texture/simd/kernels.h"
 
 namespace {

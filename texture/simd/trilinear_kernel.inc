@@ -33,7 +33,7 @@ D reduce_repeat(D u) {
   return V::select(V::cmp<_CMP_EQ_OQ>(u, V::set1(__builtin_inf())), V::set1(1.0), finite);
 }
 
-// texture/texel_layout.h's tiled parts, lane by lane: 8 x 8 tiles in rows of `tiles_x`, Morton order
+// texture/core/texel_layout.h's tiled parts, lane by lane: 8 x 8 tiles in rows of `tiles_x`, Morton order
 // inside (x on the even bits of the low six, y on the odd), index = row + col. A level's indices fit
 // int32: batch_lookup.cpp admits fewer than 2^31 stored texels.
 I tiled_col(I x) { return V::or_i(V::slli_i<3>(V::and_i(x, V::set1_i(~7))), V::spread3_i(x)); }
@@ -192,7 +192,7 @@ void finish(const tt::simd::PyramidView& p, const Block& b, int count, float* ou
 }
 
 // log2 of a positive normal double without a division: x = 2^e m, m in [1, 2); c_i the point of
-// texture/log2_table.h nearest m (i from m's first fraction bits), r = m (1 / c_i) - 1, |r| <= 2^-8; then
+// texture/core/log2_table.h nearest m (i from m's first fraction bits), r = m (1 / c_i) - 1, |r| <= 2^-8; then
 // log2 x = (log2 c_i + e) + r p(r), p the series of log2(1 + r) / r through r^6 by Estrin's scheme. Two
 // table gathers replace the division the atanh series needed (and its degree-10 polynomial). Separate
 // multiplies and adds, no fused ones: lod.h's log2_normal repeats these operations in this order, so the

@@ -1,0 +1,1 @@
+tt_library(tt_texture_measure SOURCES structure_info.cpp PUBLIC tt_texture_filters)

@@ -1,0 +1,17 @@
+// The lane kernels for AVX-512 (eight doubles a vector). Built with -mavx512f -mavx512dq and no contraction
+// (tracer/CMakeLists.txt); reached only through kernels(), after the CPU check. Nothing here but the
+// kernels and the always-inline helpers of lane_math.h, so no AVX-512 copy of shared code exists.
+#include "tracer/packets/lane_kernels.h"
+#include "tracer/packets/lane_math.h"
+
+#include <type_traits>
+
+namespace {
+#include "tracer/packets/lane_kernels.inc"
+}  // namespace
+
+namespace tt::lanes {
+
+const Kernels kAvx512Kernels = {pinhole, frame, footprints, TT_LANE_JITTER};
+
+}  // namespace tt::lanes

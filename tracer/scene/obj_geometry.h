@@ -1,0 +1,31 @@
+#pragma once
+// Wavefront OBJ geometry (positions, normals, uvs) as one indexed triangle mesh. Materials (MTL) are
+// not read here.
+//
+// OBJ indexes positions, uvs and normals separately; the renderer wants one index per vertex, so every
+// distinct (position, uv, normal) triple becomes one vertex. Polygons are fanned into triangles.
+// OBJ puts v = 0 at the bottom of the image; this project puts it at the top row (texture/core/footprint.h),
+// so every uv is stored as (u, 1 - v).
+#include <string>
+#include <vector>
+
+#include "tracer/scene/gltf_import.h"  // ImportedModel
+#include "tracer/scene/mesh_limit.h"
+#include "tracer/scene/scene_description.h"
+
+namespace tt {
+
+// Throws Error naming the file (and tinyobjloader's line-level message) for a missing or malformed
+// file, or one without triangles. When only some corners carry normals (or uvs) the mesh gets none of
+// them, and a sentence saying so is appended to `warnings`. The mesh's triangles are drawn from `budget`
+// (a default-limit one of its own when null) before the mesh is built, its vertices once they are known.
+MeshData load_obj_geometry(const std::string& path, std::vector<std::string>* warnings = nullptr,
+                           MeshBudget* budget = nullptr);
+
+// The OBJ with its MTL materials (`mtllib`, searched in the OBJ's folder): one mesh shape per material
+// used, Kd as the albedo, map_Kd (sRGB) as the texture with -s, -o and -clamp mapped. A map_Kd whose
+// file does not exist throws Error naming the material and the path tried. Every mesh draws from `budget`.
+ImportedModel load_obj_model(const std::string& path, std::vector<std::string>* warnings = nullptr,
+                             MeshBudget* budget = nullptr);
+
+}  // namespace tt

@@ -1,0 +1,41 @@
+#include "tracer/scene/scene_textures.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "texture/core/error.h"
+#include "texture/image/generated_images.h"
+#include "texture/image/image.h"
+
+namespace tt {
+
+TexturePtr realize_texture(const TextureDesc& desc) {
+  const std::string size = std::to_string(desc.resolution) + "x" + std::to_string(desc.resolution);
+  switch (desc.kind) {
+    case TextureDesc::Kind::Image:
+      if (desc.texels) return make_texture(*desc.texels, desc.file);
+      return load_texture(desc.file, desc.color, desc.budget_bytes);
+    case TextureDesc::Kind::GeneratedChecker:
+      return make_texture(make_checker_image(desc.resolution, desc.checks, desc.color_a, desc.color_b),
+                          "generated checker " + size + ", " + std::to_string(desc.checks) + " checks per uv unit");
+    case TextureDesc::Kind::GeneratedZonePlate:
+      return make_texture(make_zone_plate_image(desc.resolution), "generated zone plate " + size);
+    case TextureDesc::Kind::GeneratedUvGrid:
+      return make_texture(make_uv_grid_image(desc.resolution, desc.checks),
+                          "generated uv grid " + size + ", " + std::to_string(desc.checks) + " lines per uv unit");
+    case TextureDesc::Kind::Checker:
+      break;
+  }
+  throw Error("texture '" + desc.name + "' is a procedural checker and has no texels; read it through its closed form");
+}
+
+Checkerboard checkerboard_of(const TextureDesc& desc) { return Checkerboard(desc.checks, desc.color_a, desc.color_b); }
+
+Footprint apply_uv_transform(const UvTransform& t, const Footprint& fp) {
+  const double a = t.rotation_deg * (std::numbers::pi / 180.0);
+  const double c = std::cos(a), s = std::sin(a);
+  auto map = [&](glm::dvec2 p) { return glm::dvec2(t.scale.x * (c * p.x - s * p.y), t.scale.y * (s * p.x + c * p.y)); };
+  return {map(fp.uv) + t.offset, map(fp.dx), map(fp.dy)};
+}
+
+}  // namespace tt
