@@ -157,7 +157,7 @@ def main():
     ref.add_argument("--scheduler", default=os.environ.get("DASK_SCHEDULER") or "local")
     ref.add_argument("--workers", type=int, default=None, help="LocalCluster size (default: one per core)")
     ref.add_argument("--threads", type=int, default=1, help="tracer threads per task")
-    ref.add_argument("--tracer", default=str(ROOT / "build" / "tracer" / "tracer"))
+    ref.add_argument("--tracer", default=str(ROOT / "build" / "cli" / "tracer"))
     ref.add_argument("--work", default=str(ROOT / "out" / "bench"), help="folder of the parts (keyed by inputs)")
     args = ap.parse_args()
     start = time.monotonic()

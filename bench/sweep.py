@@ -206,7 +206,7 @@ class Sweep:
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--tracer", default=str(ROOT / "build" / "tracer" / "tracer"))
+    ap.add_argument("--tracer", default=str(ROOT / "build" / "cli" / "tracer"))
     ap.add_argument("--scenes", default=",".join(SCENES))
     ap.add_argument("--smoke", action="store_true", help="one scene, small image, one run: the CI check")
     ap.add_argument("--res", default="256x256")

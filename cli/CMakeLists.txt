@@ -3,7 +3,7 @@
 tt_library(tt_cli
   SOURCES cmd_compare.cpp cmd_filters.cpp cmd_footprint.cpp cmd_lookup.cpp cmd_merge.cpp cmd_render.cpp
           cmd_texinfo.cpp footprint_parse.cpp heatmap.cpp interrupt.cpp progress.cpp resolution.cpp
-          texture_options.cpp
+          filter_options_cli.cpp texture_options.cpp
   PUBLIC tracer_core CLI11::CLI11 PRIVATE OpenImageIO::OpenImageIO)
 # The heavy third-party headers every subcommand includes, parsed once. The files that include none of
 # them skip it: loading the header costs them more than they take to compile.

@@ -44,7 +44,7 @@ std::string json_line(const Texel& c, const LookupStats& s) {
 }
 
 void run(const LookupArgs& a) {
-  FilterOptions opt = a.tex.filter_options();
+  const FilterOptions opt = a.tex.filtering.apply(FilterOptions{});
   require_filter_name(a.tex.filter);  // before the (possibly slow) load
   TexturePtr tex = load_texture(a.path, a.tex.color_choice(), a.tex.budget_bytes());
   auto filter = make_filter(a.tex.filter, tex, opt);
@@ -68,7 +68,9 @@ void add_lookup_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("lookup", "filter footprints from stdin: u v dudx dvdx dudy dvdy per line");
   cmd->add_option("TEXTURE", args->path, "image file")->required();
   cmd->add_flag("--json", args->json, "one JSON object per line: rgba, lod, levels, texels, reads, cache_lines");
-  args->tex.add_filter_options(*cmd);
+  args->tex.add_filter_option(*cmd);
+  args->tex.filtering.add(*cmd, FilterOptionsCli::kKernel | FilterOptionsCli::kWrap | FilterOptionsCli::kPyramid |
+                                   FilterOptionsCli::kStorage);
   args->tex.add_color_option(*cmd);
   args->tex.add_budget_option(*cmd);
   cmd->callback([args] { run(*args); });

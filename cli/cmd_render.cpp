@@ -52,8 +52,8 @@ void write_stats(const std::string& path, const std::string& scene, const Render
                       {"footprint", footprint_method_name(opt.footprint)},
                       {"samples", opt.samples == PixelSamples::Centred && !opt.reference ? "centred" : "jittered"},
                       {"mip_filter", mip_filter},
-                      {"texel_layout", to_string(opt.texel_layout)},
-                      {"texel_format", to_string(opt.texel_format)},
+                      {"texel_layout", to_string(opt.filtering.texel_layout)},
+                      {"texel_format", to_string(opt.filtering.texel_format)},
                       {"reference", opt.reference},
                       {"cached", cached},
                       {"width", opt.width},
@@ -74,14 +74,13 @@ void write_stats(const std::string& path, const std::string& scene, const Render
 struct RenderArgs {
   std::string scene;
   std::vector<std::string> outputs;
-  std::string filter, res, aov, footprint = "differentials", mip_filter, stats, ref_cache = "out/refs", crop;
+  std::string filter, res, aov, footprint = "differentials", stats, ref_cache = "out/refs", crop;
   std::string samples = "jittered";
   std::string pixel_filter;  // empty: the scene's
   bool reference = false, no_cache = false, no_packets = false;
-  int spp = 0, threads = 0, max_aniso = 0;
-  double ewa_alpha = 0.0, ewa_radius = 0.0;  // 0: the kernel matching the pixel filter
+  int spp = 0, threads = 0;
   long long seed = -1;
-  TextureCommandOptions tex;  // only its --texel-layout, --texel-format and --texture-budget
+  TextureCommandOptions tex;  // its filter options over the scene's, and --texture-budget
   uint64_t mesh_limit = kDefaultMeshLimit;
 };
 
@@ -105,11 +104,7 @@ void run_render(const RenderArgs& a) {
     throw Error("--pixel-filter: unknown filter '" + a.pixel_filter + "' (valid: " + kPixelFilterNames + ")");
   if (a.samples != "jittered" && a.samples != "centred")
     throw Error("--samples: unknown placement '" + a.samples + "' (valid: jittered, centred)");
-  const auto mip_filter = a.mip_filter.empty() ? std::optional<MipFilter>{} : parse_mip_filter(a.mip_filter);
-  if (!a.mip_filter.empty() && !mip_filter)
-    throw Error("--mip-filter: unknown filter '" + a.mip_filter + "' (valid: " + std::string(kMipFilterNames) + ")");
-  const TexelLayout texel_layout = a.tex.layout_choice();
-  const TexelFormat texel_format = a.tex.format_choice();
+  const FilterOptions given = a.tex.filtering.apply(FilterOptions{});  // checks every name given
   if (!a.stats.empty()) check_json_output_path(a.stats);
   int width = 0, height = 0;
   if (!a.res.empty()) parse_film_resolution(a.res, "--res", width, height);
@@ -137,7 +132,7 @@ void run_render(const RenderArgs& a) {
   for (const auto& w : scene.warnings) std::fprintf(stderr, "tracer: warning: %s\n", w.c_str());
   for (TextureDesc& t : scene.textures) {
     t.budget_bytes = a.tex.budget_bytes();
-    if (mip_filter) t.mip_filter = *mip_filter;  // the command line overrides the scene file's choice
+    if (a.tex.filtering.given("--mip-filter")) t.mip_filter = given.mip_filter;  // over the scene file's choice
   }
   RenderOptions opt = options_from_scene(scene);
   if (!a.filter.empty()) opt.filter = a.filter;
@@ -152,12 +147,15 @@ void run_render(const RenderArgs& a) {
     opt.height = height;
   }
   if (a.seed >= 0) opt.seed = uint64_t(a.seed);
-  if (a.max_aniso > 0) opt.max_aniso = a.max_aniso;
-  if (a.ewa_alpha > 0.0) opt.ewa_alpha = a.ewa_alpha;
-  if (a.ewa_radius > 0.0) opt.ewa_radius = a.ewa_radius;
   if (!a.pixel_filter.empty()) opt.pixel_filter = *parse_pixel_filter(a.pixel_filter);
-  opt.texel_layout = texel_layout;
-  opt.texel_format = texel_format;
+  if (a.tex.filtering.given("--ewa-alpha") || a.tex.filtering.given("--ewa-radius")) {
+    // The one not given stays the pixel filter's.
+    const EwaKernel k = ewa_kernel_for(opt.pixel_filter);
+    opt.filtering.ewa_alpha = k.alpha;
+    opt.filtering.ewa_radius = k.radius;
+    opt.ewa_from_pixel_filter = false;
+  }
+  opt.filtering = a.tex.filtering.apply(opt.filtering);
   opt.threads = a.threads;
   opt.packets = !a.no_packets;
   opt.aovs = aovs;
@@ -199,7 +197,7 @@ void run_render(const RenderArgs& a) {
     window.attributes = render_identity(scene, opt);
   }
   for (const auto& o : outputs) write_image(o, img, window);
-  if (!a.stats.empty()) write_stats(a.stats, a.scene, opt, stats, cached.has_value(), a.mip_filter.empty() ? "scene" : a.mip_filter);
+  if (!a.stats.empty()) write_stats(a.stats, a.scene, opt, stats, cached.has_value(), a.tex.filtering.given("--mip-filter") ? std::string(to_string(given.mip_filter)) : "scene");
 
   std::string names;
   for (const auto& o : outputs) names += (names.empty() ? "" : ", ") + o;
@@ -230,16 +228,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--aov", args->aov, "AOVs in the EXR: all (default), none, or a comma-separated list of uv, J, lod, aniso, depth, N");
   cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--seed", args->seed, "sample seed (default: the scene's)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--max-aniso", args->max_aniso, "largest anisotropy honoured by anisotropic filters")
-      ->check(CLI::Range(1, 1024));
-  cmd->add_option("--ewa-alpha", args->ewa_alpha,
-                  "ewa: Gaussian falloff exp(-alpha r^2) on its ellipse (default: 2 for the box pixel filter, 4.5 for "
-                  "the gaussian)")
-      ->check(CLI::Range(0.25, 64.0));
-  cmd->add_option("--ewa-radius", args->ewa_radius,
-                  "ewa: its ellipse's semi-axes in pixel steps (default: 1 for the box pixel filter, 1.5 for the "
-                  "gaussian)")
-      ->check(CLI::Range(0.25, 8.0));
+  args->tex.filtering.add(*cmd, FilterOptionsCli::kKernel, FilterOptionsCli::Defaults::Scene);
   cmd->add_option("--pixel-filter", args->pixel_filter,
                   std::string("film pixel filter, overriding the scene's: ") + kPixelFilterNames +
                       " (gaussian: sigma 0.5 px, radius 1.5 px; samples placed with its density)");
@@ -248,9 +237,7 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--footprint", args->footprint, "footprint method: differentials, cones, cones-aniso")
       ->capture_default_str();
-  cmd->add_option("--mip-filter", args->mip_filter,
-                  "low-pass filter of every texture's pyramid and rip-map, overriding the scene file's: " +
-                      std::string(kMipFilterNames) + " (default: each texture's own, box unless it names one)");
+  args->tex.filtering.add(*cmd, FilterOptionsCli::kPyramid, FilterOptionsCli::Defaults::Scene);
   cmd->add_flag("--reference", args->reference,
                 "the high-sample reference: level-0 bilinear textures, no footprint, " +
                     std::to_string(kDefaultReferenceSpp) + " spp unless --spp; cached");
@@ -262,7 +249,7 @@ void add_render_command(CLI::App& app) {
                   "render only the window x0,y0,x1,y1 (x1, y1 exclusive) of the image, the same bits as the full "
                   "render's; writes an EXR part for `tracer merge` (references: not cached)");
   cmd->add_option("--stats", args->stats, "write the render's figures (times, rays, texture bytes) as JSON");
-  args->tex.add_storage_options(*cmd);
+  args->tex.filtering.add(*cmd, FilterOptionsCli::kStorage);
   args->tex.add_budget_option(*cmd);
   cmd->add_option("--mesh-limit", args->mesh_limit,
                   "most triangles (and vertices) all of the scene's meshes may hold together; a mesh that would pass "

@@ -87,9 +87,9 @@ void add_texinfo_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "print JSON");
   args->tex.add_color_option(*cmd);
   args->tex.add_budget_option(*cmd);
-  args->tex.add_pyramid_options(*cmd);
+  args->tex.filtering.add(*cmd, FilterOptionsCli::kWrap | FilterOptionsCli::kPyramid | FilterOptionsCli::kStorage);
   cmd->callback([args] {
-    const FilterOptions opt = args->tex.filter_options();
+    const FilterOptions opt = args->tex.filtering.apply(FilterOptions{});
     TexturePtr t = load_texture(args->path, args->tex.color_choice(), args->tex.budget_bytes());
     auto structures = describe_structures(*t, opt);
     if (args->json) std::cout << to_json(*t, structures, opt.texel_format).dump(2) << "\n";

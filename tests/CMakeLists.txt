@@ -60,6 +60,9 @@ tt_test_suite(cli_tests LIBS tt_cli OpenImageIO::OpenImageIO SOURCES
   cli/progress_test.cpp cli/property_footprint_test.cpp cli/render_cli_test.cpp cli/texture_cli_test.cpp)
 add_dependencies(cli_tests tracer)
 
+# Every command the README and docs/ show with its output, run and compared.
+add_subdirectory(docs)
+
 # The scale-out layer's Python tests (bench venv).
 if(TT_BENCH)
   add_subdirectory(bench)

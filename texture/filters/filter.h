@@ -1,10 +1,10 @@
 #pragma once
 // The filter interface: one footprint in, one linear RGBA colour out.
 //
-// A filter is made for one texture with its options (FilterOptions plays the part of OIIO's TextureOpt)
-// and is immutable afterwards, so one filter serves any number of threads. `lookup` may fill a
-// LookupStats with what it did: the continuous level it chose, the levels it read with their weights, and
-// the texels it read. Passing nullptr costs one predictable branch per texel group.
+// A filter is made for one texture with its options (texture/filters/filter_options.h) and is immutable
+// afterwards, so one filter serves any number of threads. `lookup` may fill a LookupStats with what it
+// did: the continuous level it chose, the levels it read with their weights, and the texels it read.
+// Passing nullptr costs one predictable branch per texel group.
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -12,25 +12,10 @@
 #include <vector>
 
 #include "texture/core/footprint.h"
+#include "texture/filters/filter_options.h"
 #include "texture/image/image.h"
-#include "texture/prefilter/mip_filter.h"
-#include "texture/core/wrap.h"
 
 namespace tt {
-
-struct FilterOptions {
-  WrapMode wrap;
-  MipFilter mip_filter = MipFilter::Box;  // the low-pass filter the pyramid (and rip-map) is built with
-  int max_aniso = 16;         // anisotropic filters: the longest major/minor ratio honoured
-  double ewa_alpha = 2.0;     // EWA: Gaussian falloff exp(-alpha * r^2) on the unit ellipse
-  double ewa_radius = 1.0;    // EWA: the unit ellipse's semi-axes, in pixel steps (footprint axes)
-  int ewa_max_texels = 4096;  // EWA: most texels one level of one lookup may read (else a coarser level)
-  int reference_samples = 1024;  // reference: samples over the footprint's parallelogram
-  TexelLayout texel_layout = TexelLayout::RowMajor;  // pyramid and rip-map levels (texture/core/texel_layout.h)
-  // Storage of pyramid and rip-map levels (texture/core/texel_format.h). Filters that read the base texture
-  // (point, bilinear), the summed-area tables (sat, sat-tent) or OIIO's cache keep float32.
-  TexelFormat texel_format = TexelFormat::Float32;
-};
 
 // One level read by a lookup. For a rip-map, `level` is the u index and `level_v` the v index.
 struct LevelWeight {

@@ -22,14 +22,8 @@ class FilteredImage final : public SurfaceTexture {
   FilteredImage(const TextureDesc& desc, TexturePtr tex, const SurfaceTextureOptions& o)
       : uv_(desc.uv), identity_(is_identity(desc.uv)), w_(tex->width()), h_(tex->height()),
         base_bytes_(tex->base().bytes()) {
-    FilterOptions opt;
+    FilterOptions opt = o.filtering;
     opt.wrap = desc.wrap;
-    opt.max_aniso = o.max_aniso;
-    opt.ewa_alpha = o.ewa_alpha;
-    opt.ewa_radius = o.ewa_radius;
-    opt.mip_filter = o.mip_filter;
-    opt.texel_layout = o.texel_layout;
-    opt.texel_format = o.texel_format;
     filter_ = make_filter(o.filter, std::move(tex), opt);
     // lookup_batch gives lookup's bits for every filter but sat (batch_lookup.h).
     batch_exact_ = o.filter != "sat";

@@ -47,14 +47,9 @@ class SurfaceTexture {
 };
 
 struct SurfaceTextureOptions {
-  std::string filter = "trilinear";       // a filter_catalog() name
-  int max_aniso = 16;
-  double ewa_alpha = FilterOptions{}.ewa_alpha;
-  double ewa_radius = FilterOptions{}.ewa_radius;
-  MipFilter mip_filter = MipFilter::Box;
-  TexelLayout texel_layout = TexelLayout::RowMajor;  // image textures' pyramid and rip-map levels
-  TexelFormat texel_format = TexelFormat::Float32;
-  bool point_sample = false;              // the procedural checker's point value instead of its box filter
+  std::string filter = "trilinear";  // a filter_catalog() name
+  FilterOptions filtering;           // the filter's options; the texture's own wrap replaces filtering.wrap
+  bool point_sample = false;         // the procedural checker's point value instead of its box filter
 };
 
 // Throws Error listing the valid filters for an unknown name.

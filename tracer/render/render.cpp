@@ -101,11 +101,14 @@ std::vector<std::string> render_channels(const RenderOptions& opt) {
   return channels;
 }
 
-EwaKernel resolved_ewa_kernel(const RenderOptions& opt) {
-  EwaKernel k = ewa_kernel_for(opt.pixel_filter);
-  if (opt.ewa_alpha > 0.0) k.alpha = opt.ewa_alpha;
-  if (opt.ewa_radius > 0.0) k.radius = opt.ewa_radius;
-  return k;
+FilterOptions resolved_filtering(const RenderOptions& opt) {
+  FilterOptions f = opt.filtering;
+  if (opt.ewa_from_pixel_filter) {
+    const EwaKernel k = ewa_kernel_for(opt.pixel_filter);
+    f.ewa_alpha = k.alpha;
+    f.ewa_radius = k.radius;
+  }
+  return f;
 }
 
 RenderOptions options_from_scene(const SceneDescription& scene) {
@@ -115,7 +118,7 @@ RenderOptions options_from_scene(const SceneDescription& scene) {
   o.height = scene.film.height;
   o.spp = scene.film.spp;
   o.seed = scene.film.seed;
-  o.max_aniso = scene.film.max_aniso;
+  o.filtering = scene.film.filtering;
   o.pixel_filter = scene.film.pixel_filter;
   o.aovs = aov_names();
   return o;
@@ -151,13 +154,8 @@ Renderer::Renderer(const SceneDescription& scene, const RenderOptions& opt)
     // The reference reads level 0 bilinearly (it ignores the footprint) and the checker at points.
     SurfaceTextureOptions t;
     t.filter = opt.reference ? "bilinear" : opt.filter;
-    t.max_aniso = opt.max_aniso;
-    const EwaKernel ewa = resolved_ewa_kernel(opt);
-    t.ewa_alpha = ewa.alpha;
-    t.ewa_radius = ewa.radius;
-    t.mip_filter = scene.textures[m.texture].mip_filter.value_or(opt.mip_filter);
-    t.texel_layout = opt.texel_layout;
-    t.texel_format = opt.texel_format;
+    t.filtering = resolved_filtering(opt);
+    t.filtering.mip_filter = scene.textures[m.texture].mip_filter.value_or(opt.filtering.mip_filter);
     t.point_sample = opt.reference;
     slot = make_surface_texture(scene.textures[m.texture], t);
   }

@@ -47,21 +47,20 @@ enum class PixelSamples { Jittered, Centred };
 
 struct RenderOptions {
   std::string filter;                     // texture filter name
-  MipFilter mip_filter = MipFilter::Box;  // pyramid/rip-map low-pass filter of textures that name none
-  // Storage of every image texture's pyramid and rip-map levels (FilterOptions' fields of these names):
-  // the tiled layout gives the row-major image bit for bit; half and srgb8 round the levels' texels.
-  TexelLayout texel_layout = TexelLayout::RowMajor;
-  TexelFormat texel_format = TexelFormat::Float32;
+  // Every texture's filter options: mip_filter for textures that name none, texel_layout and
+  // texel_format for every image texture's pyramid and rip-map levels (the tiled layout gives the
+  // row-major image bit for bit; half and srgb8 round the levels' texels). Each texture's own wrap
+  // replaces filtering.wrap. See ewa_from_pixel_filter for ewa_alpha and ewa_radius.
+  FilterOptions filtering;
   FootprintMethod footprint = FootprintMethod::Differentials;  // ray differentials or ray cones
   bool reference = false;                 // no footprint: level 0, bilinear (the supersampled truth)
   PixelSamples samples = PixelSamples::Jittered;  // ignored (jittered) for the reference
   int width = 0, height = 0, spp = 1;
   uint64_t seed = 0;
-  int max_aniso = 16;
   PixelFilter pixel_filter = PixelFilter::Box;  // where samples land around the pixel (tracer/scene/pixel_filter.h)
-  // ewa's kernel (texture/filters/ewa_filter.h); 0: the one matching pixel_filter (ewa_kernel_for).
-  double ewa_alpha = 0.0;
-  double ewa_radius = 0.0;
+  // ewa's kernel (texture/filters/ewa_filter.h) is the one matching pixel_filter (ewa_kernel_for); off:
+  // filtering.ewa_alpha and ewa_radius.
+  bool ewa_from_pixel_filter = true;
   int threads = 0;                        // 0: TBB's default
   // Camera rays traced in blocks of 8 x 8 pixels (Embree packets of one or two rows, EmbreeScene::packet_width;
   // ray_lanes.h) and
@@ -78,8 +77,9 @@ struct RenderOptions {
 // The options a scene file asks for (film and filter), with every AOV.
 RenderOptions options_from_scene(const SceneDescription& scene);
 
-// The ewa kernel a render uses: ewa_alpha / ewa_radius where set, else the pixel filter's match.
-EwaKernel resolved_ewa_kernel(const RenderOptions& opt);
+// The filter options a render's textures get (before their own wrap and mip_filter): `filtering`, with
+// ewa's kernel resolved (ewa_from_pixel_filter).
+FilterOptions resolved_filtering(const RenderOptions& opt);
 
 // The channels of the image render() makes for these options: R, G, B, then each AOV group's channels.
 std::vector<std::string> render_channels(const RenderOptions& opt);

@@ -1,5 +1,7 @@
 #include "tracer/scene/pixel_filter.h"
 
+#include "texture/filters/filter_options.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -50,7 +52,7 @@ double gaussian_pixel_offset(double u) {
 }
 
 EwaKernel ewa_kernel_for(PixelFilter f) {
-  if (f == PixelFilter::Box) return {};
+  if (f == PixelFilter::Box) return {FilterOptions{}.ewa_alpha, FilterOptions{}.ewa_radius};
   const double r = kGaussianPixelRadius;
   return {r * r / (2.0 * kGaussianPixelSigma * kGaussianPixelSigma), r};
 }

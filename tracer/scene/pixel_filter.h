@@ -50,8 +50,8 @@ inline glm::dvec2 warp_to_pixel_filter(PixelFilter f, glm::dvec2 u) {
 // Gaussian, the ellipse widened to the filter's 1.5-pixel cut, R = 1.5, with alpha = R^2 / (2 sigma^2) =
 // 4.5, so that ewa's screen-space Gaussian is the pixel filter itself, cut at the same 3 sigma.
 struct EwaKernel {
-  double alpha = 2.0;
-  double radius = 1.0;
+  double alpha;
+  double radius;
 };
 EwaKernel ewa_kernel_for(PixelFilter f);
 

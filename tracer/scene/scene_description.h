@@ -16,8 +16,9 @@
 
 #include "tracer/scene/pixel_filter.h"
 #include "texture/core/color_space.h"
-#include "texture/prefilter/mip_filter.h"
 #include "texture/core/wrap.h"
+#include "texture/filters/filter_options.h"
+#include "texture/prefilter/mip_filter.h"
 
 namespace tt {
 
@@ -40,7 +41,7 @@ struct FilmDesc {
   int spp = 1;
   uint64_t seed = 0;
   std::string filter = "trilinear";  // default texture filter (a filter_catalog() name)
-  int max_aniso = 16;
+  FilterOptions filtering;           // the filters' options; the file sets max_aniso
   PixelFilter pixel_filter = PixelFilter::Box;  // tracer/scene/pixel_filter.h
   int max_depth = 8;                 // specular bounces followed
   glm::dvec3 background{0.0};        // radiance of rays that escape

@@ -491,7 +491,7 @@ class SceneReader {
                                       did_you_mean(f.filter, names));
       }
     }
-    if (j.contains("max_aniso")) f.max_aniso = j["max_aniso"].get<int>();
+    if (j.contains("max_aniso")) f.filtering.max_aniso = j["max_aniso"].get<int>();
     if (j.contains("max_depth")) f.max_depth = j["max_depth"].get<int>();
     if (j.contains("pixel_filter")) f.pixel_filter = *parse_pixel_filter(j["pixel_filter"].get<std::string>());
     if (j.contains("background")) f.background = rgb(j["background"]);

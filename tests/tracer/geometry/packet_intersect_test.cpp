@@ -183,7 +183,9 @@ TEST(PacketIntersect, PacketWidthIs8Or16) {
   EmbreeScene geom(s);
   // 16 only where AVX-512 is the path (Embree emulates 16-wide packets on narrower vectors).
   EXPECT_EQ(geom.packet_width() == 16 ? SimdPath::Avx512 : active_simd_path(), active_simd_path());
-  if (active_simd_path() != SimdPath::Avx512) EXPECT_EQ(geom.packet_width(), 8);
+  if (active_simd_path() != SimdPath::Avx512) {
+    EXPECT_EQ(geom.packet_width(), 8);
+  }
   geom.set_packet_width(16);
   EXPECT_EQ(geom.packet_width(), 16);
   EXPECT_THROW(geom.set_packet_width(4), Error);

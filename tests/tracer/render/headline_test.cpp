@@ -20,8 +20,11 @@ OutputImage render(const SceneDescription& s, const std::string& filter, int spp
                    double ewa_alpha = 0.0, double ewa_radius = 0.0, bool reference = false) {
   RenderOptions o = test::film_options(s, 128, spp, samples, PixelFilter::Gaussian);
   o.filter = filter;
-  o.ewa_alpha = ewa_alpha;
-  o.ewa_radius = ewa_radius;
+  if (ewa_alpha > 0.0) {  // else the kernel matching the Gaussian pixel filter
+    o.ewa_from_pixel_filter = false;
+    o.filtering.ewa_alpha = ewa_alpha;
+    o.filtering.ewa_radius = ewa_radius;
+  }
   o.reference = reference;
   return Renderer(s, o).run();
 }

@@ -69,9 +69,9 @@ TEST(SceneRender, PerTextureMipFilterBuildsThatTexturesPyramid) {
   o.filter = "trilinear";
   o.aovs = {};
   const OutputImage box = render(s, o);
-  o.mip_filter = MipFilter::Lanczos3;  // the default of textures that name none
+  o.filtering.mip_filter = MipFilter::Lanczos3;  // the default of textures that name none
   const OutputImage by_default = render(s, o);
-  o.mip_filter = MipFilter::Box;
+  o.filtering.mip_filter = MipFilter::Box;
   for (TextureDesc& t : s.textures) t.mip_filter = MipFilter::Lanczos3;
   const OutputImage by_texture = render(s, o);
   EXPECT_EQ(by_texture.data, by_default.data);  // the same pyramids, so the same bits

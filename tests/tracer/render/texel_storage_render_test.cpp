@@ -51,7 +51,7 @@ TEST(TexelStorageRender, TiledLevelsGiveTheRowMajorImage) {
         o.packets = packets;
         RenderStats row_stats, tiled_stats;
         const OutputImage row = render(s, o, &row_stats);
-        o.texel_layout = TexelLayout::Tiled;
+        o.filtering.texel_layout = TexelLayout::Tiled;
         const OutputImage tiled = render(s, o, &tiled_stats);
         ASSERT_EQ(row.data.size(), tiled.data.size());
         // Levels narrower than a tile are padded to one, so tiled storage is larger: the option arrived.
@@ -72,7 +72,7 @@ TEST(TexelStorageRender, HalfLevelsStayWithinHalfRounding) {
       RenderOptions o = small(s);
       o.filter = filter;
       const OutputImage full = render(s, o);
-      o.texel_format = TexelFormat::Half;
+      o.filtering.texel_format = TexelFormat::Half;
       const OutputImage half = render(s, o);
       ASSERT_EQ(full.data.size(), half.data.size());
       double scale = 0.0, worst = 0.0, largest = 0.0;
