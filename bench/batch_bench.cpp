@@ -64,7 +64,7 @@ void batched(benchmark::State& state, const std::string& name, const std::string
   size_t at = 0;
   for (auto _ : state) {  // a chunk that would run past the end starts over at 0
     if (at + kChunk > fps.size()) at = 0;
-    lookup_batch(f, std::span<const Footprint>(fps.data() + at, kChunk), out, path);
+    f.lookup_batch(std::span<const Footprint>(fps.data() + at, kChunk), out, path);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
     at += kChunk;

@@ -1,4 +1,2 @@
-tt_library(tt_texture_batch NO_CONTRACT SOURCES batch_lookup.cpp PUBLIC tt_texture_filters)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_compile_definitions(tt_texture_batch PRIVATE TT_X86_KERNELS=1)
-endif()
+# The batched interface over any filter: BatchLookup keeps a filter's plan (texture/filters/batch_plan.h).
+tt_library(tt_texture_batch SOURCES batch_lookup.cpp PUBLIC tt_texture_filters)

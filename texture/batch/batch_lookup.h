@@ -1,13 +1,14 @@
 #pragma once
-// Batched lookups: a span of footprints in, a span of colours out, through SIMD kernels where the filter
-// and its storage allow it and through TextureFilter::lookup everywhere else.
+// Batched lookups: a span of footprints in, a span of colours out (TextureFilter::lookup_batch), through
+// the filter's SIMD kernel where it has one (TextureFilter::batch_plan, in the filter's own files) and
+// through TextureFilter::lookup everywhere else. BatchLookup keeps one filter's plan for many batches.
 //
-// Contract. out[i] is filter.lookup(fps[i]) for every i, within these bounds (tests/texture/
+// Contract. out[i] is filter.lookup(fps[i]) for every i, within these bounds (tests/texture/batch/
 // batch_lookup_test.cpp checks them on random and degenerate footprints for every path the CPU has):
 //   bilinear, trilinear, aniso
 //                     bit for bit: the kernels repeat the scalar path's double and float operations in
 //                     its order (no fused multiply-add), trilinear's lod through the same polynomial log2
-//                     (lod.h, log2_normal), and take aniso's probe plan from AnisoFilter.
+//                     (texture/core/lod.h, log2_normal), and take aniso's probe plan from AnisoFilter.
 //   sat               within one float ulp of each channel (2^-22 * max(1, |texel|) is asserted): boxes
 //                     inside the table ([0, W] x [0, H] after footprint_rect, the scalar filter's rectangle)
 //                     interpolate the table at their four corners where the scalar path sums exact integer
@@ -30,39 +31,33 @@
 // texture/core/simd_path.h reports as supported. Tests and benchmarks pass a path explicitly to compare
 // all of them in one process.
 #include <memory>
-#include <optional>
 #include <span>
-#include <string_view>
 
 #include "texture/core/simd_path.h"
 #include "texture/filters/filter.h"
 
 namespace tt {
 
-// out.size() must equal fps.size() (else Error). A path the CPU lacks throws Error.
-void lookup_batch(const TextureFilter& filter, std::span<const Footprint> fps, std::span<Texel> out,
-                  SimdPath path = active_simd_path());
-
-// lookup_batch with its decisions made once: which kernel, and the levels or table it reads. For callers
-// that filter many small batches of one filter (the renderer's 64-ray blocks), where redoing the type
+// filter.lookup_batch with its decisions made once: which kernel, and the levels or table it reads. For
+// callers that filter many small batches of one filter (the renderer's 64-ray blocks), where redoing the
 // checks and the level views per call would cost more than the lookups. The filter must outlive it.
 class BatchLookup {
  public:
   explicit BatchLookup(const TextureFilter& filter, SimdPath path = active_simd_path());
   ~BatchLookup();
   BatchLookup(BatchLookup&&) noexcept;
-  // out[i] = lookup_batch(filter, fps, out, path)'s out[i], bit for bit.
+  // out[i] = filter.lookup_batch(fps, out, path)'s out[i], bit for bit.
   void operator()(std::span<const Footprint> fps, std::span<Texel> out) const;
   // The same for n footprints held field by field (out.size() must be n): out[i] is the operator above's
   // result for fps[i], bit for bit. Trilinear and bilinear kernels read the fields in place.
   void operator()(const FootprintColumns& fps, size_t n, std::span<Texel> out) const;
 
  private:
-  struct Plan;
-  std::unique_ptr<const Plan> plan_;
+  const TextureFilter* filter_;
+  std::unique_ptr<const BatchPlan> plan_;  // null: lookup, one footprint at a time
 };
 
-// Whether lookup_batch runs `filter` through a SIMD kernel (false: the scalar loop), for `path`.
+// Whether filter.lookup_batch runs through a SIMD kernel (false: the scalar loop), for `path`.
 bool batch_has_kernel(const TextureFilter& filter, SimdPath path = active_simd_path());
 
 }  // namespace tt

@@ -1,10 +1,13 @@
 #include "texture/filters/aniso_filter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "texture/core/footprint_axes.h"
 #include "texture/core/lod.h"
+#include "texture/filters/pyramid_kernels.h"
 
 namespace tt {
 
@@ -46,6 +49,62 @@ Texel AnisoFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   }
   if (pr.n == 1) return trilinear_.at_lod(fp.uv, pr.lod, nullptr);
   return Texel(trilinear_.sum_along(fp.uv, pr.axis_uv, pr.n, pr.lod) / double(pr.n));
+}
+
+namespace {
+
+// The probes of a run of footprints (AnisoFilter::probes, the scalar plan) go through the trilinear-at-lod
+// kernel together, then each footprint averages its own in double, in probe order.
+class AnisoPlan final : public BatchPlan {
+ public:
+  AnisoPlan(const AnisoFilter& f, const LevelsView& view, const SimdKernels& k) : f_(f), view_(view), k_(k) {}
+
+  void run(std::span<const Footprint> fps, std::span<Texel> out) const override {
+    constexpr size_t kRun = 256;  // footprints a run: its probes stay in L1 / L2
+    std::vector<double> u, v, lod;
+    std::vector<Texel> probe_out;
+    std::array<int, kRun> count{};
+    for (size_t first = 0; first < fps.size(); first += kRun) {
+      const size_t n = std::min(kRun, fps.size() - first);
+      u.clear(), v.clear(), lod.clear();
+      for (size_t i = 0; i < n; ++i) {
+        const Footprint& fp = fps[first + i];
+        const AnisoFilter::Probes pr = f_.probes(fp);
+        count[i] = pr.n;
+        for (int j = 0; j < pr.n; ++j) {
+          const glm::dvec2 uv = pr.n == 1 ? fp.uv : AnisoFilter::probe_uv(fp, pr, j);
+          u.push_back(uv.x), v.push_back(uv.y), lod.push_back(pr.lod);
+        }
+      }
+      probe_out.resize(u.size());
+      k_.at_lod(view_.pyramid(), u.data(), v.data(), lod.data(), u.size(), reinterpret_cast<float*>(probe_out.data()));
+      const Texel* r = probe_out.data();
+      for (size_t i = 0; i < n; ++i) {
+        if (count[i] == 1) {
+          out[first + i] = *r++;
+          continue;
+        }
+        glm::dvec4 sum(0.0);
+        for (int j = 0; j < count[i]; ++j) sum += glm::dvec4(*r++);
+        out[first + i] = Texel(sum / double(count[i]));
+      }
+    }
+  }
+
+ private:
+  const AnisoFilter& f_;
+  LevelsView view_;
+  const SimdKernels& k_;
+};
+
+}  // namespace
+
+std::unique_ptr<const BatchPlan> AnisoFilter::batch_plan(SimdPath path) const {
+  const SimdKernels* k = simd_kernels(path);
+  if (!k) return nullptr;
+  const LevelsView view(trilinear_.pyramid(), trilinear_.wrap());
+  if (!view.ok()) return nullptr;
+  return std::make_unique<AnisoPlan>(*this, view, *k);
 }
 
 }  // namespace tt

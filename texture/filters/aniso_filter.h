@@ -23,8 +23,11 @@ class AnisoFilter final : public TextureFilter {
  public:
   AnisoFilter(TexturePtr tex, const FilterOptions& opt);
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
-  std::string_view name() const override { return "aniso"; }
+  static constexpr std::string_view kName = "aniso";  // the registry's name
+  std::string_view name() const override { return kName; }
   size_t bytes() const override { return trilinear_.bytes(); }
+  // The probes of a run of footprints through the trilinear-at-lod kernel together.
+  std::unique_ptr<const BatchPlan> batch_plan(SimdPath path) const override;
 
   // What a lookup reads: n probes, all trilinear at `lod`, at probe_uv(fp, k) for k = 0 .. n-1, averaged
   // in double (n = 1: the one probe at fp.uv). lookup (through TrilinearFilter::sum_along) and the batched

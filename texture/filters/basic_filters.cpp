@@ -8,6 +8,7 @@
 #endif
 
 #include "texture/core/simd_path.h"
+#include "texture/filters/pyramid_kernels.h"
 #include "texture/core/lod.h"
 #include "texture/filters/sample.h"
 
@@ -217,6 +218,14 @@ Texel TrilinearFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   const double lod = footprint_lod(fp, tex_->width(), tex_->height());
   if (stats) stats->lod = lod;
   return at_lod_inline(fp.uv, lod, stats);
+}
+
+std::unique_ptr<const BatchPlan> BilinearFilter::batch_plan(SimdPath path) const {
+  return footprint_kernel_plan(LevelsView(image(), wrap()), path);
+}
+
+std::unique_ptr<const BatchPlan> TrilinearFilter::batch_plan(SimdPath path) const {
+  return footprint_kernel_plan(LevelsView(pyramid(), wrap()), path);
 }
 
 }  // namespace tt

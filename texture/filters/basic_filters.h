@@ -52,7 +52,8 @@ class PointFilter final : public TextureFilter {
  public:
   PointFilter(TexturePtr tex, const FilterOptions& opt) : tex_(std::move(tex)), wrap_(opt.wrap) {}
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
-  std::string_view name() const override { return "point"; }
+  static constexpr std::string_view kName = "point";  // the registry's name
+  std::string_view name() const override { return kName; }
   size_t bytes() const override { return tex_->base().bytes(); }
 
  private:
@@ -64,8 +65,10 @@ class BilinearFilter final : public TextureFilter {
  public:
   BilinearFilter(TexturePtr tex, const FilterOptions& opt);
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
-  std::string_view name() const override { return "bilinear"; }
+  static constexpr std::string_view kName = "bilinear";  // the registry's name
+  std::string_view name() const override { return kName; }
   size_t bytes() const override { return tex_->base().bytes(); }
+  std::unique_ptr<const BatchPlan> batch_plan(SimdPath path) const override;  // the trilinear kernels, one level
   const Image& image() const { return tex_->base(); }
   WrapMode wrap() const { return wrap_; }
 
@@ -82,7 +85,8 @@ class MipNearestFilter final : public TextureFilter {
  public:
   MipNearestFilter(TexturePtr tex, const FilterOptions& opt);
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
-  std::string_view name() const override { return "mip-nearest"; }
+  static constexpr std::string_view kName = "mip-nearest";  // the registry's name
+  std::string_view name() const override { return kName; }
   size_t bytes() const override { return pyramid_->bytes(); }
 
  private:
@@ -101,8 +105,10 @@ class TrilinearFilter final : public TextureFilter {
  public:
   TrilinearFilter(TexturePtr tex, const FilterOptions& opt);
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
-  std::string_view name() const override { return "trilinear"; }
+  static constexpr std::string_view kName = "trilinear";  // the registry's name
+  std::string_view name() const override { return kName; }
   size_t bytes() const override { return pyramid_->bytes(); }
+  std::unique_ptr<const BatchPlan> batch_plan(SimdPath path) const override;
 
   // Trilinear at an explicit lod (the one-probe anisotropic lookup's, and the batched probes' definition).
   Texel at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const;

@@ -69,7 +69,8 @@ class EwaFilter final : public TextureFilter {
  public:
   EwaFilter(TexturePtr tex, const FilterOptions& opt);
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
-  std::string_view name() const override { return "ewa"; }
+  static constexpr std::string_view kName = "ewa";  // the registry's name
+  std::string_view name() const override { return kName; }
   size_t bytes() const override { return pyramid_->bytes(); }
 
  private:

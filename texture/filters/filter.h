@@ -8,10 +8,14 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
+#include <span>
 #include <string_view>
 #include <vector>
 
 #include "texture/core/footprint.h"
+#include "texture/core/simd_path.h"
+#include "texture/filters/batch_plan.h"
 #include "texture/filters/filter_options.h"
 #include "texture/image/image.h"
 
@@ -41,6 +45,16 @@ class TextureFilter {
   virtual ~TextureFilter() = default;
 
   virtual Texel lookup(const Footprint& fp, LookupStats* stats = nullptr) const = 0;
+  // out[i] = lookup(fps[i]) for every i (within the bounds texture/batch/batch_lookup.h states), through
+  // batch_plan(path) where the filter has one, else through lookup. No LookupStats. out.size() must equal
+  // fps.size(), and `path` must be one the CPU has (else Error).
+  void lookup_batch(std::span<const Footprint> fps, std::span<Texel> out,
+                    SimdPath path = active_simd_path()) const;
+  // The plan lookup_batch follows for `path`, its decisions made once; nullptr where the filter has no
+  // kernel for it (the default). Filters with SIMD kernels override this, in their own files.
+  virtual std::unique_ptr<const BatchPlan> batch_plan(SimdPath path) const;
+  // Whether lookup_batch gives lookup's bits (texture/batch/batch_lookup.h: all but sat's kernel).
+  virtual bool batch_bits_exact() const { return true; }
   virtual std::string_view name() const = 0;
   // Bytes of the structure the filter reads (the base texture alone, the pyramid, the tables ...).
   virtual size_t bytes() const = 0;

@@ -14,16 +14,16 @@ namespace tt {
 namespace {
 
 template <auto Mode>
-FilterEntry oiio_entry(std::string name, std::string summary) {
-  return {std::move(name), std::move(summary), true,
+FilterEntry oiio_entry(std::string summary) {
+  return {std::string(OiioFilter::name_of(Mode)), std::move(summary), true,
           [](TexturePtr t, const FilterOptions& o) -> std::unique_ptr<TextureFilter> {
             return std::make_unique<OiioFilter>(std::move(t), o, Mode);
           }};
 }
 
 template <class F>
-FilterEntry entry(std::string name, std::string summary, bool non_negative) {
-  return {std::move(name), std::move(summary), non_negative,
+FilterEntry entry(std::string summary, bool non_negative) {
+  return {std::string(F::kName), std::move(summary), non_negative,
           [](TexturePtr t, const FilterOptions& o) -> std::unique_ptr<TextureFilter> {
             return std::make_unique<F>(std::move(t), o);
           }};
@@ -33,18 +33,18 @@ FilterEntry entry(std::string name, std::string summary, bool non_negative) {
 
 const std::vector<FilterEntry>& filter_catalog() {
   static const std::vector<FilterEntry> catalog = {
-      entry<PointFilter>("point", "nearest level-0 texel", true),
-      entry<BilinearFilter>("bilinear", "bilinear at level 0", true),
-      entry<MipNearestFilter>("mip-nearest", "nearest MIP level, bilinear inside it", true),
-      entry<TrilinearFilter>("trilinear", "two MIP levels blended by lod (Williams 1983)", true),
-      entry<AnisoFilter>("aniso", "N trilinear probes along the major axis, N <= max_aniso (GPU rule)", true),
-      entry<EwaFilter>("ewa", "elliptical weighted average, Gaussian, anisotropy-clamped (Greene-Heckbert)", true),
-      entry<RipMapFilter>("ripmap", "per-axis levels from the axis-aligned extents, 4 images blended", true),
-      entry<SatFilter>("sat", "box over the bounding rectangle, summed-area table (Crow 1984), exact sums", true),
-      entry<SatTentFilter>("sat-tent", "tent over the bounding rectangle, second-order table (Heckbert 1986)", true),
-      entry<ReferenceFilter>("reference", "footprint parallelogram integrated at level 0 (ground truth)", true),
-      oiio_entry<OiioFilter::Mode::Trilinear>("oiio-trilinear", "the peer: OpenImageIO TextureSystem, trilinear"),
-      oiio_entry<OiioFilter::Mode::Aniso>("oiio-aniso", "the peer: OpenImageIO TextureSystem, anisotropic (max_aniso)"),
+      entry<PointFilter>("nearest level-0 texel", true),
+      entry<BilinearFilter>("bilinear at level 0", true),
+      entry<MipNearestFilter>("nearest MIP level, bilinear inside it", true),
+      entry<TrilinearFilter>("two MIP levels blended by lod (Williams 1983)", true),
+      entry<AnisoFilter>("N trilinear probes along the major axis, N <= max_aniso (GPU rule)", true),
+      entry<EwaFilter>("elliptical weighted average, Gaussian, anisotropy-clamped (Greene-Heckbert)", true),
+      entry<RipMapFilter>("per-axis levels from the axis-aligned extents, 4 images blended", true),
+      entry<SatFilter>("box over the bounding rectangle, summed-area table (Crow 1984), exact sums", true),
+      entry<SatTentFilter>("tent over the bounding rectangle, second-order table (Heckbert 1986)", true),
+      entry<ReferenceFilter>("footprint parallelogram integrated at level 0 (ground truth)", true),
+      oiio_entry<OiioFilter::Mode::Trilinear>("the peer: OpenImageIO TextureSystem, trilinear"),
+      oiio_entry<OiioFilter::Mode::Aniso>("the peer: OpenImageIO TextureSystem, anisotropic (max_aniso)"),
   };
   return catalog;
 }

@@ -34,7 +34,8 @@ class OiioFilter final : public TextureFilter {
   OiioFilter& operator=(const OiioFilter&) = delete;
 
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
-  std::string_view name() const override { return mode_ == Mode::Aniso ? "oiio-aniso" : "oiio-trilinear"; }
+  static constexpr std::string_view name_of(Mode m) { return m == Mode::Aniso ? "oiio-aniso" : "oiio-trilinear"; }
+  std::string_view name() const override { return name_of(mode_); }
   size_t bytes() const override { return bytes_; }
   bool counts_reads() const override { return false; }
 

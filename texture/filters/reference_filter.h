@@ -21,7 +21,8 @@ class ReferenceFilter final : public TextureFilter {
  public:
   ReferenceFilter(TexturePtr tex, const FilterOptions& opt);
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
-  std::string_view name() const override { return "reference"; }
+  static constexpr std::string_view kName = "reference";  // the registry's name
+  std::string_view name() const override { return kName; }
   size_t bytes() const override { return tex_->base().bytes(); }
 
  private:

@@ -23,7 +23,8 @@ class RipMapFilter final : public TextureFilter {
  public:
   RipMapFilter(TexturePtr tex, const FilterOptions& opt);
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
-  std::string_view name() const override { return "ripmap"; }
+  static constexpr std::string_view kName = "ripmap";  // the registry's name
+  std::string_view name() const override { return kName; }
   size_t bytes() const override { return ripmap_->bytes(); }
 
  private:

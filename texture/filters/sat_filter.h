@@ -32,8 +32,13 @@ class SatFilter final : public TextureFilter {
  public:
   SatFilter(TexturePtr tex, const FilterOptions& opt);
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
-  std::string_view name() const override { return "sat"; }
+  static constexpr std::string_view kName = "sat";  // the registry's name
+  std::string_view name() const override { return kName; }
   size_t bytes() const override { return table_->bytes(); }
+  // The boxes inside the table through the sat kernel (not for Float32 storage, nor Sum64 entries beyond
+  // 2^52, which its integer-to-double conversion needs); the rest through lookup.
+  std::unique_ptr<const BatchPlan> batch_plan(SimdPath path) const override;
+  bool batch_bits_exact() const override { return false; }  // within one float ulp
   const SummedAreaTable& table() const { return *table_; }
   WrapMode wrap() const { return wrap_; }
 

@@ -17,7 +17,8 @@ class SatTentFilter final : public TextureFilter {
  public:
   SatTentFilter(TexturePtr tex, const FilterOptions& opt);
   Texel lookup(const Footprint& fp, LookupStats* stats) const override;
-  std::string_view name() const override { return "sat-tent"; }
+  static constexpr std::string_view kName = "sat-tent";  // the registry's name
+  std::string_view name() const override { return kName; }
   size_t bytes() const override { return table_->bytes(); }
 
  private:

@@ -25,8 +25,7 @@ class FilteredImage final : public SurfaceTexture {
     FilterOptions opt = o.filtering;
     opt.wrap = desc.wrap;
     filter_ = make_filter(o.filter, std::move(tex), opt);
-    // lookup_batch gives lookup's bits for every filter but sat (batch_lookup.h).
-    batch_exact_ = o.filter != "sat";
+    batch_exact_ = filter_->batch_bits_exact();
     batch_.emplace(*filter_);
   }
   size_t bytes() const override { return filter_->bytes(); }

@@ -71,7 +71,7 @@ void expect_matches(const TextureFilter& filter, const std::vector<Footprint>& f
   for (size_t n : {size_t(0), size_t(1), size_t(7), size_t(17), fps.size()}) {
     const std::span<const Footprint> in(fps.data(), n);
     std::vector<Texel> batched(n, Texel(-7.0f)), scalar(n);
-    lookup_batch(filter, in, batched, path);
+    filter.lookup_batch(in, batched, path);
     for (size_t i = 0; i < n; ++i) scalar[i] = filter.lookup(fps[i], nullptr);
     EXPECT_LE(worst(batched, scalar), tolerance) << filter.name() << " " << to_string(path) << " n=" << n;
     if (tolerance == 0.0) {
@@ -177,8 +177,8 @@ TEST_P(BatchLookup, TiledLevelsTakeTheKernelWithTheSameBits) {
       EXPECT_TRUE(batch_has_kernel(*filter, path));
       expect_matches(*filter, fps, path, 0.0);
       std::vector<Texel> a(fps.size()), b(fps.size());
-      lookup_batch(*filter, fps, a, path);
-      lookup_batch(*row, fps, b, path);
+      filter->lookup_batch(fps, a, path);
+      row->lookup_batch(fps, b, path);
       ASSERT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Texel)), 0);
     }
   }
@@ -201,7 +201,7 @@ TEST_P(BatchLookup, FallsBackForOtherFormatsAndWraps) {
       const auto filter = make_filter(name, tex, opt);
       EXPECT_FALSE(batch_has_kernel(*filter, path)) << name;
       std::vector<Texel> batched(fps.size());
-      lookup_batch(*filter, fps, batched, path);
+      filter->lookup_batch(fps, batched, path);
       for (size_t i = 0; i < fps.size(); ++i) ASSERT_EQ(batched[i], filter->lookup(fps[i], nullptr)) << name << " " << i;
     }
 }
@@ -213,7 +213,7 @@ TEST(BatchLookupApi, RejectsMismatchedSpansAndNamesPaths) {
   const auto filter = make_filter("trilinear", noise(), FilterOptions{});
   std::vector<Footprint> fps(3);
   std::vector<Texel> out(2);
-  EXPECT_THROW(lookup_batch(*filter, fps, out, SimdPath::Scalar), Error);
+  EXPECT_THROW(filter->lookup_batch(fps, out, SimdPath::Scalar), Error);
   for (SimdPath p : {SimdPath::Scalar, SimdPath::Avx2, SimdPath::Avx512}) EXPECT_EQ(parse_simd_path(to_string(p)), p);
   EXPECT_FALSE(parse_simd_path("sse9").has_value());
   EXPECT_TRUE(simd_path_supported(SimdPath::Scalar));
