@@ -43,7 +43,7 @@ tt_test_suite(tracer_tests LIBS tracer_core OpenImageIO::OpenImageIO OpenEXR::Op
   tracer/footprint/footprint_accuracy_report_test.cpp tracer/footprint/footprint_cases.cpp
   tracer/footprint/ray_cone_test.cpp
   tracer/output/exr_window_test.cpp tracer/output/image_metrics_test.cpp tracer/output/image_output_test.cpp
-  tracer/render/headline_test.cpp tracer/render/property_scene_test.cpp tracer/render/radiance_stream_test.cpp
+  tracer/render/headline_test.cpp tracer/render/property_scene_test.cpp tracer/render/radiance_lanes_test.cpp
   tracer/render/reference_cache_test.cpp tracer/render/reference_test.cpp tracer/render/render_test.cpp
   tracer/render/sampling_test.cpp tracer/render/scene_quality_test.cpp tracer/render/scene_render_test.cpp
   tracer/render/texel_storage_render_test.cpp)

@@ -138,7 +138,7 @@ EmbreeScene::EmbreeScene(const SceneDescription& scene) {
   packet_width_ = native16 && active_simd_path() == SimdPath::Avx512 ? 16 : 8;
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
   // Robust (watertight) traversal and intersection: without it a ray through a shared edge can pass
-  // between the two triangles, and the single-ray and packet kernels (intersect_packet) disagree on which
+  // between the two triangles, and the single-ray and packet kernels (intersect_lanes) disagree on which
   // rays do; with it neither leaks, and what remains of their differences is caught per lane.
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
   glm::dvec3 lo(1e300), hi(-1e300);
@@ -490,16 +490,6 @@ bool EmbreeScene::finish_lane(const Ray& r, unsigned geom, unsigned prim, Surfac
 void EmbreeScene::set_packet_width(int w) {
   if (w != 8 && w != 16) throw Error("Embree packet width " + std::to_string(w) + ": expected 8 or 16");
   packet_width_ = w;
-}
-
-void EmbreeScene::intersect_packet(const Ray* rays, int n, SurfaceHit* hits, bool* found) const {
-  for (int base = 0; base < n; base += kLanes) {
-    const int count = std::min(kLanes, n - base);
-    unsigned geom[kLanes], prim[kLanes];
-    trace_ids(rays + base, count, geom, prim);
-    for (int i = 0; i < count; ++i)
-      found[base + i] = finish_lane(rays[base + i], geom[i], prim[i], hits[base + i]);
-  }
 }
 
 template <typename Rays>

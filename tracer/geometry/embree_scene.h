@@ -42,13 +42,14 @@ class EmbreeScene {
   // The same, written into `hit` (every field) when there is one: the renderer's per-ray form, which
   // keeps the frame in the caller's storage instead of copying it out through the optional.
   bool intersect(const Ray& ray, SurfaceHit& hit) const;
-  // n rays at once, for coherent rays (the camera's): found[i] and hits[i] are what intersect(rays[i],
-  // hits[i]) gives, bit for bit (hits[i] unspecified where found[i] is false). The rays go through
-  // packets of packet_width() with the coherent flag (lanes past n masked off) and each lane's
-  // Embree hit is refined as intersect() refines its first attempt: that refinement depends only on the
-  // ray and the two ids. Embree's packet kernels do not repeat the single-ray kernel's float arithmetic,
-  // so the two can disagree for rays within float precision of a triangle edge; a lane therefore goes
-  // through intersect() itself when
+  // A block of n <= kLanes camera rays (ray_lanes.h; tmin 0, tmax 1e300): every lane's hit has the bits
+  // of intersect(). The rays go through packets of packet_width() with the coherent flag (lanes past n
+  // masked off) and each lane's Embree hit is refined as intersect() refines its first attempt: that
+  // refinement depends only on the ray and the two ids. Lanes on a triangle with a stored basis are
+  // refined and framed in the arrays (Frame lanes), the rest by the one-ray code (Hit and Miss lanes).
+  // Embree's packet kernels do not repeat the single-ray kernel's float arithmetic, so the two can
+  // disagree for rays within float precision of a triangle edge; a lane therefore goes through
+  // intersect() itself when
   //   - the packet reports a miss (the single ray may hit through what the packet saw as a crack),
   //   - the refinement rejects the float hit (the single path's retry loop), or
   //   - its double-precision barycentrics lie within 1e-4 of an edge (either triangle sharing the edge
@@ -56,17 +57,13 @@ class EmbreeScene {
   // The case these tests cannot see is a packet lane that passes one surface near an edge and hits a
   // farther one. The scene's robust flag (watertight traversal and intersection in both kernels; see the
   // constructor) closes it at shared edges; at a boundary edge (no neighbouring triangle) with a surface
-  // behind it, it stays possible in principle. tests/tracer/geometry/packet_intersect_test.cpp aims thousands of
-  // rays at edges of every shipped scene and finds no difference, at both widths.
-  void intersect_packet(const Ray* rays, int n, SurfaceHit* hits, bool* found) const;
-  // intersect_packet for a block of n <= kLanes camera rays (ray_lanes.h; tmin 0, tmax 1e300): a packet
-  // per packet_width() lanes, then the lanes whose hit intersect_packet would take from the
-  // refinement of a triangle with a stored basis are refined and framed in the arrays (Frame lanes), the
-  // rest by intersect_packet's per-lane code (Hit and Miss lanes). Every lane's hit has the bits of intersect().
+  // behind it, it stays possible in principle. tests/tracer/geometry/packet_intersect_test.cpp aims
+  // thousands of rays at edges of every shipped scene and finds no difference, at both widths.
   void intersect_lanes(const RayLanes& rays, int n, HitLanes& out) const;
-  // intersect_packet for incoherent rays of any number (the renderer's reflected and refracted rays): the
-  // same bits as intersect(), found through one rtcIntersect1M stream with the incoherent flag and
-  // finished lane by lane as intersect_packet finishes its lanes (and with its one caveat).
+  // n incoherent rays of any tmin and tmax (the renderer's reflected and refracted rays): found[i] and
+  // hits[i] are what intersect(rays[i], hits[i]) gives, bit for bit (hits[i] unspecified where found[i]
+  // is false), found through one rtcIntersect1M stream with the incoherent flag and finished lane by
+  // lane as intersect_lanes finishes its Hit and Miss lanes (and with its one caveat).
   void intersect_stream(const Ray* rays, int n, SurfaceHit* hits, bool* found) const;
   // True when anything lies on the ray within (tmin, tmax).
   bool occluded(const Ray& ray) const;
@@ -124,11 +121,11 @@ class EmbreeScene {
   // `edge`, when given, receives min(b0, b1, b2) of a triangle hit (1 for analytic shapes).
   bool refine(const Ray& ray, unsigned geom, unsigned prim, SurfaceHit& hit, double* edge = nullptr) const;
   // A packet lane's hit from Embree's (geom, prim) (geom invalid for a miss): the refinement when it is
-  // accepted and clear of edges, else intersect() (see intersect_packet).
+  // accepted and clear of edges, else intersect() (see intersect_lanes).
   bool finish_lane(const Ray& ray, unsigned geom, unsigned prim, SurfaceHit& hit) const;
   // The Frame lanes of intersect_lanes: Moller-Trumbore and triangle_frame in arrays over lanes i < n;
   // lane i is a candidate when mesh[i] is set (its triangle prim[i] has a stored basis). framed[i] says
-  // whether the lane passed every check refine and intersect_packet make.
+  // whether the lane passed every check refine and finish_lane make.
   void frame_lanes(const RayLanes& rays, int n, const Mesh* const* mesh, const unsigned* prim, HitLanes& out,
                    bool* framed) const;
   void triangle_frame(const Mesh& m, unsigned prim, const TriangleBasis& basis, double t, double b1, double b2,

@@ -34,7 +34,7 @@ void pinhole(const Pinhole& c, const double* x, const double* y, double scale, R
 }
 
 // triangle_hit (Moller-Trumbore with s = o - p0, pv = d x e2, qv = s x e1 in glm::cross's order), refine's
-// checks for a camera ray (t in (0, 1e300)), intersect_packet's edge margin on all three barycentrics (a
+// checks for a camera ray (t in (0, 1e300)), finish_lane's edge margin on all three barycentrics (a
 // NaN fails and the lane goes to the one-ray code, which is always allowed), then triangle_frame.
 void frame(const RayLanes& R, const LaneTriangle* const* tri, const bool* candidate, int n, double edge_margin,
            HitLanes& out, bool* framed) {

@@ -13,6 +13,24 @@ namespace {
 
 double max_component(const glm::dvec3& v) { return std::max({v.x, v.y, v.z}); }
 
+// The side of a surface a ray along d arrives on: n, or -n when d runs along it.
+glm::dvec3 facing(const glm::dvec3& d, const glm::dvec3& n) { return glm::dot(d, n) > 0.0 ? -n : n; }
+
+// The first-hit record of a hit at distance t with normal n (facing the camera), uv and the footprint
+// the method gave; until a texture reports its own lod and aniso (FirstHit::record_lookup), lod is 0 and
+// aniso the footprint's in uv units. Every way in records its first hits here.
+FirstHit first_hit_at(double t, const glm::dvec3& n, const glm::dvec2& uv, const Footprint& fp) {
+  FirstHit f;
+  f.hit = true;
+  f.depth = t;
+  f.n = n;
+  f.uv = uv;
+  f.dx = fp.dx;
+  f.dy = fp.dy;
+  f.aniso = footprint_info(fp, 1.0, 1.0).aniso;
+  return f;
+}
+
 // kLanes T left uninitialised (their default member initialisers would zero them on every block).
 template <typename T>
 struct Uninitialized {
@@ -51,23 +69,18 @@ glm::dvec3 Integrator::radiance(const RayDifferential& ray, const RayCone& cone,
   return finite_or_black(trace(ray, cone, 0, 1.0, first, rays));
 }
 
-glm::dvec3 Integrator::radiance_from(const RayDifferential& ray, const RayCone& cone, const SurfaceHit* hit,
-                                     FirstHit* first, uint64_t& rays) const {
-  ++rays;
-  if (!hit) return finite_or_black(scene_.film.background);
-  return finite_or_black(shade(ray, cone, *hit, 0, 1.0, first, rays));
-}
-
 void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int n, const RayCone& cone,
                                 glm::dvec3* L, FirstHit* first, uint64_t& rays_traced) const {
+  const bool arrays = lanes_in_arrays();
   FootprintLanes derivatives;  // left uninitialised: written for every Frame lane, read only there
-  frame_footprint_lanes(rays, hits, n, derivatives);
+  if (arrays) frame_footprint_lanes(rays, hits, n, derivatives);
   const FootprintColumns fp = footprint_columns(hits, derivatives);
-  // Lanes shaded here: Frame lanes on diffuse surfaces (shade()'s diffuse branch). Their textured ones
-  // are filtered texture by texture (a block nearly always sees one); the rest go through radiance_from.
+  // Lanes shaded here: Frame lanes on diffuse surfaces (shade()'s diffuse branch) when the footprints are
+  // the arrays'. Their textured ones are filtered texture by texture (a block nearly always sees one).
   int here[kLanes], count = 0;
   glm::dvec3 albedo[kLanes];
-  // The other lanes (mirror and glass hits, analytic shapes, misses) go through radiance_stream together.
+  // The other lanes (mirror and glass hits, analytic shapes, misses; every lane when the footprints are
+  // not the arrays') go through radiance_stream together.
   int other[kLanes], others = 0;
   Uninitialized<RayDifferential> other_rays;
   Uninitialized<SurfaceHit> frames;
@@ -75,7 +88,7 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
   FirstHit* other_first[kLanes];
   for (int i = 0; i < n; ++i) {
     const Shading* sh = hits.kind[i] == HitLanes::Kind::Frame ? &shading_[size_t(hits.material[i])] : nullptr;
-    if (!sh || !sh->diffuse) {
+    if (!sh || !sh->diffuse || !arrays) {
       const int k = others++;
       other[k] = i;
       other_rays.v[k] = rays.get(i);
@@ -116,26 +129,14 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
     a = b;
   }
   if (first) {
-    // shade()'s first-hit record.
     for (int k = 0; k < count; ++k) {
       const int i = here[k];
-      FirstHit& f = first[i];
-      f = FirstHit{};
-      f.hit = true;
-      f.depth = hits.t[i];
       const glm::dvec3 d{rays.d[0][i], rays.d[1][i], rays.d[2][i]};
       const glm::dvec3 hns{hits.ns[0][i], hits.ns[1][i], hits.ns[2][i]};
-      f.n = glm::dot(d, hns) > 0.0 ? -hns : hns;
-      f.uv = {hits.uv[0][i], hits.uv[1][i]};
       const Footprint fpi = fp[size_t(i)];
-      f.dx = fpi.dx;
-      f.dy = fpi.dy;
-      f.aniso = footprint_info(fpi, 1.0, 1.0).aniso;
+      first[i] = first_hit_at(hits.t[i], facing(d, hns), {hits.uv[0][i], hits.uv[1][i]}, fpi);
       const int tex = shading_[size_t(hits.material[i])].texture;
-      if (tex < 0) continue;
-      const TextureLookupInfo info = textures_[size_t(tex)]->lookup_info(fpi);
-      f.lod = info.lod;
-      f.aniso = info.aniso;
+      if (tex >= 0) first[i].record_lookup(textures_[size_t(tex)]->lookup_info(fpi));
     }
   }
   if (ambient_only_) {
@@ -156,9 +157,8 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
     const glm::dvec3 d{rays.d[0][i], rays.d[1][i], rays.d[2][i]};
     const glm::dvec3 hng{hits.ng[0][i], hits.ng[1][i], hits.ng[2][i]};
     const glm::dvec3 hns{hits.ns[0][i], hits.ns[1][i], hits.ns[2][i]};
-    const glm::dvec3 nrm = glm::dot(d, hns) > 0.0 ? -hns : hns;
-    const glm::dvec3 ng = glm::dot(d, hng) > 0.0 ? -hng : hng;
-    L[i] = finite_or_black(direct({hits.p[0][i], hits.p[1][i], hits.p[2][i]}, nrm, ng, albedo[i], rays_traced));
+    L[i] = finite_or_black(
+        direct({hits.p[0][i], hits.p[1][i], hits.p[2][i]}, facing(d, hns), facing(d, hng), albedo[i], rays_traced));
   }
 }
 
@@ -213,21 +213,13 @@ Integrator::Bounce Integrator::bounce(const RayDifferential& ray, const RayCone&
   const MaterialDesc& m = scene_.materials[hit->material];
   const bool back = glm::dot(ray.ray.d, hit->ng) > 0.0;
   const glm::dvec3 ng = back ? -hit->ng : hit->ng;
-  const glm::dvec3 n = glm::dot(ray.ray.d, hit->ns) > 0.0 ? -hit->ns : hit->ns;
+  const glm::dvec3 n = facing(ray.ray.d, hit->ns);
   // The footprint of the chosen method (differentials or a cone): what the texture is filtered with and
   // what the AOVs show.
   const bool textured = m.kind == MaterialDesc::Kind::Diffuse && m.texture >= 0 && textures_[m.texture];
   Footprint fp{};
   if (first || textured) fp = footprint_at(ray, cone, *hit, diff);
-  if (first) {
-    first->hit = true;
-    first->depth = hit->t;
-    first->n = n;
-    first->uv = hit->uv;
-    first->dx = fp.dx;
-    first->dy = fp.dy;
-    first->aniso = footprint_info(fp, 1.0, 1.0).aniso;
-  }
+  if (first) *first = first_hit_at(hit->t, n, hit->uv, fp);
   Bounce b;
   switch (m.kind) {
     case MaterialDesc::Kind::Diffuse:
@@ -287,10 +279,7 @@ glm::dvec3 Integrator::shade(const RayDifferential& ray, const RayCone& cone, co
       if (b.texture < 0) return diffuse(b, glm::dvec3(1.0), rays);
       TextureLookupInfo info;
       const glm::dvec3 value = textures_[b.texture]->eval(b.fp, first ? &info : nullptr);
-      if (first) {
-        first->lod = info.lod;
-        first->aniso = info.aniso;
-      }
+      if (first) first->record_lookup(info);
       return diffuse(b, value, rays);
     }
     case Bounce::Kind::Product: {

@@ -54,6 +54,12 @@ struct FirstHit {
   glm::dvec2 dx{0.0}, dy{0.0};  // the uv footprint handed to the shading, per sample
   double lod = 0.0, aniso = 0.0, depth = 0.0;
   glm::dvec3 n{0.0};            // shading normal turned towards the camera
+
+  // What the texture lookup at the hit reports (its lod and aniso in texels replace the footprint's).
+  void record_lookup(const TextureLookupInfo& info) {
+    lod = info.lod;
+    aniso = info.aniso;
+  }
 };
 
 class Integrator {
@@ -63,35 +69,25 @@ class Integrator {
              const std::vector<std::unique_ptr<SurfaceTexture>>& textures,
              FootprintMethod method = FootprintMethod::Differentials, bool reference = false);
 
-  // Radiance along `ray`, whose cone (used unless the method is differentials) is `cone`. `first`
-  // (optional) receives the first hit; `rays` counts every ray traced.
+  // The two ways in, which give the same bits for the same camera ray (tests/tracer/render/
+  // radiance_lanes_test.cpp, tests/tracer/packets/packet_render_test.cpp):
+  //
+  // One ray at a time, for code that follows one ray and for `render --no-packets`: radiance along
+  // `ray`, whose cone (used unless the method is differentials) is `cone`. `first` (optional) receives
+  // the first hit; `rays` counts every ray traced.
   glm::dvec3 radiance(const RayDifferential& ray, const RayCone& cone, FirstHit* first, uint64_t& rays) const;
   glm::dvec3 radiance(const RayDifferential& ray, FirstHit* first, uint64_t& rays) const {
     return radiance(ray, RayCone{}, first, rays);
   }
-  // The same for a ray whose first intersection was found beforehand (`hit`, null for a miss), as
-  // EmbreeScene::intersect_packet finds a packet's: given the hit intersect() finds for ray.ray, the
-  // same bits as radiance(ray, cone, first, rays), which traces it itself. Counts that ray in `rays`.
-  glm::dvec3 radiance_from(const RayDifferential& ray, const RayCone& cone, const SurfaceHit* hit, FirstHit* first,
-                           uint64_t& rays) const;
-  // radiance_from for n rays and their first hits (hits[i] null for a miss; first null, or first[i] null
-  // where not wanted), to the bit, breadth first: the reflected and refracted rays of every mirror and
-  // glass hit are traced level by level as streams (EmbreeScene::intersect_stream), each level's diffuse
-  // hits filter their textures in one eval_batch per texture, and the branches' radiance is combined from
-  // the deepest level up in the order shade() adds it. Shadow rays stay one at a time (rtcOccluded1: an
-  // occlusion answer has no refinement that would keep a packet's bits equal to the single ray's).
-  void radiance_stream(const RayDifferential* rays, const SurfaceHit* const* hits, int n, const RayCone& cone,
-                       glm::dvec3* L, FirstHit* const* first, uint64_t& rays_traced) const;
-
-  // radiance_from for each of a block's n camera rays and their first hits (ray_lanes.h, as
-  // EmbreeScene::intersect_lanes finds them), to the bit, into L[i] (and first[i] unless first is null).
-  // Frame lanes on diffuse surfaces are shaded from the arrays: their footprints in one pass, each
-  // texture's lookups in one eval_columns (the footprints' fields read in place; a run of lanes that is
-  // not contiguous gathered for eval_batch); every other lane goes through radiance_from. For the
-  // differentials footprint without the reference mode (lanes_apply()).
+  // A block of n <= kLanes camera rays and their first hits (ray_lanes.h, as EmbreeScene::intersect_lanes
+  // finds them), for rendering: L[i] (and first[i] unless first is null) is what radiance(rays.get(i),
+  // cone, ...) gives. With the differentials footprint (not the reference), lanes on diffuse surfaces are
+  // shaded from the arrays: their footprints in one pass, each texture's lookups in one eval_columns (a
+  // run of lanes that is not contiguous gathered for eval_batch). Every other lane (mirror and glass,
+  // analytic shapes, misses; every lane for ray cones and the reference) goes through the breadth-first
+  // walk below, its reflected and refracted rays traced level by level as streams.
   void radiance_lanes(const RayLanes& rays, const HitLanes& hits, int n, const RayCone& cone, glm::dvec3* L,
                       FirstHit* first, uint64_t& rays_traced) const;
-  bool lanes_apply() const { return !reference_ && method_ == FootprintMethod::Differentials; }
 
   // The footprint the chosen method gives at `hit` for a ray arriving with `ray` and `cone`.
   Footprint footprint_at(const RayDifferential& ray, const RayCone& cone, const SurfaceHit& hit,
@@ -99,6 +95,17 @@ class Integrator {
 
  private:
   struct StreamNode;  // integrator_stream.cpp
+  // shade() for n rays whose first hits are known (hits[i] null for a miss; first null, or first[i] null
+  // where not wanted), to the bit, breadth first: the reflected and refracted rays of every mirror and
+  // glass hit are traced level by level as streams (EmbreeScene::intersect_stream), each level's diffuse
+  // hits filter their textures in one eval_batch per texture, and the branches' radiance is combined from
+  // the deepest level up in the order shade() adds it. Shadow rays stay one at a time (rtcOccluded1: an
+  // occlusion answer has no refinement that would keep a packet's bits equal to the single ray's).
+  void radiance_stream(const RayDifferential* rays, const SurfaceHit* const* hits, int n, const RayCone& cone,
+                       glm::dvec3* L, FirstHit* const* first, uint64_t& rays_traced) const;
+  // Whether radiance_lanes shades diffuse lanes from the arrays: the differentials footprint, not the
+  // reference mode.
+  bool lanes_in_arrays() const { return !reference_ && method_ == FootprintMethod::Differentials; }
   // One hit's part of shade() before any secondary ray is traced: a black result, a diffuse surface to
   // light (its texture not yet read), or the mirror's one branch (Product: factor x L) or the glass's
   // up to two (Sum: 0 + factor_r x L_r + factor_t x L_t, in that order).

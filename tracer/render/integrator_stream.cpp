@@ -85,11 +85,7 @@ void Integrator::radiance_stream(const RayDifferential* rays, const SurfaceHit* 
       for (size_t k : x.lit) {
         StreamNode& s = nodes[k];
         if (s.b.texture != tex) continue;
-        if (s.first) {  // what eval reports to shade() with its value
-          const TextureLookupInfo info = textures_[size_t(tex)]->lookup_info(s.b.fp);
-          s.first->lod = info.lod;
-          s.first->aniso = info.aniso;
-        }
+        if (s.first) s.first->record_lookup(textures_[size_t(tex)]->lookup_info(s.b.fp));  // what eval reports
         s.value = diffuse(s.b, x.values[j++], rays_traced);
       }
       x.lit.erase(std::remove_if(x.lit.begin(), x.lit.end(), [&](size_t k) { return nodes[k].b.texture == tex; }),

@@ -178,223 +178,238 @@ OutputImage render(const SceneDescription& scene, const RenderOptions& opt, Rend
   return img;
 }
 
-OutputImage Renderer::run(RenderStats* stats) const {
-  auto start = std::chrono::steady_clock::now();
-  const RenderOptions& opt = options_;
-  const Integrator& integrator = *built_->integrator;
-  const Camera& camera = *built_->camera;
-  const std::vector<std::string> channels = render_channels(opt);
-  std::vector<int> offsets;  // for each AOV channel, its index in the kAovValues list
-  for (const auto& name : opt.aovs)
-    for (const auto& g : aov_groups())
-      if (g.name == name)
-        for (size_t c = 0; c < g.channels.size(); ++c) offsets.push_back(value_offset(name) + int(c));
-  const PixelWindow win = opt.crop.value_or(PixelWindow{0, 0, opt.width, opt.height});
-  // Every value is written by its tile (store, store_colour), in parallel.
-  OutputImage img = make_unwritten_output_image(win.width(), win.height(), channels);
-  const int tiles_x = (win.width() + kTile - 1) / kTile, tiles_y = (win.height() + kTile - 1) / kTile;
-  const double scale = spp_footprint_scale(opt.spp), inv_scale = 1.0 / scale, inv_spp = 1.0 / opt.spp;
-  RayCone cone = camera_ray_cone(scene_.camera, opt.height);  // per sample, like the differentials
-  cone.width *= scale;
-  cone.spread *= scale;
-  const PixelSampler sampler(opt.seed, opt.spp);
-  const bool centred = opt.samples == PixelSamples::Centred && !opt.reference;
-  const bool lens = camera.has_lens(), aovs = !offsets.empty();
-  std::atomic<uint64_t> total_rays{0};
-  std::atomic<long> nonfinite{0};
+namespace {
 
-  const EmbreeScene& geometry = *built_->geometry;
-  // The packet path in arrays where it applies: the differentials footprint.
-  const bool arrays = opt.packets && integrator.lanes_apply();
-  // Its blocks' arrays, one set a thread for the whole frame: made per range of tiles they were ~40 KB
-  // allocated and zeroed each time TBB split the work. Nothing inside a tile runs TBB work, so a thread
-  // never holds two ranges at once (a nested parallel loop here would need its own scratch).
-  struct LaneScratch {
-    RayLanes rays;
-    HitLanes hits;
-    PixelSum sums[kLanes];  // with AOVs
-  };
-  tbb::enumerable_thread_specific<std::unique_ptr<LaneScratch>> lane_scratch;
-  tt::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& range) {
-    uint64_t rays = 0;
-    long bad = 0;
-    std::unique_ptr<LaneScratch>& scratch = lane_scratch.local();
-    if (arrays && !scratch) scratch = std::make_unique<LaneScratch>();
-    RayLanes* ray_lanes = arrays ? &scratch->rays : nullptr;
-    HitLanes* hit_lanes = arrays ? &scratch->hits : nullptr;
-    PixelSum* lane_sums = arrays ? scratch->sums : nullptr;
-    auto camera_ray = [&](int x, int y, int s) {
-      glm::dvec2 p = warp_to_pixel_filter(opt.pixel_filter,
-                                          centred ? sampler.pixel_centre(x, y, s) : sampler.pixel(x, y, s));
-      glm::dvec2 l = lens ? sampler.lens(x, y, s) : glm::dvec2(0.5);
-      RayDifferential ray = camera.generate(x + p.x, y + p.y, l.x, l.y);
-      ray.scale_differentials(scale);
-      return ray;
-    };
-    // camera_ray()'s film and lens positions for sample s of a w-wide block of n pixels from (bx, by),
-    // lane i pixel (bx + i % w, by + i / w).
-    auto sample_block = [&](int bx, int by, int w, int n, int s, double* fx, double* fy, double* lx, double* ly) {
-      int xs[kLanes], ys[kLanes];
-      // Walked without dividing.
-      for (int i = 0, x = bx, y = by; i < n; ++i, x = x + 1 < bx + w ? x + 1 : bx, y += x == bx) {
-        xs[i] = x;
-        ys[i] = y;
-      }
-      // One loop a decision, so that the usual case (jittered, box filter, pinhole) is three plain loops.
-      if (centred) {
-        for (int i = 0; i < n; ++i) {
-          const glm::dvec2 p = sampler.pixel_centre(xs[i], ys[i], s);
-          fx[i] = p.x;
-          fy[i] = p.y;
-        }
-      } else {
-        sampler.pixel_lanes(xs, ys, n, s, fx, fy);
-      }
-      if (opt.pixel_filter != PixelFilter::Box) {
-        for (int i = 0; i < n; ++i) {
-          const glm::dvec2 p = warp_to_pixel_filter(opt.pixel_filter, {fx[i], fy[i]});
-          fx[i] = p.x;
-          fy[i] = p.y;
-        }
-      }
-      for (int i = 0; i < n; ++i) {
-        fx[i] += xs[i];
-        fy[i] += ys[i];
-      }
-      if (lens) {
-        for (int i = 0; i < n; ++i) {
-          const glm::dvec2 l = sampler.lens(xs[i], ys[i], s);
-          lx[i] = l.x;
-          ly[i] = l.y;
-        }
-      } else {
-        std::fill(lx, lx + n, 0.5);
-        std::fill(ly, ly + n, 0.5);
-      }
-    };
-    // One sample's radiance and first hit into its pixel's sums. Without AOVs the first hit is not
-    // recorded (saves the footprint statistics per sample) and its values, all 0, are not summed.
-    auto add = [&](PixelSum& sum, const glm::dvec3& L, const FirstHit& first) {
-      if (aovs) {
-        double v[kAovValues];
-        aov_values(first, inv_scale, v);
-        for (int i = 0; i < kAovValues; ++i) {
-          if (std::isfinite(v[i])) {
-            sum.aov[i] += v[i];
-          } else {
-            ++bad;
-          }
-        }
-      }
-      sum.L += L;
-    };
-    auto store = [&](int x, int y, const PixelSum& sum) {
-      float* px = img.pixel(x - win.x0, y - win.y0);
-      px[0] = float(sum.L.x * inv_spp);
-      px[1] = float(sum.L.y * inv_spp);
-      px[2] = float(sum.L.z * inv_spp);
-      for (size_t c = 0; c < offsets.size(); ++c) px[3 + c] = float(sum.aov[offsets[c]] * inv_spp);
-      for (size_t c = 0; c < channels.size(); ++c) {
-        if (!std::isfinite(px[c])) {
-          px[c] = 0.0f;  // e.g. a float overflow of a huge depth; counted, never written
-          ++bad;
-        }
-      }
-    };
-    // store() for an image of colour alone (the arrays path; 3 floats a pixel), without reading back.
-    auto store_colour = [&](float* px, const glm::dvec3& L) {
-      const float v[3] = {float(L.x * inv_spp), float(L.y * inv_spp), float(L.z * inv_spp)};
-      for (int c = 0; c < 3; ++c) {
-        const bool finite = std::isfinite(v[c]);
-        px[c] = finite ? v[c] : 0.0f;
-        bad += !finite;
-      }
-    };
-    for (int tile = range.begin(); tile != range.end(); ++tile) {
-      const int x0 = win.x0 + (tile % tiles_x) * kTile, y0 = win.y0 + (tile / tiles_x) * kTile;
-      const int x1 = std::min(x0 + kTile, win.x1), y1 = std::min(y0 + kTile, win.y1);
-      if (!opt.packets) {
-        for (int y = y0; y < y1; ++y) {
-          for (int x = x0; x < x1; ++x) {
-            PixelSum sum;
-            for (int s = 0; s < opt.spp; ++s) {
-              FirstHit first;
-              add(sum, integrator.radiance(camera_ray(x, y, s), cone, aovs ? &first : nullptr, rays), first);
-            }
-            store(x, y, sum);
-          }
-        }
-      } else {
-        // Blocks of kBlock x kBlock pixels (fewer at the window's edge), each sample index's camera rays
-        // traced as Embree packets, each lane then shaded by the scalar code. A pixel still sums its
-        // samples in sample order, so the image is the single-ray path's bits.
-        for (int by = y0; by < y1; by += kBlock) {
-          for (int bx = x0; bx < x1; bx += kBlock) {
-            const int w = std::min(kBlock, x1 - bx), h = std::min(kBlock, y1 - by), n = w * h;
-            if (arrays) {
-              // The same rays and shading as below in structures of arrays (ray_lanes.h).
-              glm::dvec3 sums[kBlock * kBlock];
-              std::fill(sums, sums + n, glm::dvec3(0.0));
-              if (aovs) std::fill(lane_sums, lane_sums + n, PixelSum{});
-              for (int s = 0; s < opt.spp; ++s) {
-                double fx[kLanes], fy[kLanes], lx[kLanes], ly[kLanes];
-                sample_block(bx, by, w, n, s, fx, fy, lx, ly);
-                camera.generate_lanes(fx, fy, lx, ly, n, scale, *ray_lanes);
-                geometry.intersect_lanes(*ray_lanes, n, *hit_lanes);
-                glm::dvec3 L[kLanes];
-                if (!aovs) {
-                  integrator.radiance_lanes(*ray_lanes, *hit_lanes, n, cone, L, nullptr, rays);
-                  for (int i = 0; i < n; ++i) sums[i] += L[i];
-                  continue;
-                }
-                FirstHit first[kLanes];
-                integrator.radiance_lanes(*ray_lanes, *hit_lanes, n, cone, L, first, rays);
-                for (int i = 0; i < n; ++i) add(lane_sums[i], L[i], first[i]);
-              }
-              for (int r = 0, i = 0; r < h; ++r) {
-                float* px = img.pixel(bx - win.x0, by + r - win.y0);
-                for (int c = 0; c < w; ++c, ++i, px += 3) {
-                  if (aovs) {
-                    store(bx + c, by + r, lane_sums[i]);
-                  } else {
-                    store_colour(px, sums[i]);
-                  }
-                }
-              }
-              continue;
-            }
-            PixelSum sums[kBlock * kBlock];
-            RayDifferential ray[kBlock * kBlock];
-            Ray primary[kBlock * kBlock];
-            SurfaceHit hit[kBlock * kBlock];
-            bool found[kBlock * kBlock];
-            for (int s = 0; s < opt.spp; ++s) {
-              for (int i = 0; i < n; ++i) {
-                ray[i] = camera_ray(bx + i % w, by + i / w, s);
-                primary[i] = ray[i].ray;
-              }
-              geometry.intersect_packet(primary, n, hit, found);
-              const SurfaceHit* hits[kBlock * kBlock];
-              FirstHit first[kBlock * kBlock];
-              FirstHit* first_of[kBlock * kBlock];
-              glm::dvec3 L[kBlock * kBlock];
-              for (int i = 0; i < n; ++i) {
-                hits[i] = found[i] ? &hit[i] : nullptr;
-                first_of[i] = &first[i];
-              }
-              integrator.radiance_stream(ray, hits, n, cone, L, aovs ? first_of : nullptr, rays);
-              for (int i = 0; i < n; ++i) add(sums[i], L[i], first[i]);
-            }
-            for (int i = 0; i < n; ++i) store(bx + i % w, by + i / w, sums[i]);
-          }
-        }
-      }
-      if (opt.on_progress) opt.on_progress(long(x1 - x0) * long(y1 - y0));
+// A thread's arrays for the packet path's blocks, kept for the whole frame: nothing inside a tile runs
+// TBB work, so a thread never holds two ranges at once (a nested parallel loop would need its own).
+struct LaneScratch {
+  RayLanes rays;
+  HitLanes hits;
+  PixelSum sums[kLanes];  // with AOVs
+};
+
+// What a range of tiles adds to the frame's totals.
+struct TileCounts {
+  uint64_t rays = 0;
+  long nonfinite = 0;  // non-finite AOV samples and pixel values, zeroed
+};
+
+// One frame's settings, worked out once, and the work of one tile, a function a concern: where a
+// sample's camera ray starts, tracing one ray at a time or in blocks of lanes, summing a pixel's samples,
+// storing it. Every pixel is written by its tile alone, so tiles run in parallel.
+class FrameWork {
+ public:
+  FrameWork(const SceneDescription& scene, const RenderOptions& opt, const Camera& camera, const EmbreeScene& geometry,
+            const Integrator& integrator, OutputImage& img)
+      : opt_(opt), camera_(camera), geometry_(geometry), integrator_(integrator), img_(img),
+        win_(opt.crop.value_or(PixelWindow{0, 0, opt.width, opt.height})), sampler_(opt.seed, opt.spp),
+        scale_(spp_footprint_scale(opt.spp)), inv_scale_(1.0 / scale_), inv_spp_(1.0 / opt.spp),
+        centred_(opt.samples == PixelSamples::Centred && !opt.reference), lens_(camera.has_lens()),
+        cone_(camera_ray_cone(scene.camera, opt.height)) {
+    cone_.width *= scale_;  // per sample, like the differentials
+    cone_.spread *= scale_;
+    for (const auto& name : opt.aovs)
+      for (const auto& g : aov_groups())
+        if (g.name == name)
+          for (size_t c = 0; c < g.channels.size(); ++c) offsets_.push_back(value_offset(name) + int(c));
+    aovs_ = !offsets_.empty();
+    tiles_x_ = (win_.width() + kTile - 1) / kTile;
+    channels_ = img.channels.size();
+  }
+
+  int tiles() const { return tiles_x_ * ((win_.height() + kTile - 1) / kTile); }
+
+  // Renders tile `tile` (row-major over the window) into the image; scratch is null without packets.
+  void tile(int tile, LaneScratch* scratch, TileCounts& counts) const {
+    const int x0 = win_.x0 + (tile % tiles_x_) * kTile, y0 = win_.y0 + (tile / tiles_x_) * kTile;
+    const int x1 = std::min(x0 + kTile, win_.x1), y1 = std::min(y0 + kTile, win_.y1);
+    if (!scratch) {
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) pixel(x, y, counts);
+    } else {
+      for (int by = y0; by < y1; by += kBlock)
+        for (int bx = x0; bx < x1; bx += kBlock)
+          block(bx, by, std::min(kBlock, x1 - bx), std::min(kBlock, y1 - by), *scratch, counts);
     }
-    total_rays += rays;
-    nonfinite += bad;
-  });
+    if (opt_.on_progress) opt_.on_progress(long(x1 - x0) * long(y1 - y0));
+  }
 
+ private:
+  // Sample s of pixel (x, y): its film and lens positions (sampling.h), its ray scaled for spp.
+  RayDifferential camera_ray(int x, int y, int s) const {
+    glm::dvec2 p =
+        warp_to_pixel_filter(opt_.pixel_filter, centred_ ? sampler_.pixel_centre(x, y, s) : sampler_.pixel(x, y, s));
+    glm::dvec2 l = lens_ ? sampler_.lens(x, y, s) : glm::dvec2(0.5);
+    RayDifferential ray = camera_.generate(x + p.x, y + p.y, l.x, l.y);
+    ray.scale_differentials(scale_);
+    return ray;
+  }
+
+  // camera_ray()'s film and lens positions for sample s of a w-wide block of n pixels from (bx, by),
+  // lane i pixel (bx + i % w, by + i / w).
+  void sample_block(int bx, int by, int w, int n, int s, double* fx, double* fy, double* lx, double* ly) const {
+    int xs[kLanes], ys[kLanes];
+    // Walked without dividing.
+    for (int i = 0, x = bx, y = by; i < n; ++i, x = x + 1 < bx + w ? x + 1 : bx, y += x == bx) {
+      xs[i] = x;
+      ys[i] = y;
+    }
+    // One loop a decision, so that the usual case (jittered, box filter, pinhole) is three plain loops.
+    if (centred_) {
+      for (int i = 0; i < n; ++i) {
+        const glm::dvec2 p = sampler_.pixel_centre(xs[i], ys[i], s);
+        fx[i] = p.x;
+        fy[i] = p.y;
+      }
+    } else {
+      sampler_.pixel_lanes(xs, ys, n, s, fx, fy);
+    }
+    if (opt_.pixel_filter != PixelFilter::Box) {
+      for (int i = 0; i < n; ++i) {
+        const glm::dvec2 p = warp_to_pixel_filter(opt_.pixel_filter, {fx[i], fy[i]});
+        fx[i] = p.x;
+        fy[i] = p.y;
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      fx[i] += xs[i];
+      fy[i] += ys[i];
+    }
+    if (lens_) {
+      for (int i = 0; i < n; ++i) {
+        const glm::dvec2 l = sampler_.lens(xs[i], ys[i], s);
+        lx[i] = l.x;
+        ly[i] = l.y;
+      }
+    } else {
+      std::fill(lx, lx + n, 0.5);
+      std::fill(ly, ly + n, 0.5);
+    }
+  }
+
+  // One ray at a time: pixel (x, y)'s samples in sample order.
+  void pixel(int x, int y, TileCounts& counts) const {
+    PixelSum sum;
+    for (int s = 0; s < opt_.spp; ++s) {
+      FirstHit first;
+      add(sum, integrator_.radiance(camera_ray(x, y, s), cone_, aovs_ ? &first : nullptr, counts.rays), first, counts);
+    }
+    store(x, y, sum, counts);
+  }
+
+  // A w x h block of pixels from (bx, by), each sample index's camera rays traced as Embree packets and
+  // shaded as lanes (ray_lanes.h). A pixel still sums its samples in sample order, so the image is the
+  // one-ray path's bits.
+  void block(int bx, int by, int w, int h, LaneScratch& x, TileCounts& counts) const {
+    const int n = w * h;
+    glm::dvec3 sums[kLanes];  // without AOVs
+    if (aovs_) {
+      std::fill(x.sums, x.sums + n, PixelSum{});
+    } else {
+      std::fill(sums, sums + n, glm::dvec3(0.0));
+    }
+    for (int s = 0; s < opt_.spp; ++s) {
+      double fx[kLanes], fy[kLanes], lx[kLanes], ly[kLanes];
+      sample_block(bx, by, w, n, s, fx, fy, lx, ly);
+      camera_.generate_lanes(fx, fy, lx, ly, n, scale_, x.rays);
+      geometry_.intersect_lanes(x.rays, n, x.hits);
+      glm::dvec3 L[kLanes];
+      if (!aovs_) {
+        integrator_.radiance_lanes(x.rays, x.hits, n, cone_, L, nullptr, counts.rays);
+        for (int i = 0; i < n; ++i) sums[i] += L[i];
+        continue;
+      }
+      FirstHit first[kLanes];
+      integrator_.radiance_lanes(x.rays, x.hits, n, cone_, L, first, counts.rays);
+      for (int i = 0; i < n; ++i) add(x.sums[i], L[i], first[i], counts);
+    }
+    for (int r = 0, i = 0; r < h; ++r) {
+      float* px = img_.pixel(bx - win_.x0, by + r - win_.y0);
+      for (int c = 0; c < w; ++c, ++i, px += 3) {
+        if (aovs_) {
+          store(bx + c, by + r, x.sums[i], counts);
+        } else {
+          store_colour(px, sums[i], counts);
+        }
+      }
+    }
+  }
+
+  // One sample's radiance and first hit into its pixel's sums. Without AOVs the first hit is not
+  // recorded (saves the footprint statistics per sample) and its values, all 0, are not summed.
+  void add(PixelSum& sum, const glm::dvec3& L, const FirstHit& first, TileCounts& counts) const {
+    if (aovs_) {
+      double v[kAovValues];
+      aov_values(first, inv_scale_, v);
+      for (int i = 0; i < kAovValues; ++i) {
+        if (std::isfinite(v[i])) {
+          sum.aov[i] += v[i];
+        } else {
+          ++counts.nonfinite;
+        }
+      }
+    }
+    sum.L += L;
+  }
+
+  void store(int x, int y, const PixelSum& sum, TileCounts& counts) const {
+    float* px = img_.pixel(x - win_.x0, y - win_.y0);
+    px[0] = float(sum.L.x * inv_spp_);
+    px[1] = float(sum.L.y * inv_spp_);
+    px[2] = float(sum.L.z * inv_spp_);
+    for (size_t c = 0; c < offsets_.size(); ++c) px[3 + c] = float(sum.aov[offsets_[c]] * inv_spp_);
+    for (size_t c = 0; c < channels_; ++c) {
+      if (!std::isfinite(px[c])) {
+        px[c] = 0.0f;  // e.g. a float overflow of a huge depth; counted, never written
+        ++counts.nonfinite;
+      }
+    }
+  }
+
+  // store() for an image of colour alone (3 floats a pixel), without reading back.
+  void store_colour(float* px, const glm::dvec3& L, TileCounts& counts) const {
+    const float v[3] = {float(L.x * inv_spp_), float(L.y * inv_spp_), float(L.z * inv_spp_)};
+    for (int c = 0; c < 3; ++c) {
+      const bool finite = std::isfinite(v[c]);
+      px[c] = finite ? v[c] : 0.0f;
+      counts.nonfinite += !finite;
+    }
+  }
+
+  const RenderOptions& opt_;
+  const Camera& camera_;
+  const EmbreeScene& geometry_;
+  const Integrator& integrator_;
+  OutputImage& img_;
+  const PixelWindow win_;
+  const PixelSampler sampler_;
+  const double scale_, inv_scale_, inv_spp_;
+  const bool centred_, lens_;
+  RayCone cone_;
+  std::vector<int> offsets_;  // for each AOV channel, its index in the kAovValues list
+  bool aovs_ = false;
+  int tiles_x_ = 0;
+  size_t channels_ = 0;
+};
+
+}  // namespace
+
+OutputImage Renderer::run(RenderStats* stats) const {
+  const auto start = std::chrono::steady_clock::now();
+  const PixelWindow win = options_.crop.value_or(PixelWindow{0, 0, options_.width, options_.height});
+  OutputImage img = make_unwritten_output_image(win.width(), win.height(), render_channels(options_));
+  const FrameWork frame(scene_, options_, *built_->camera, *built_->geometry, *built_->integrator, img);
+  tbb::enumerable_thread_specific<std::unique_ptr<LaneScratch>> scratch;
+  std::atomic<uint64_t> rays{0};
+  std::atomic<long> nonfinite{0};
+  tt::parallel_for(tbb::blocked_range<int>(0, frame.tiles(), 1), [&](const tbb::blocked_range<int>& range) {
+    std::unique_ptr<LaneScratch>& mine = scratch.local();
+    if (options_.packets && !mine) mine = std::make_unique<LaneScratch>();
+    TileCounts counts;
+    for (int tile = range.begin(); tile != range.end(); ++tile) frame.tile(tile, mine.get(), counts);
+    rays += counts.rays;
+    nonfinite += counts.nonfinite;
+  });
   if (stats) {
     stats->texture_bytes = stats->texture_base_bytes = 0;
     for (const auto& t : built_->textures) {
@@ -402,7 +417,7 @@ OutputImage Renderer::run(RenderStats* stats) const {
       stats->texture_bytes += t->bytes();
       stats->texture_base_bytes += t->base_bytes();
     }
-    stats->rays = total_rays.load();
+    stats->rays = rays.load();
     stats->nonfinite = nonfinite.load();
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }

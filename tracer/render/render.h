@@ -62,9 +62,10 @@ struct RenderOptions {
   // filtering.ewa_alpha and ewa_radius.
   bool ewa_from_pixel_filter = true;
   int threads = 0;                        // 0: TBB's default
-  // Camera rays traced in blocks of 8 x 8 pixels (Embree packets of one or two rows, EmbreeScene::packet_width;
-  // ray_lanes.h) and
-  // shaded block by block; off: each traced and shaded alone. The same image either way, bit for bit (tests/tracer/packets/packet_render_test.cpp).
+  // Camera rays traced in blocks of 8 x 8 pixels (Embree packets of one or two rows,
+  // EmbreeScene::packet_width) and shaded as lanes (Integrator::radiance_lanes); off: each traced and
+  // shaded alone (Integrator::radiance). The same image either way, bit for bit
+  // (tests/tracer/packets/packet_render_test.cpp).
   bool packets = true;
   std::vector<std::string> aovs;          // AOV group names (see above), in output order
   // Only this window of the width x height image: the image is the window's size and its pixel (0, 0) is

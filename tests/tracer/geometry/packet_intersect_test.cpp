@@ -1,9 +1,10 @@
-// EmbreeScene::intersect_packet and intersect_stream against intersect(), lane by lane and bit for bit, on the geometry of
-// every shipped scene: rays from the camera into the scene's box, rays from anywhere in the box in any
-// direction (misses among them), rays aimed at points on triangle edges, rays from the centres of spheres and cylinders (starting inside), and
-// secondary rays leaving a hit point with the epsilon tmin (the float traversal finds the surface they
-// start on, which the double refinement rejects: the retry path), in calls of 1 to 37 rays (partial
-// packets, and more than one packet per call; streams of those sizes).
+// EmbreeScene::intersect_lanes and intersect_stream against intersect(), lane by lane and bit for bit, on
+// the geometry of every shipped scene: rays from the camera into the scene's box, rays from anywhere in
+// the box in any direction (misses among them), rays aimed at points on triangle edges, rays from the
+// centres of spheres and cylinders (starting inside), in calls of 1 to 37 rays (partial packets, and more
+// than one packet per call). Streams also take rays of finite tmax (like shadow rays) and secondary rays
+// leaving a hit point with the epsilon tmin (the float traversal finds the surface they start on, which
+// the double refinement rejects: the retry path); lanes take camera rays only (tmin 0, tmax 1e300).
 //
 // The comparison is exact: the contract is the same bits, since the renderer's packet path must make the
 // same image as the single-ray path.
@@ -24,6 +25,7 @@
 #include "texture/core/simd_path.h"
 #include "texture/core/error.h"
 #include "tracer/geometry/embree_scene.h"
+#include "tracer/packets/ray_lanes.h"
 #include "tracer/scene/scene_file.h"
 
 namespace tt {
@@ -37,8 +39,27 @@ struct Counts {
   long lanes = 0, hits = 0, misses = 0, mismatches = 0;
 };
 
-// intersect_packet or intersect_stream.
+// intersect_lanes or intersect_stream.
 using Batch = std::function<void(const EmbreeScene&, const Ray*, int, SurfaceHit*, bool*)>;
+
+// intersect_lanes for n <= kLanes camera rays, its Frame lanes read back as SurfaceHits.
+void lanes_batch(const EmbreeScene& g, const Ray* rays, int n, SurfaceHit* hits, bool* found) {
+  auto lanes = std::make_unique<RayLanes>();
+  auto out = std::make_unique<HitLanes>();
+  for (int i = 0; i < n; ++i) {
+    RayDifferential r;
+    r.ray = rays[i];
+    lanes->set(i, r);
+  }
+  g.intersect_lanes(*lanes, n, *out);
+  for (int i = 0; i < n; ++i) {
+    found[i] = out->kind[i] != HitLanes::Kind::Miss;
+    if (out->kind[i] == HitLanes::Kind::Frame) hits[i] = out->frame(i);
+    if (out->kind[i] == HitLanes::Kind::Hit) hits[i] = out->hit[i];
+  }
+}
+
+bool camera_like(const Ray& r) { return r.tmin == 0.0 && r.tmax == 1e300; }
 
 // Traces `rays` through `batch` in calls of random sizes and compares each lane with intersect();
 // returns the single path's hits (for the secondary rays) through `hits_out`.
@@ -75,8 +96,9 @@ glm::dvec3 random_direction(std::mt19937& rng) {
   }
 }
 
-// width: the packets' (EmbreeScene::set_packet_width), or 0 for the scene's own choice.
-void every_lane_is_the_single_ray_result(const Batch& batch, int width = 0) {
+// width: the packets' (EmbreeScene::set_packet_width), or 0 for the scene's own choice. camera_rays_only:
+// the batch takes rays of tmin 0 and tmax 1e300 alone (intersect_lanes).
+void every_lane_is_the_single_ray_result(const Batch& batch, int width = 0, bool camera_rays_only = false) {
   int scenes = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(test::source_dir()) / "scenes")) {
     if (entry.path().extension() != ".json") continue;
@@ -100,7 +122,7 @@ void every_lane_is_the_single_ray_result(const Batch& batch, int width = 0) {
       Ray a;
       a.o = in_box();
       a.d = random_direction(rng);
-      if (i % 4 == 0) a.tmax = 0.1 * glm::length(hi - lo) * (1.0 + u(rng));  // finite, like shadow rays
+      if (i % 4 == 0 && !camera_rays_only) a.tmax = 0.1 * glm::length(hi - lo) * (1.0 + u(rng));  // like shadow rays
       anywhere.push_back(a);
     }
     for (const ShapeDesc& shape : s.shapes) {
@@ -157,7 +179,9 @@ void every_lane_is_the_single_ray_result(const Batch& batch, int width = 0) {
       r.d = secondary.size() % 2 == 0 ? (glm::dot(d, h.ng) < 0.0 ? -d : d) : (glm::dot(d, h.ng) > 0.0 ? -d : d);
       secondary.push_back(r);
     }
-    compare(batch, geom, secondary, rng, c, name, "secondary");
+    if (!camera_rays_only) compare(batch, geom, secondary, rng, c, name, "secondary");
+    for (const std::vector<Ray>* set : {&camera, &anywhere, &inside, &edges})
+      for (const Ray& r : *set) EXPECT_TRUE(!camera_rays_only || camera_like(r));
     EXPECT_EQ(c.mismatches, 0) << name;
     // Not vacuous: both outcomes were compared (every scene has geometry the camera sees and space around).
     EXPECT_GT(c.hits, 500) << name;
@@ -169,13 +193,11 @@ void every_lane_is_the_single_ray_result(const Batch& batch, int width = 0) {
 
 // Both packet widths on whatever CPU runs the test (Embree emulates the one it lacks natively).
 TEST(PacketIntersect, EveryLaneIsTheSingleRayResultOnEveryShippedSceneIn8WidePackets) {
-  every_lane_is_the_single_ray_result(
-      [](const EmbreeScene& g, const Ray* r, int n, SurfaceHit* h, bool* f) { g.intersect_packet(r, n, h, f); }, 8);
+  every_lane_is_the_single_ray_result(lanes_batch, 8, true);
 }
 
 TEST(PacketIntersect, EveryLaneIsTheSingleRayResultOnEveryShippedSceneIn16WidePackets) {
-  every_lane_is_the_single_ray_result(
-      [](const EmbreeScene& g, const Ray* r, int n, SurfaceHit* h, bool* f) { g.intersect_packet(r, n, h, f); }, 16);
+  every_lane_is_the_single_ray_result(lanes_batch, 16, true);
 }
 
 TEST(PacketIntersect, PacketWidthIs8Or16) {

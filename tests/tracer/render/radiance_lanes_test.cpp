@@ -1,9 +1,8 @@
-// Integrator::radiance_stream (specular branches traced level by level as streams, diffuse hits filtered
-// in batches) against radiance_from one ray at a time, bit for bit in double precision: the radiance,
-// every field of the first-hit record and the number of rays traced. On every shipped scene with the
-// differentials footprint (trilinear, ewa), ray cones (trilinear, aniso) and the reference mode (which
-// the packet render sends through it too), camera rays at random film points, in calls of 1 to 37 rays (the
-// renderer's calls are at most 16; longer ones put several levels of many rays through the same walk).
+// Integrator::radiance_lanes (diffuse lanes shaded from the arrays, the rest walked breadth first with
+// their specular branches traced level by level as streams) against radiance one ray at a time, bit for
+// bit in double precision: the radiance, every field of the first-hit record and the number of rays
+// traced. On every shipped scene with the differentials footprint (trilinear, ewa), ray cones (trilinear,
+// aniso) and the reference mode, camera rays at random film points, in blocks of 1 to kLanes rays.
 // Exact equality is the contract: the packet render must make the single-ray image, and comparing the
 // doubles here also catches differences that rounding to a float image would hide.
 #include <gtest/gtest.h>
@@ -19,6 +18,7 @@
 #include "tracer/geometry/embree_scene.h"
 #include "tracer/render/integrator.h"
 #include "tracer/footprint/ray_cone.h"
+#include "tracer/packets/ray_lanes.h"
 #include "tracer/scene/scene_file.h"
 
 namespace tt {
@@ -39,7 +39,7 @@ bool specular(const SceneDescription& s) {
   return false;
 }
 
-TEST(RadianceStream, SameBitsAsOneRayAtATimeOnEveryShippedScene) {
+TEST(RadianceLanes, SameBitsAsOneRayAtATimeOnEveryShippedScene) {
   int scenes = 0, with_branches = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(test::source_dir()) / "scenes")) {
     if (entry.path().extension() != ".json") continue;
@@ -72,41 +72,39 @@ TEST(RadianceStream, SameBitsAsOneRayAtATimeOnEveryShippedScene) {
       const RayCone cone = setup.method == FootprintMethod::Differentials ? RayCone{} : camera_cone;
       std::mt19937 rng(77u + uint32_t(scenes));
       std::uniform_real_distribution<double> fx(0.0, width), fy(0.0, height);
-      std::uniform_int_distribution<int> size(1, 37);
+      std::uniform_int_distribution<int> size(1, kLanes);
       long mismatches = 0, rays = 0;
-      uint64_t single_rays = 0, stream_rays = 0;
+      uint64_t single_rays = 0, lane_rays = 0;
+      auto lanes = std::make_unique<RayLanes>();
+      auto hits = std::make_unique<HitLanes>();
       for (int call = 0; call < 40; ++call) {
         const int n = size(rng);
-        const size_t count = size_t(n);
-        std::vector<RayDifferential> ray(count);
-        std::vector<SurfaceHit> hit(count);
-        std::vector<const SurfaceHit*> hits(count);
+        std::vector<RayDifferential> ray(static_cast<size_t>(n));
         for (int i = 0; i < n; ++i) {
           ray[size_t(i)] = camera.generate(fx(rng), fy(rng));
           ray[size_t(i)].scale_differentials(0.5);
-          hits[size_t(i)] = geom.intersect(ray[size_t(i)].ray, hit[size_t(i)]) ? &hit[size_t(i)] : nullptr;
+          lanes->set(i, ray[size_t(i)]);
         }
+        geom.intersect_lanes(*lanes, n, *hits);
         // Half the calls record first hits (the renders with AOVs), half do not.
         const bool record = call % 2 == 0;
-        std::vector<FirstHit> first(count), expected_first(count);
-        std::vector<FirstHit*> first_ptr(count);
-        for (int i = 0; i < n; ++i) first_ptr[size_t(i)] = &first[size_t(i)];
-        std::vector<glm::dvec3> L(count);
-        integrator.radiance_stream(ray.data(), hits.data(), n, cone, L.data(), record ? first_ptr.data() : nullptr,
-                                   stream_rays);
+        FirstHit first[kLanes];
+        glm::dvec3 L[kLanes];
+        integrator.radiance_lanes(*lanes, *hits, n, cone, L, record ? first : nullptr, lane_rays);
         for (int i = 0; i < n; ++i, ++rays) {
-          const glm::dvec3 expected = integrator.radiance_from(ray[size_t(i)], cone, hits[size_t(i)],
-                                                               record ? &expected_first[size_t(i)] : nullptr, single_rays);
-          if (!same(expected, L[size_t(i)]) || !same(expected_first[size_t(i)], first[size_t(i)])) {
+          FirstHit expected_first;
+          const glm::dvec3 expected =
+              integrator.radiance(ray[size_t(i)], cone, record ? &expected_first : nullptr, single_rays);
+          if (!same(expected, L[i]) || (record && !same(expected_first, first[i]))) {
             if (++mismatches <= 5)
               ADD_FAILURE() << name << " " << filter << ": call " << call << " ray " << i << ": one at a time ("
-                            << expected.x << ", " << expected.y << ", " << expected.z << "), stream (" << L[size_t(i)].x
-                            << ", " << L[size_t(i)].y << ", " << L[size_t(i)].z << ")";
+                            << expected.x << ", " << expected.y << ", " << expected.z << "), lanes (" << L[i].x
+                            << ", " << L[i].y << ", " << L[i].z << ")";
           }
         }
       }
       EXPECT_EQ(mismatches, 0) << name << " " << filter;
-      EXPECT_EQ(single_rays, stream_rays) << name << " " << filter;
+      EXPECT_EQ(single_rays, lane_rays) << name << " " << filter;
       // Not vacuous where the scene has mirrors or glass: some camera rays spawned secondary rays.
       if (specular(s) && single_rays > uint64_t(rays)) ++with_branches;
     }
