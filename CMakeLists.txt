@@ -18,6 +18,13 @@ option(TT_BENCH "Build the benchmarks (bench/) and test the benchmark layer (tes
 # Like OIIO_BUILD_TESTS: GoogleTest is needed only with this on; `make render` turns both off.
 option(TT_BUILD_TESTS "Build the test suites (tests/) and register them with ctest" ON)
 
+# Unity builds: each target's sources compiled a batch at a time as one file, so the heavy headers most
+# of them include (OpenImageIO, nlohmann-json, CLI11, GoogleTest) are parsed and their inline code generated
+# once a batch instead of once a file. Files with flags of their own (the SIMD kernels) stay apart.
+option(TT_UNITY "Unity builds (CMAKE_UNITY_BUILD) for every target" ON)
+set(CMAKE_UNITY_BUILD ${TT_UNITY})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+
 add_compile_options(-Wall -Wextra)
 if(TT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -7,7 +7,7 @@
 namespace tt {
 
 namespace {
-constexpr int kBarWidth = 30;
+constexpr int kProgressBarWidth = 30;
 }
 
 Progress::Progress(std::string label, int64_t total)
@@ -51,10 +51,10 @@ void Progress::finish() {
 
 void Progress::draw(int64_t done, bool final) {
   const double fraction = total_ > 0 ? std::clamp(double(done) / double(total_), 0.0, 1.0) : 1.0;
-  const int filled = int(fraction * kBarWidth + 0.5);
-  char bar[kBarWidth + 1];
-  for (int i = 0; i < kBarWidth; ++i) bar[i] = i < filled ? '#' : '.';
-  bar[kBarWidth] = '\0';
+  const int filled = int(fraction * kProgressBarWidth + 0.5);
+  char bar[kProgressBarWidth + 1];
+  for (int i = 0; i < kProgressBarWidth; ++i) bar[i] = i < filled ? '#' : '.';
+  bar[kProgressBarWidth] = '\0';
   const double elapsed = double(now_ns()) * 1e-9;
   char eta[48] = "";
   if (!final && fraction > 0.0 && fraction < 1.0)

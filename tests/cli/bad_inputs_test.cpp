@@ -34,13 +34,6 @@ std::string expand(std::string s, const std::string& in, const std::string& out)
   return s;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 struct Result {
   int status = -1;
   std::string out, err;
@@ -51,7 +44,7 @@ Result run_case(const std::string& args, const std::string& stdin_text, const st
   { std::ofstream(base + ".in") << stdin_text; }
   const std::string cmd = test::tracer_exe() + " " + args + " < " + base + ".in > " + base + ".out 2> " + base + ".err";
   const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), slurp(base + ".out"), slurp(base + ".err")};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), test::file_text(base + ".out"), test::file_text(base + ".err")};
 }
 
 nlohmann::json read_table() {

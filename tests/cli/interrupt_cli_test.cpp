@@ -68,19 +68,12 @@ int render_and_interrupt(const std::string& out, const std::string& err_path, in
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 TEST(InterruptCli, FirstSigintStopsTheRenderAndWritesNothing) {
   const std::string out = test::scratch_dir() + "/interrupted.exr", err = test::scratch_dir() + "/interrupted.err";
   fs::remove(out);
   double after = 0.0;
   EXPECT_EQ(render_and_interrupt(out, err, 1, &after), 1);
-  const std::string text = slurp(err);
+  const std::string text = test::file_text(err);
   EXPECT_NE(text.find("interrupted (SIGINT): image not written"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(out));
   // One 16x16 tile at 256 spp is well under a second; 20 s only guards against "ran to completion".
@@ -97,7 +90,7 @@ TEST(InterruptCli, SecondSigintExitsAtOnce) {
   // takes about a second in Release (more under a sanitizer), so the second SIGINT, sent as soon as the
   // first is delivered, arrives while the render still runs, even when this process is slow to be
   // scheduled on a loaded machine.
-  EXPECT_EQ(render_and_interrupt(out, err, 2, &after, 4096), 130) << slurp(err);
+  EXPECT_EQ(render_and_interrupt(out, err, 2, &after, 4096), 130) << test::file_text(err);
   EXPECT_FALSE(fs::exists(out));
 }
 

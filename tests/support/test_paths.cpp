@@ -21,14 +21,12 @@ std::string scratch_dir() {
   return dir;
 }
 
-namespace {
-std::string slurp(const std::string& path) {
+std::string file_text(const std::string& path) {
   std::ifstream f(path);
   std::stringstream ss;
   ss << f.rdbuf();
   return ss.str();
 }
-}  // namespace
 
 int run(const std::string& command, std::string* out, std::string* err, const std::string& stdin_text) {
   static int counter = 0;
@@ -36,8 +34,8 @@ int run(const std::string& command, std::string* out, std::string* err, const st
   { std::ofstream(base + ".in") << stdin_text; }
   const std::string full = command + " < " + base + ".in > " + base + ".out 2> " + base + ".err";
   int status = std::system(full.c_str());
-  if (out) *out = slurp(base + ".out");
-  if (err) *err = slurp(base + ".err");
+  if (out) *out = file_text(base + ".out");
+  if (err) *err = file_text(base + ".err");
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
 

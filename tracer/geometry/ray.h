@@ -41,6 +41,9 @@ struct RayDifferential {
   }
 };
 
+// Whether every component of v is finite.
+inline bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
 // Derivative of D / |D| given the derivative dD of the unnormalised vector D.
 inline glm::dvec3 normalized_derivative(const glm::dvec3& D, const glm::dvec3& dD) {
   const double dd = glm::dot(D, D);

@@ -7,7 +7,6 @@
 namespace tt {
 namespace {
 
-bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // Drops the differentials of `r` unless every one of them is finite.
 void keep_if_finite(RayDifferential& r) {

@@ -7,7 +7,6 @@
 namespace tt {
 namespace {
 
-bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 bool finite_bounded(const glm::dvec2& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::abs(v.x) <= kMaxJacobian && std::abs(v.y) <= kMaxJacobian;
 }

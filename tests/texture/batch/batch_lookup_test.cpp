@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "tests/support/special_values.h"
 #include "texture/batch/batch_lookup.h"
 #include "texture/core/error.h"
 #include "texture/filters/filter_registry.h"
@@ -20,8 +21,8 @@
 namespace tt {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test::kInf;
+using test::kNaN;
 
 // 67 x 45: odd sizes, so levels round down (67, 33, 16, 8, 4, 2, 1) and wrap at odd widths. `grid` 0:
 // any float (the summed-area table stores double), 255 or 65535: values k / grid (uint32 / uint64 sums).

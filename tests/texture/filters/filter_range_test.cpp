@@ -11,13 +11,14 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/random_image.h"
+#include "tests/support/special_values.h"
 #include "texture/filters/filter_registry.h"
 
 namespace tt {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test::kInf;
+using test::kNaN;
 
 // One J component: a magnitude from a list that spans every regime, with a random sign.
 double component(std::mt19937& rng) {

@@ -11,13 +11,13 @@
 namespace tt {
 namespace {
 
-const glm::dvec3 kA(0.9, 0.8, 0.7), kB(0.1, 0.2, 0.3);
+const glm::dvec3 kColourA(0.9, 0.8, 0.7), kColourB(0.1, 0.2, 0.3);
 
 TEST(GeneratedChecker, AlignedTexelsArePureColours) {
   // 32 texels, 4 checks: 8 texels per check, no edge inside a texel, so every texel is a or b exactly
   // (float of the double colour).
-  const Image img = make_checker_image(32, 4, kA, kB);
-  const Checkerboard board(4, kA, kB);
+  const Image img = make_checker_image(32, 4, kColourA, kColourB);
+  const Checkerboard board(4, kColourA, kColourB);
   ASSERT_EQ(img.width, 32);
   ASSERT_EQ(img.height, 32);
   for (int j = 0; j < 32; ++j)
@@ -31,14 +31,14 @@ TEST(GeneratedChecker, AlignedTexelsArePureColours) {
 TEST(GeneratedChecker, UnalignedTexelsKeepTheExactMean) {
   // 10 texels, 3 checks: edges fall inside texels. The texels tile the unit square, so their mean is the
   // checkerboard's mean over it: per axis m = S(3) / 3 = 1 / 3, so (a + b) / 2 + (a - b) / 2 / 9.
-  const Image img = make_checker_image(10, 3, kA, kB);
+  const Image img = make_checker_image(10, 3, kColourA, kColourB);
   const glm::dvec4 mean = texel_mean(img);
   for (int k = 0; k < 3; ++k)  // float texels: a few ulps of 1
-    EXPECT_NEAR(mean[k], 0.5 * (kA[k] + kB[k]) + 0.5 * (kA[k] - kB[k]) / 9.0, 1e-6);
+    EXPECT_NEAR(mean[k], 0.5 * (kColourA[k] + kColourB[k]) + 0.5 * (kColourA[k] - kColourB[k]) / 9.0, 1e-6);
   // Texel 3 spans [0.3, 0.4] in u; the edge u = 1/3 splits it 1/3 : 2/3 between a and b (row 0, v in
   // cell 0).
   const double w = (1.0 / 3.0 - 0.3) / 0.1;
-  EXPECT_NEAR(img.at(3, 0).r, w * kA.r + (1 - w) * kB.r, 1e-6);
+  EXPECT_NEAR(img.at(3, 0).r, w * kColourA.r + (1 - w) * kColourB.r, 1e-6);
 }
 
 TEST(ZonePlate, TexelsFollowTheFormula) {

@@ -10,7 +10,9 @@
 namespace tt {
 namespace {
 
-constexpr size_t kDiff = 0, kCone = 1, kAniso = 2;  // kAllFootprintMethods
+using test::kAniso;
+using test::kCone;
+using test::kDiff;
 
 std::vector<test::FootprintCase> closed_form_cases() {
   std::vector<test::FootprintCase> out;

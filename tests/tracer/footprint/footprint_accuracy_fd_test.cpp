@@ -7,7 +7,8 @@
 namespace tt {
 namespace {
 
-constexpr size_t kDiff = 0, kAniso = 2;  // kAllFootprintMethods
+using test::kAniso;
+using test::kDiff;
 
 std::vector<test::FootprintCase> fd_cases() {
   std::vector<test::FootprintCase> out{test::mirror_sphere_case()};

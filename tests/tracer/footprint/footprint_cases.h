@@ -32,6 +32,9 @@
 
 namespace tt::test {
 
+// Indices into kAllFootprintMethods (footprint_chain.h).
+inline constexpr size_t kDiff = 0, kCone = 1, kAniso = 2;
+
 inline constexpr int kTextureSize = 512;
 inline constexpr int kCaseResolution = 32;
 // Richardson's estimate of a finite difference's truncation error, relative to |J|, below which the

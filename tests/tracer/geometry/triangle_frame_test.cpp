@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "tests/support/same_bits.h"
 #include "tests/tracer/scene_builders.h"
 #include "tracer/geometry/embree_scene.h"
 
@@ -27,11 +28,7 @@ SceneDescription square(std::vector<glm::dvec3> normals) {
   return s;
 }
 
-bool same(const glm::dvec3& a, const glm::dvec3& b) {
-  for (int k = 0; k < 3; ++k)
-    if (std::bit_cast<uint64_t>(a[k]) != std::bit_cast<uint64_t>(b[k])) return false;
-  return true;
-}
+using test::same;
 
 // Calls check(hit) for rays straight down onto random points of the square.
 template <typename Check>

@@ -30,7 +30,7 @@ SceneDescription scene(const char* name) {
   return load_scene_file((fs::path(test::source_dir()) / "scenes" / name).string());
 }
 
-RenderOptions small(const SceneDescription& s) {
+RenderOptions small_options(const SceneDescription& s) {
   RenderOptions o = options_from_scene(s);
   o.aovs = {};
   o.width = 37;
@@ -46,7 +46,7 @@ TEST(TexelStorageRender, TiledLevelsGiveTheRowMajorImage) {
     const SceneDescription s = scene(name);
     for (const char* filter : {"trilinear", "aniso", "ewa", "mip-nearest", "ripmap"}) {
       for (bool packets : {true, false}) {
-        RenderOptions o = small(s);
+        RenderOptions o = small_options(s);
         o.filter = filter;
         o.packets = packets;
         RenderStats row_stats, tiled_stats;
@@ -69,7 +69,7 @@ TEST(TexelStorageRender, HalfLevelsStayWithinHalfRounding) {
   for (const char* name : {"default.json", "zone-plate.json"}) {
     const SceneDescription s = scene(name);
     for (const char* filter : {"trilinear", "ewa"}) {
-      RenderOptions o = small(s);
+      RenderOptions o = small_options(s);
       o.filter = filter;
       const OutputImage full = render(s, o);
       o.filtering.texel_format = TexelFormat::Half;
