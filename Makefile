@@ -4,7 +4,7 @@ ASAN_BUILD ?= build-asan
 JOBS       ?= $(shell nproc)
 CMAKE_GEN  := -G Ninja
 
-.PHONY: deps configure-tracer tracer configure build render test configure-asan sanitize bench bench-smoke clean fuzz tsan
+.PHONY: deps configure-tracer tracer configure build render test configure-asan sanitize bench bench-smoke clean fuzz tsan format
 
 # `make render` builds the `tracer` command alone (no GoogleTest, no Google Benchmark); `make build` and
 # `make test` turn the test suites and the benchmarks on in the same folder, so nothing is built twice.
@@ -64,6 +64,11 @@ bench-smoke: build
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD) out
+
+# The tree's C++ style (.clang-format) applied to every tracked source.
+format:
+	@command -v clang-format >/dev/null || { echo "format: needs clang-format (apt-get install clang-format)" >&2; exit 1; }
+	@git ls-files '*.cpp' '*.h' '*.inc' | xargs clang-format -i
 
 # Each libFuzzer target (scene loader, image loader, lookup parser) for FUZZ_SECONDS, all at once, in the
 # sanitizer build's folder; kept regression inputs are replayed first. Any crash fails.

@@ -9,8 +9,8 @@
 //                             (texture/core/texel_layout.h), avx2 and avx512: the layout where lookups cost
 //                             least arithmetic, so the lines a layout saves weigh most.
 // items/s is lookups per second of this thread's CPU time (every row is one thread, and on a shared
-// machine the wall clock also counts the time other processes had the core); every row walks its set in order from footprint 0 (the batch rows in whole chunks,
-// leaving out the set's last partial chunk).
+// machine the wall clock also counts the time other processes had the core); every row walks its set in order from
+// footprint 0 (the batch rows in whole chunks, leaving out the set's last partial chunk).
 #include <memory>
 #include <span>
 #include <string>

@@ -178,9 +178,9 @@ void by_size(benchmark::State& state, const std::string& name) {
   for (const char* name : {"mip-nearest", "trilinear", "aniso", "ewa", "ripmap"})
     for (const char* set : {"plane", "shuffled", "isotropic"}) {
       const std::string n = name, s = set;
-      benchmark::RegisterBenchmark(("lookups-tiled/" + n + "/" + s).c_str(),
-                                   [n, s](benchmark::State& st) { lookups(st, n, s, TexelLayout::Tiled); })
-          ->UseRealTime();
+      benchmark::RegisterBenchmark(("lookups-tiled/" + n + "/" + s).c_str(), [n, s](benchmark::State& st) {
+        lookups(st, n, s, TexelLayout::Tiled);
+      })->UseRealTime();
     }
   // Texel storage formats, one thread: float32 rows registered beside half and srgb8 so that one run
   // (--benchmark_enable_random_interleaving) measures them side by side.
@@ -199,13 +199,14 @@ void by_size(benchmark::State& state, const std::string& name) {
   for (const char* name : {"trilinear", "ripmap", "sat", "aniso", "ewa"})
     for (const char* set : {"ratio1", "ratio4", "ratio16"}) {
       const std::string n = name, s = set;
-      benchmark::RegisterBenchmark(("lookups/" + n + "/" + s).c_str(), [n, s](benchmark::State& st) { lookups(st, n, s); })
+      benchmark::RegisterBenchmark(("lookups/" + n + "/" + s).c_str(),
+                                   [n, s](benchmark::State& st) { lookups(st, n, s); })
           ->Threads(1)
           ->UseRealTime();
       if (n == "sat") continue;  // reads its tables, not pyramid levels
-      benchmark::RegisterBenchmark(("lookups-tiled/" + n + "/" + s).c_str(),
-                                   [n, s](benchmark::State& st) { lookups(st, n, s, TexelLayout::Tiled); })
-          ->UseRealTime();
+      benchmark::RegisterBenchmark(("lookups-tiled/" + n + "/" + s).c_str(), [n, s](benchmark::State& st) {
+        lookups(st, n, s, TexelLayout::Tiled);
+      })->UseRealTime();
     }
   for (const char* name : {"sat", "sat-tent", "ewa", "trilinear"}) {
     const std::string n = name;

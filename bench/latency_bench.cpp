@@ -48,17 +48,15 @@ void chase(benchmark::State& state) {
   }
   state.counters["latency"] =  // seconds per load, printed with its SI prefix (n: ns)
 
-      benchmark::Counter(double(state.iterations()) * double(kSteps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+      benchmark::Counter(double(state.iterations()) * double(kSteps),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   std::free(nodes);
 }
 
 [[maybe_unused]] const bool registered = [] {
   for (int64_t kib : {32, 256, 1024, 2048, 4096, 8192, 16384, 32768, 65536, 262144, 1048576})
     for (int64_t huge : {0, 1})
-      benchmark::RegisterBenchmark("chase", chase)
-          ->Args({kib, huge})
-          ->UseRealTime()
-          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark("chase", chase)->Args({kib, huge})->UseRealTime()->Unit(benchmark::kMillisecond);
   return true;
 }();
 

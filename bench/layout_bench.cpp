@@ -81,8 +81,8 @@ const bool registered = [] {
     for (const char* name : {"trilinear", "ewa"}) {
       for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled}) {
         for (TexelFormat format : {TexelFormat::Float32, TexelFormat::Half, TexelFormat::Srgb8}) {
-          const std::string row = set + "/" + name + "/" + std::string(to_string(layout)) + "/" +
-                                  std::string(to_string(format));
+          const std::string row =
+              set + "/" + name + "/" + std::string(to_string(layout)) + "/" + std::string(to_string(format));
           benchmark::RegisterBenchmark(row.c_str(),
                                        [=](benchmark::State& s) { lookups(s, set, name, layout, format); });
         }

@@ -36,7 +36,8 @@ inline TexturePtr make_white_noise(int size, unsigned seed = 42) {
 // tables are not part of a lookup's cost); safe to call from benchmark threads.
 inline const TextureFilter& cached_filter(const TexturePtr& tex, const std::string& name, TexelLayout layout,
                                           TexelFormat format) {
-  static std::map<std::tuple<const Texture*, std::string, TexelLayout, TexelFormat>, std::unique_ptr<TextureFilter>> made;
+  static std::map<std::tuple<const Texture*, std::string, TexelLayout, TexelFormat>, std::unique_ptr<TextureFilter>>
+      made;
   static std::mutex m;
   std::lock_guard<std::mutex> lock(m);
   auto& f = made[{tex.get(), name, layout, format}];

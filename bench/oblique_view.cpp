@@ -121,7 +121,8 @@ void write_png(const std::string& path, const bench::ObliqueView& view, const Te
 int main(int argc, char** argv) {
   using namespace tt;
   if (argc != 2) {
-    std::fprintf(stderr, "usage: oblique_view OUT_DIR   (writes OUT_DIR/oblique_<filter>.png, prints the error table)\n");
+    std::fprintf(stderr,
+                 "usage: oblique_view OUT_DIR   (writes OUT_DIR/oblique_<filter>.png, prints the error table)\n");
     return 2;
   }
   const std::string dir = argv[1];

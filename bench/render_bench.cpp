@@ -94,8 +94,8 @@ std::vector<RTCRay> camera_rays(const SceneDescription& s) {
       glm::dvec2 p = pixel_sample(o.seed, x, y, 0, 1);
       Ray r = cam.generate(x + p.x, y + p.y).ray;
       RTCRay& e = rays[size_t(y) * kW + x];
-      e = RTCRay{float(r.o.x), float(r.o.y), float(r.o.z), 0.0f, float(r.d.x), float(r.d.y), float(r.d.z),
-                 0.0f, 1e30f, ~0u, 0u, 0u};
+      e = RTCRay{float(r.o.x), float(r.o.y), float(r.o.z), 0.0f, float(r.d.x), float(r.d.y),
+                 float(r.d.z), 0.0f,         1e30f,        ~0u,  0u,           0u};
     }
   }
   return rays;

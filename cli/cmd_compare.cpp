@@ -67,10 +67,14 @@ void print_text(const CompareArgs& a, const ImageComparison& c, const std::optio
   else
     std::printf("region     %d x %d (whole image)\n", c.width, c.height);
   std::printf("RMSE       %.6g\n", c.rmse);
-  if (c.psnr_db) std::printf("PSNR       %.4f dB (peak 1)\n", *c.psnr_db);
-  else std::printf("PSNR       inf dB (identical colour)\n");
-  if (c.ssim) std::printf("SSIM       %.6f\n", *c.ssim);
-  else std::printf("SSIM       n/a (region smaller than the 11 x 11 window)\n");
+  if (c.psnr_db)
+    std::printf("PSNR       %.4f dB (peak 1)\n", *c.psnr_db);
+  else
+    std::printf("PSNR       inf dB (identical colour)\n");
+  if (c.ssim)
+    std::printf("SSIM       %.6f\n", *c.ssim);
+  else
+    std::printf("SSIM       n/a (region smaller than the 11 x 11 window)\n");
   std::printf("relMSE     %.6g (epsilon %g)\n", c.rel_mse, kRelMseEpsilon);
   std::printf("max error  %.6g at (%d, %d) channel %s\n", c.max_error.value, c.max_error.x, c.max_error.y,
               channel_name(c.max_error.channel));
@@ -93,8 +97,10 @@ void run_compare(const CompareArgs& a) {
   }
   if (!a.heatmap.empty())
     write_image(a.heatmap, render_heatmap(abs_error_map(test, ref), test.width, test.height, c.max_error.value));
-  if (a.json) std::cout << to_json(a, c, crop).dump(2) << "\n";
-  else print_text(a, c, crop);
+  if (a.json)
+    std::cout << to_json(a, c, crop).dump(2) << "\n";
+  else
+    print_text(a, c, crop);
 }
 
 }  // namespace

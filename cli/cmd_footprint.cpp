@@ -126,9 +126,9 @@ void run_footprint(const FootprintArgs& a) {
   size_t mi = 0;
   while (kAllFootprintMethods[mi] != method) ++mi;
 
-  nlohmann::json out = {{"scene", a.scene},        {"pixel", {px, py}},   {"film_position", {x, y}},
-                        {"resolution", {width, height}}, {"spp", a.spp}, {"footprint", a.footprint},
-                        {"fd_step", a.fd_step},    {"bounces", nlohmann::json::array()}};
+  nlohmann::json out = {
+      {"scene", a.scene}, {"pixel", {px, py}},        {"film_position", {x, y}}, {"resolution", {width, height}},
+      {"spp", a.spp},     {"footprint", a.footprint}, {"fd_step", a.fd_step},    {"bounces", nlohmann::json::array()}};
   for (size_t k = 0; k < chain.size(); ++k) {
     const ChainStep& s = chain[k];
     const TextureGrid grid = texture_grid(scene, s.hit, a.texture_size);
@@ -180,12 +180,13 @@ void run_footprint(const FootprintArgs& a) {
     std::printf("  p   (%.6g, %.6g, %.6g)  t %.6g\n", s.hit.p.x, s.hit.p.y, s.hit.p.z, s.hit.t);
     std::printf("  uv  (%.9g, %.9g)\n", s.hit.uv.x, s.hit.uv.y);
     std::printf("  J   dx (%.6e, %.6e)  dy (%.6e, %.6e)  level %.4f  aniso %.3f  [%s %gx%g]\n", fp.dx.x, fp.dx.y,
-                fp.dy.x, fp.dy.y, b["level"].get<double>(), b["aniso"].get<double>(),
-                grid_label(b).c_str(), b["texture_size"][0].get<double>(), b["texture_size"][1].get<double>());
+                fp.dy.x, fp.dy.y, b["level"].get<double>(), b["aniso"].get<double>(), grid_label(b).c_str(),
+                b["texture_size"][0].get<double>(), b["texture_size"][1].get<double>());
     if (fd[k].valid)
-      std::printf("  fd  dx (%.6e, %.6e)  dy (%.6e, %.6e)  level %.4f  aniso %.3f  (error est. %.1e, J differs by %.2e)\n",
-                  fd[k].dx.x, fd[k].dx.y, fd[k].dy.x, fd[k].dy.y, b["fd"]["level"].get<double>(),
-                  b["fd"]["aniso"].get<double>(), fd[k].error_estimate, b["fd"]["relative_difference"].get<double>());
+      std::printf(
+          "  fd  dx (%.6e, %.6e)  dy (%.6e, %.6e)  level %.4f  aniso %.3f  (error est. %.1e, J differs by %.2e)\n",
+          fd[k].dx.x, fd[k].dx.y, fd[k].dy.x, fd[k].dy.y, b["fd"]["level"].get<double>(),
+          b["fd"]["aniso"].get<double>(), fd[k].error_estimate, b["fd"]["relative_difference"].get<double>());
     else
       std::printf("  fd  unavailable: a neighbour ray left the path\n");
   }
@@ -197,8 +198,9 @@ void run_footprint(const FootprintArgs& a) {
 
 void add_footprint_command(CLI::App& app) {
   auto args = std::make_shared<FootprintArgs>();
-  CLI::App* cmd = app.add_subcommand("footprint", "print the footprint chain of one pixel, every bounce, beside "
-                                                  "finite differences of real neighbour rays");
+  CLI::App* cmd = app.add_subcommand("footprint",
+                                     "print the footprint chain of one pixel, every bounce, beside "
+                                     "finite differences of real neighbour rays");
   cmd->add_option("SCENE", args->scene, "scene file (JSON) or model")->required();
   cmd->add_option("--pixel", args->pixel, "pixel X Y (0-based, from the top left)")->expected(2)->required();
   cmd->add_option("--footprint", args->footprint, "footprint method: differentials, cones, cones-aniso")

@@ -32,11 +32,13 @@ nlohmann::json lod_json(double lod) {
 std::string json_line(const Texel& c, const LookupStats& s) {
   nlohmann::json levels = nlohmann::json::array();
   for (const LevelWeight& l : s.levels) {
-    if (l.level_v < 0) levels.push_back({l.level, l.weight});
-    else levels.push_back({l.level, l.level_v, l.weight});
+    if (l.level_v < 0)
+      levels.push_back({l.level, l.weight});
+    else
+      levels.push_back({l.level, l.level_v, l.weight});
   }
-  nlohmann::json j = {{"rgba", {c.r, c.g, c.b, c.a}}, {"lod", lod_json(s.lod)}, {"levels", levels},
-                      {"texels", s.texels}};
+  nlohmann::json j = {
+      {"rgba", {c.r, c.g, c.b, c.a}}, {"lod", lod_json(s.lod)}, {"levels", levels}, {"texels", s.texels}};
   // Counting mode: reads seen by fetch and distinct 64-byte lines; null for filters that read elsewhere.
   j["reads"] = s.reads < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.reads);
   j["cache_lines"] = s.cache_lines < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.cache_lines);
@@ -56,8 +58,10 @@ void run(const LookupArgs& a) {
     if (!fp) continue;
     LookupStats stats;
     Texel c = a.json ? counted_lookup(*filter, *fp, stats) : filter->lookup(*fp, &stats);
-    if (a.json) std::printf("%s\n", json_line(c, stats).c_str());
-    else std::printf("%.9g %.9g %.9g %.9g\n", c.r, c.g, c.b, c.a);
+    if (a.json)
+      std::printf("%s\n", json_line(c, stats).c_str());
+    else
+      std::printf("%.9g %.9g %.9g %.9g\n", c.r, c.g, c.b, c.a);
   }
 }
 
@@ -70,7 +74,7 @@ void add_lookup_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "one JSON object per line: rgba, lod, levels, texels, reads, cache_lines");
   args->tex.add_filter_option(*cmd);
   args->tex.filtering.add(*cmd, FilterOptionsCli::kKernel | FilterOptionsCli::kWrap | FilterOptionsCli::kPyramid |
-                                   FilterOptionsCli::kStorage);
+                                    FilterOptionsCli::kStorage);
   args->tex.add_color_option(*cmd);
   args->tex.add_budget_option(*cmd);
   cmd->callback([args] { run(*args); });

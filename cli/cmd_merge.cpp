@@ -49,8 +49,7 @@ Part read_part(const std::string& path) {
   // A file written elsewhere could place its window anywhere; only one inside the picture can be copied.
   if (!inside(p.info.data_window, p.info.display_width, p.info.display_height))
     throw Error(path + ": data window " + to_string(p.info.data_window) + " is not inside its " +
-                std::to_string(p.info.display_width) + "x" + std::to_string(p.info.display_height) +
-                " display window");
+                std::to_string(p.info.display_width) + "x" + std::to_string(p.info.display_height) + " display window");
   const std::string res = std::to_string(p.info.display_width) + "x" + std::to_string(p.info.display_height);
   const std::string* recorded = find_attribute(p.info, std::string(kIdentityPrefix) + "resolution");
   if (!recorded || *recorded != res)

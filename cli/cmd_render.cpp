@@ -137,8 +137,10 @@ void run_render(const RenderArgs& a) {
   RenderOptions opt = options_from_scene(scene);
   if (!a.filter.empty()) opt.filter = a.filter;
   require_filter_name(opt.filter);
-  if (a.spp > 0) opt.spp = a.spp;
-  else if (a.reference) opt.spp = kDefaultReferenceSpp;
+  if (a.spp > 0)
+    opt.spp = a.spp;
+  else if (a.reference)
+    opt.spp = kDefaultReferenceSpp;
   opt.footprint = footprint;
   opt.reference = a.reference;
   opt.samples = a.samples == "centred" ? PixelSamples::Centred : PixelSamples::Jittered;
@@ -180,7 +182,10 @@ void run_render(const RenderArgs& a) {
   } else {
     const PixelWindow win = crop.value_or(PixelWindow{0, 0, opt.width, opt.height});
     Progress progress(opt.reference ? "reference" : "render", int64_t(win.width()) * win.height());
-    opt.on_progress = [&progress](long pixels) { progress.advance(pixels); throw_if_interrupted("image"); };
+    opt.on_progress = [&progress](long pixels) {
+      progress.advance(pixels);
+      throw_if_interrupted("image");
+    };
     img = render(scene, opt, &stats);
     progress.finish();
     if (!cache_path.empty()) {
@@ -197,7 +202,9 @@ void run_render(const RenderArgs& a) {
     window.attributes = render_identity(scene, opt);
   }
   for (const auto& o : outputs) write_image(o, img, window);
-  if (!a.stats.empty()) write_stats(a.stats, a.scene, opt, stats, cached.has_value(), a.tex.filtering.given("--mip-filter") ? std::string(to_string(given.mip_filter)) : "scene");
+  if (!a.stats.empty())
+    write_stats(a.stats, a.scene, opt, stats, cached.has_value(),
+                a.tex.filtering.given("--mip-filter") ? std::string(to_string(given.mip_filter)) : "scene");
 
   std::string names;
   for (const auto& o : outputs) names += (names.empty() ? "" : ", ") + o;
@@ -209,9 +216,8 @@ void run_render(const RenderArgs& a) {
   double mrays = stats.seconds > 0.0 ? double(stats.rays) / stats.seconds * 1e-6 : 0.0;
   const std::string window_text = crop ? " window " + to_string(*crop) : "";
   std::fprintf(stderr, "render: %dx%d%s, %d spp, %.3f s (+%.3f s build), %llu rays, %.2f Mrays/s, %s%s -> %s\n",
-               opt.width, opt.height, window_text.c_str(), opt.spp,
-               stats.seconds, stats.build_seconds, (unsigned long long)stats.rays,
-               mrays, opt.reference ? "reference" : ("filter " + opt.filter).c_str(),
+               opt.width, opt.height, window_text.c_str(), opt.spp, stats.seconds, stats.build_seconds,
+               (unsigned long long)stats.rays, mrays, opt.reference ? "reference" : ("filter " + opt.filter).c_str(),
                opt.footprint == FootprintMethod::Differentials ? "" : (", " + a.footprint).c_str(), names.c_str());
 }
 
@@ -225,15 +231,17 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--filter", args->filter, "texture filter (default: the scene's): " + filter_names());
   cmd->add_option("--spp", args->spp, "samples per pixel (default: the scene's)")->check(CLI::Range(1, 1 << 20));
   cmd->add_option("--res", args->res, "resolution WxH (default: the scene's)");
-  cmd->add_option("--aov", args->aov, "AOVs in the EXR: all (default), none, or a comma-separated list of uv, J, lod, aniso, depth, N");
+  cmd->add_option("--aov", args->aov,
+                  "AOVs in the EXR: all (default), none, or a comma-separated list of uv, J, lod, aniso, depth, N");
   cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--seed", args->seed, "sample seed (default: the scene's)")->check(CLI::NonNegativeNumber);
   args->tex.filtering.add(*cmd, FilterOptionsCli::kKernel, FilterOptionsCli::Defaults::Scene);
   cmd->add_option("--pixel-filter", args->pixel_filter,
                   std::string("film pixel filter, overriding the scene's: ") + kPixelFilterNames +
                       " (gaussian: sigma 0.5 px, radius 1.5 px; samples placed with its density)");
-  cmd->add_option("--samples", args->samples,
-                  "where samples sit in their pixel strata: jittered, or centred (footprint filters; not the reference)")
+  cmd->add_option(
+         "--samples", args->samples,
+         "where samples sit in their pixel strata: jittered, or centred (footprint filters; not the reference)")
       ->capture_default_str();
   cmd->add_option("--footprint", args->footprint, "footprint method: differentials, cones, cones-aniso")
       ->capture_default_str();

@@ -20,7 +20,8 @@ struct TexinfoArgs {
 };
 
 // What --texel-format changes: the storage of pyramid and rip-map levels, nothing else.
-constexpr const char* kFormatScope = "pyramid and rip-map levels; the base and the sat / sat-tent tables keep their own storage";
+constexpr const char* kFormatScope =
+    "pyramid and rip-map levels; the base and the sat / sat-tent tables keep their own storage";
 
 nlohmann::json to_json(const Texture& t, const std::vector<StructureInfo>& structures, TexelFormat format) {
   const TextureInfo& info = t.info();
@@ -31,22 +32,24 @@ nlohmann::json to_json(const Texture& t, const std::vector<StructureInfo>& struc
                       {"source_type", info.source_type},
                       {"color_space", std::string(to_string(info.color_space))},
                       {"storage", {{"type", "float32"}, {"channels", 4}, {"bytes_per_texel", kBytesPerTexel}}},
-                      {"level_storage", {{"type", std::string(to_string(format))},
-                                         {"channels", 4},
-                                         {"bytes_per_texel", bytes_per_texel(format)},
-                                         {"applies_to", kFormatScope}}}};
+                      {"level_storage",
+                       {{"type", std::string(to_string(format))},
+                        {"channels", 4},
+                        {"bytes_per_texel", bytes_per_texel(format)},
+                        {"applies_to", kFormatScope}}}};
   const double base = double(structures.front().bytes);
   for (const StructureInfo& s : structures) {
     nlohmann::json images = nlohmann::json::array();
     for (auto [w, h] : s.images) images.push_back({w, h});
-    j["structures"].push_back({{"name", s.name},
-                               {"bytes", s.bytes},
-                               {"entries", s.texels},
-                               {"element", s.element},
-                               {"bytes_per_entry", s.entry_bytes ? nlohmann::json(s.entry_bytes) : nlohmann::json(nullptr)},
-                               {"ratio", double(s.bytes) / base},
-                               {"build_ms", s.build_ms},
-                               {"images", images}});
+    j["structures"].push_back(
+        {{"name", s.name},
+         {"bytes", s.bytes},
+         {"entries", s.texels},
+         {"element", s.element},
+         {"bytes_per_entry", s.entry_bytes ? nlohmann::json(s.entry_bytes) : nlohmann::json(nullptr)},
+         {"ratio", double(s.bytes) / base},
+         {"build_ms", s.build_ms},
+         {"images", images}});
   }
   return j;
 }
@@ -63,8 +66,7 @@ void print_text(const Texture& t, const std::vector<StructureInfo>& structures, 
   const double base = double(structures.front().bytes);
   for (const StructureInfo& s : structures) {
     std::printf("%-9s %12zu bytes  %6.4fx base  %zu entries of %s in %zu image%s", s.name.c_str(), s.bytes,
-                double(s.bytes) / base, s.texels, s.element.c_str(), s.images.size(),
-                s.images.size() == 1 ? "" : "s");
+                double(s.bytes) / base, s.texels, s.element.c_str(), s.images.size(), s.images.size() == 1 ? "" : "s");
     if (s.build_ms > 0.0) std::printf(", built in %.3f ms", s.build_ms);
     std::printf("\n");
     if (s.images.size() > 1) {
@@ -92,8 +94,10 @@ void add_texinfo_command(CLI::App& app) {
     const FilterOptions opt = args->tex.filtering.apply(FilterOptions{});
     TexturePtr t = load_texture(args->path, args->tex.color_choice(), args->tex.budget_bytes());
     auto structures = describe_structures(*t, opt);
-    if (args->json) std::cout << to_json(*t, structures, opt.texel_format).dump(2) << "\n";
-    else print_text(*t, structures, opt.texel_format);
+    if (args->json)
+      std::cout << to_json(*t, structures, opt.texel_format).dump(2) << "\n";
+    else
+      print_text(*t, structures, opt.texel_format);
   });
 }
 

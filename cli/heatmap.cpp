@@ -13,9 +13,8 @@ namespace tt {
 namespace {
 
 // viridis at t = i/8, i = 0..8, as 8-bit sRGB (the published nine-colour palette).
-constexpr unsigned char kViridis[9][3] = {{68, 1, 84},    {71, 44, 122},  {59, 81, 139},
-                                          {44, 113, 142}, {33, 144, 141}, {39, 173, 129},
-                                          {92, 200, 99},  {170, 220, 50}, {253, 231, 37}};
+constexpr unsigned char kViridis[9][3] = {{68, 1, 84},    {71, 44, 122}, {59, 81, 139},  {44, 113, 142}, {33, 144, 141},
+                                          {39, 173, 129}, {92, 200, 99}, {170, 220, 50}, {253, 231, 37}};
 
 // 3x5 glyphs, one row per entry, bit 2 = left column.
 struct Glyph {
@@ -49,7 +48,8 @@ std::array<float, 3> viridis_srgb(float t) {
   const int i = std::min(int(s), 7);
   const float f = s - float(i);
   std::array<float, 3> c;
-  for (int k = 0; k < 3; ++k) c[size_t(k)] = (float(kViridis[i][k]) * (1.0f - f) + float(kViridis[i + 1][k]) * f) / 255.0f;
+  for (int k = 0; k < 3; ++k)
+    c[size_t(k)] = (float(kViridis[i][k]) * (1.0f - f) + float(kViridis[i + 1][k]) * f) / 255.0f;
   return c;
 }
 

@@ -18,10 +18,10 @@ std::array<float, 3> viridis_srgb(float t);
 
 // Geometry of the picture render_heatmap draws, so tests and callers can find its parts.
 struct HeatmapLayout {
-  int map_width = 0, map_height = 0;  // the error map, drawn 1:1 at the top-left corner
+  int map_width = 0, map_height = 0;                        // the error map, drawn 1:1 at the top-left corner
   int bar_x = 0, bar_y = 0, bar_width = 0, bar_height = 0;  // the scale bar: max at the top, 0 at the bottom
-  int label_x = 0;                     // left edge of the labels
-  int width = 0, height = 0;           // the whole picture
+  int label_x = 0;                                          // left edge of the labels
+  int width = 0, height = 0;                                // the whole picture
 };
 HeatmapLayout heatmap_layout(int map_width, int map_height, const std::string& max_label);
 

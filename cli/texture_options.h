@@ -17,12 +17,12 @@ struct TextureCommandOptions {
   double texture_budget_mb = double(kDefaultTextureBudgetBytes >> 20);
   FilterOptionsCli filtering;
 
-  void add_filter_option(CLI::App& cmd);   // --filter
-  void add_color_option(CLI::App& cmd);    // --color-space
-  void add_budget_option(CLI::App& cmd);   // --texture-budget MB
+  void add_filter_option(CLI::App& cmd);  // --filter
+  void add_color_option(CLI::App& cmd);   // --color-space
+  void add_budget_option(CLI::App& cmd);  // --texture-budget MB
 
-  ColorSpaceChoice color_choice() const;   // throws Error for a bad --color-space
-  size_t budget_bytes() const;             // --texture-budget in bytes
+  ColorSpaceChoice color_choice() const;  // throws Error for a bad --color-space
+  size_t budget_bytes() const;            // --texture-budget in bytes
 };
 
 }  // namespace tt

@@ -44,7 +44,8 @@ Result run_case(const std::string& args, const std::string& stdin_text, const st
   { std::ofstream(base + ".in") << stdin_text; }
   const std::string cmd = test::tracer_exe() + " " + args + " < " + base + ".in > " + base + ".out 2> " + base + ".err";
   const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), test::file_text(base + ".out"), test::file_text(base + ".err")};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), test::file_text(base + ".out"),
+          test::file_text(base + ".err")};
 }
 
 nlohmann::json read_table() {
@@ -80,16 +81,20 @@ TEST(BadInputs, EveryCaseFailsCleanlyWithItsMessage) {
     EXPECT_EQ(stderr_text.find("internal error"), std::string::npos) << stderr_text;
     EXPECT_EQ(stderr_text.find("Sanitizer"), std::string::npos) << stderr_text;
     for (const auto& f : c.at("expect")) {
-      EXPECT_NE(stderr_text.find(f.get<std::string>()), std::string::npos) << "missing '" << f << "' in: " << stderr_text;
+      EXPECT_NE(stderr_text.find(f.get<std::string>()), std::string::npos)
+          << "missing '" << f << "' in: " << stderr_text;
     }
     for (const auto& f : c.value("forbid", nlohmann::json::array())) {
-      EXPECT_EQ(stderr_text.find(f.get<std::string>()), std::string::npos) << "unexpected '" << f << "' in: " << stderr_text;
+      EXPECT_EQ(stderr_text.find(f.get<std::string>()), std::string::npos)
+          << "unexpected '" << f << "' in: " << stderr_text;
     }
     for (const auto& f : c.value("stdout", nlohmann::json::array())) {
-      EXPECT_NE(stdout_text.find(f.get<std::string>()), std::string::npos) << "missing '" << f << "' in stdout: " << stdout_text;
+      EXPECT_NE(stdout_text.find(f.get<std::string>()), std::string::npos)
+          << "missing '" << f << "' in stdout: " << stdout_text;
     }
     for (const auto& f : c.value("stdout_forbid", nlohmann::json::array())) {
-      EXPECT_EQ(stdout_text.find(f.get<std::string>()), std::string::npos) << "unexpected '" << f << "' in stdout: " << stdout_text;
+      EXPECT_EQ(stdout_text.find(f.get<std::string>()), std::string::npos)
+          << "unexpected '" << f << "' in stdout: " << stdout_text;
     }
     if (c.contains("absent")) {
       EXPECT_FALSE(fs::exists(expand(c.at("absent"), in, out))) << "an output was written anyway";

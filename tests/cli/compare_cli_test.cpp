@@ -91,7 +91,8 @@ TEST(CompareCli, OffsetImageReportsKnownMetricsAndTheWorstPixel) {
 
 TEST(CompareCli, HeatmapFileIsWritten) {
   const std::string ref = write_exr("hm_ref", 20, 20, pattern);
-  const std::string test = write_exr("hm_test", 20, 20, [](int x, int y, int c) { return pattern(x, y, c) + (x == 3 ? 0.5f : 0.0f); });
+  const std::string test =
+      write_exr("hm_test", 20, 20, [](int x, int y, int c) { return pattern(x, y, c) + (x == 3 ? 0.5f : 0.0f); });
   const std::string heat = test::scratch_dir() + "/heat/out.png";
   fs::remove_all(test::scratch_dir() + "/heat");
   const nlohmann::json j = compare_json(test + " " + ref + " --heatmap " + heat);

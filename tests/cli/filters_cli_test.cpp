@@ -47,8 +47,9 @@ TEST(FiltersCli, SrgbDecodedTextureGetsTheDoubleTable) {
 TEST(FiltersCli, RipmapLookupReportsImagePairs) {
   std::string out, err;
   // Extents 8 x 2 texels of a 16 x 16 texture: image (3, 1) alone.
-  ASSERT_EQ(test::run(tracer("lookup " + ramp16() + " --filter ripmap --json"), &out, &err,
-                      "0.5 0.5 0.5 0 0 0.125\n"), 0) << err;
+  ASSERT_EQ(test::run(tracer("lookup " + ramp16() + " --filter ripmap --json"), &out, &err, "0.5 0.5 0.5 0 0 0.125\n"),
+            0)
+      << err;
   const auto j = nlohmann::json::parse(out);
   EXPECT_EQ(j["levels"], nlohmann::json::parse("[[3, 1, 1.0]]"));
 }
@@ -57,7 +58,9 @@ TEST(FiltersCli, EveryNewFilterIsSelectableByName) {
   for (const char* name : {"aniso", "ewa", "ripmap", "sat", "sat-tent", "reference"}) {
     std::string out, err;
     ASSERT_EQ(test::run(tracer("lookup " + ramp16() + " --filter " + name + " --max-aniso 4"), &out, &err,
-                        "0.3 0.6 0.1 0.02 -0.01 0.03\n"), 0) << name << ": " << err;
+                        "0.3 0.6 0.1 0.02 -0.01 0.03\n"),
+              0)
+        << name << ": " << err;
     EXPECT_FALSE(out.empty()) << name;
   }
 }

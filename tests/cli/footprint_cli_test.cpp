@@ -36,8 +36,8 @@ double frobenius_difference(const nlohmann::json& a, const nlohmann::json& b) {
 // longer axis) then agrees to 1e-6 / ln 2.
 TEST(FootprintCli, FiniteDifferenceAndAnalyticJacobianAgreeOnTheCheckerPlane) {
   std::string out, err;
-  ASSERT_EQ(test::run(test::tracer_command("footprint " + scene("checker-plane.json") + " --pixel 256 256 --json"), &out,
-                      &err),
+  ASSERT_EQ(test::run(test::tracer_command("footprint " + scene("checker-plane.json") + " --pixel 256 256 --json"),
+                      &out, &err),
             0)
       << err;
   const nlohmann::json j = nlohmann::json::parse(out);
@@ -75,8 +75,9 @@ TEST(FootprintCli, TextOutputShowsTheAnalyticAndTheFiniteDifferenceJacobian) {
 TEST(FootprintCli, PixelOutsideTheFilmIsAnError) {
   for (const char* pixel : {"512 0", "0 512", "-1 5"}) {
     std::string out, err;
-    EXPECT_NE(test::run(test::tracer_command("footprint " + scene("checker-plane.json") + " --pixel " + pixel), &out, &err),
-              0)
+    EXPECT_NE(
+        test::run(test::tracer_command("footprint " + scene("checker-plane.json") + " --pixel " + pixel), &out, &err),
+        0)
         << pixel;
     EXPECT_NE(err.find("--pixel"), std::string::npos) << err;
     EXPECT_NE(err.find("outside the 512x512 film"), std::string::npos) << err;
@@ -87,9 +88,10 @@ TEST(FootprintCli, PixelOutsideTheFilmIsAnError) {
                       &err),
             0);
   EXPECT_NE(err.find("outside the 4x4 film"), std::string::npos) << err;
-  EXPECT_NE(test::run(test::tracer_command("footprint " + scene("checker-plane.json") + " --pixel 1 1 --footprint cone"),
-                      &out, &err),
-            0);
+  EXPECT_NE(
+      test::run(test::tracer_command("footprint " + scene("checker-plane.json") + " --pixel 1 1 --footprint cone"),
+                &out, &err),
+      0);
   EXPECT_NE(err.find("unknown method 'cone'"), std::string::npos) << err;
 }
 

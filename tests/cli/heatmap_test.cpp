@@ -69,8 +69,8 @@ TEST(Heatmap, TextUsesTheBuiltInGlyphs) {
 TEST(Heatmap, PictureShowsTheMapAndAScaleBarFromZeroToMax) {
   const int w = 30, h = 40;
   std::vector<float> values(size_t(w) * size_t(h), 0.0f);
-  values[size_t(3) * w + 4] = 0.2f;   // the maximum
-  values[size_t(10) * w + 20] = 0.1f; // half of it
+  values[size_t(3) * w + 4] = 0.2f;    // the maximum
+  values[size_t(10) * w + 20] = 0.1f;  // half of it
   const OutputImage img = render_heatmap(values, w, h, 0.2);
   const HeatmapLayout l = heatmap_layout(w, h, heatmap_label(0.2));
   ASSERT_EQ(img.width, l.width);

@@ -41,7 +41,10 @@ TEST(ImportCli, GlbRendersFramedWithItsSamplerFilterOrTheOneAsked) {
 
 TEST(ImportCli, BrokenModelIsAClearError) {
   std::string err;
-  EXPECT_NE(render("/usr/share/assimp/models/glTF2/MissingBin/BoxTextured.gltf --res 8x8 -o " + test::scratch_dir() + "/x.exr", &err), 0);
+  EXPECT_NE(render("/usr/share/assimp/models/glTF2/MissingBin/BoxTextured.gltf --res 8x8 -o " + test::scratch_dir() +
+                       "/x.exr",
+                   &err),
+            0);
   EXPECT_NE(err.find("MissingBin/BoxTextured.gltf"), std::string::npos) << err;
 }
 

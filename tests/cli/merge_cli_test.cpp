@@ -44,7 +44,8 @@ std::vector<std::string> render_quarters(const std::string& tag, const std::stri
     parts.push_back(scratch(tag + "_" + std::to_string(i) + ".exr"));
     std::string err;
     EXPECT_EQ(tracer("render " + test::source_dir() + kScene + kFilm + extra + " --crop " + kQuarters[i] + " -o " +
-                         parts.back(), &err),
+                         parts.back(),
+                     &err),
               0)
         << err;
   }
@@ -96,8 +97,8 @@ TEST(MergeCli, ReferenceCropsMergeIntoTheFullReferenceAndBypassTheCache) {
   const std::string cache = scratch("refcache"), full = scratch("ref_full.exr"), merged = scratch("ref_merged.exr");
   fs::remove_all(cache);
   std::string err;
-  ASSERT_EQ(tracer("render " + test::source_dir() + kScene + kFilm + " --reference --spp 4 --no-cache -o " + full, &err),
-            0)
+  ASSERT_EQ(
+      tracer("render " + test::source_dir() + kScene + kFilm + " --reference --spp 4 --no-cache -o " + full, &err), 0)
       << err;
   const auto parts = render_quarters("ref", " --reference --spp 4 --ref-cache " + cache);
   EXPECT_FALSE(fs::exists(cache)) << "a crop wrote into the reference cache";
@@ -120,7 +121,8 @@ TEST(MergeCli, RefusesOverlappingWindows) {
   auto parts = render_quarters("ovl", kSpp);
   const std::string wide = scratch("ovl_wide.exr");
   std::string err;
-  ASSERT_EQ(tracer("render " + test::source_dir() + kScene + kFilm + kSpp + " --crop 0,0,20,11 -o " + wide, &err), 0) << err;
+  ASSERT_EQ(tracer("render " + test::source_dir() + kScene + kFilm + kSpp + " --crop 0,0,20,11 -o " + wide, &err), 0)
+      << err;
   parts[0] = wide;
   EXPECT_EQ(tracer("merge" + join(parts) + " -o " + scratch("ovl_out.exr"), &err), 1);
   EXPECT_NE(err.find(wide + " (window 0,0,20,11) and " + parts[1] + " (window 17,0,40,11) overlap in 17,0,20,11"),
@@ -133,21 +135,23 @@ TEST(MergeCli, RefusesPartsOfDifferentRenders) {
   struct Case {
     std::string options, field;
   };
-  for (const Case& c : {Case{" --spp 3", "tracer:spp is '2' in the first and '3' in the second"},
-                        Case{kSpp + " --seed 9", "tracer:seed is '1' in the first and '9' in the second"},
-                        Case{kSpp + " --filter ewa", "tracer:filter is 'trilinear' in the first and 'ewa' in the second"},
-                        Case{kSpp + " --footprint cones", "tracer:footprint is 'differentials' in the first and 'cones'"},
-                        Case{kSpp + " --reference", "tracer:reference is '0' in the first and '1' in the second"},
-                        Case{kSpp + " --samples centred", "tracer:samples is 'jittered' in the first and 'centred'"},
-                        Case{kSpp + " --texel-format half", "tracer:texel_format is 'float32' in the first and 'half'"},
-                        Case{kSpp + " --aov none", "tracer:channels is 'R,G,B,uv.u"}}) {
+  for (const Case& c :
+       {Case{" --spp 3", "tracer:spp is '2' in the first and '3' in the second"},
+        Case{kSpp + " --seed 9", "tracer:seed is '1' in the first and '9' in the second"},
+        Case{kSpp + " --filter ewa", "tracer:filter is 'trilinear' in the first and 'ewa' in the second"},
+        Case{kSpp + " --footprint cones", "tracer:footprint is 'differentials' in the first and 'cones'"},
+        Case{kSpp + " --reference", "tracer:reference is '0' in the first and '1' in the second"},
+        Case{kSpp + " --samples centred", "tracer:samples is 'jittered' in the first and 'centred'"},
+        Case{kSpp + " --texel-format half", "tracer:texel_format is 'float32' in the first and 'half'"},
+        Case{kSpp + " --aov none", "tracer:channels is 'R,G,B,uv.u"}}) {
     const std::string odd = scratch("mix_odd.exr");
     std::string err;
-    ASSERT_EQ(tracer("render " + test::source_dir() + kScene + kFilm + c.options + " --crop 23,11,40,24 -o " + odd, &err),
-              0)
+    ASSERT_EQ(
+        tracer("render " + test::source_dir() + kScene + kFilm + c.options + " --crop 23,11,40,24 -o " + odd, &err), 0)
         << err;
     EXPECT_EQ(tracer("merge" + join({parts[0], parts[1], parts[2], odd}) + " -o " + scratch("mix_out.exr"), &err), 1);
-    EXPECT_NE(err.find(parts[0] + " (window 0,0,17,11) and " + odd + " (window 23,11,40,24) are not parts of the same render"),
+    EXPECT_NE(err.find(parts[0] + " (window 0,0,17,11) and " + odd +
+                       " (window 23,11,40,24) are not parts of the same render"),
               std::string::npos)
         << c.options << ": " << err;
     EXPECT_NE(err.find(c.field), std::string::npos) << c.options << ": " << err;

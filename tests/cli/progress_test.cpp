@@ -50,7 +50,7 @@ TEST(Progress, DrawsCountPercentAndEndsTheLine) {
     p.advance(6);
     p.finish();
     p.finish();  // idempotent
-  }                // and the destructor adds nothing after finish
+  }              // and the destructor adds nothing after finish
   const std::string all = contents(f);
   EXPECT_NE(all.find("100%"), std::string::npos) << all;
   EXPECT_NE(all.find("8/8"), std::string::npos) << all;

@@ -19,14 +19,15 @@ namespace {
 
 // One field as text: ordinary numbers mostly, then the spellings strtod accepts for the extremes.
 std::string field(std::mt19937& rng) {
-  static const char* const odd[] = {"nan", "-nan", "inf", "-inf", "1e308", "-1e308", "1e999", "4e-320", "0", "-0",
-                                    "0x1p-1074", "1e-30"};
+  static const char* const odd[] = {"nan",   "-nan",   "inf", "-inf", "1e308",     "-1e308",
+                                    "1e999", "4e-320", "0",   "-0",   "0x1p-1074", "1e-30"};
   std::uniform_int_distribution<int> kind(0, 2 * int(std::size(odd)) - 1);
   const int k = kind(rng);
   if (k < int(std::size(odd))) return odd[k];
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", std::uniform_real_distribution<double>(-4.0, 4.0)(rng) *
-                                             std::pow(10.0, std::uniform_int_distribution<int>(-6, 2)(rng)));
+  std::snprintf(buf, sizeof buf, "%.6g",
+                std::uniform_real_distribution<double>(-4.0, 4.0)(rng) *
+                    std::pow(10.0, std::uniform_int_distribution<int>(-6, 2)(rng)));
   return buf;
 }
 

@@ -22,11 +22,13 @@ int render(const std::string& args, std::string* err) {
 }
 
 TEST(RenderCli, WritesExrWithAovsAndPngInOneRun) {
-  const std::string exr = test::scratch_dir() + "/render_default.exr", png = test::scratch_dir() + "/render_default.png";
+  const std::string exr = test::scratch_dir() + "/render_default.exr",
+                    png = test::scratch_dir() + "/render_default.png";
   fs::remove(exr);
   fs::remove(png);
   std::string err;
-  ASSERT_EQ(render(scene("default.json") + " --res 40x24 --spp 1 --threads 2 -o " + exr + " -o " + png, &err), 0) << err;
+  ASSERT_EQ(render(scene("default.json") + " --res 40x24 --spp 1 --threads 2 -o " + exr + " -o " + png, &err), 0)
+      << err;
   // The summary line names rays, the rate and the filter.
   EXPECT_NE(err.find("Mrays/s"), std::string::npos) << err;
   EXPECT_NE(err.find("filter trilinear"), std::string::npos) << err;
@@ -59,7 +61,8 @@ TEST(RenderCli, WritesExrWithAovsAndPngInOneRun) {
 TEST(RenderCli, AovListSelectsChannels) {
   const std::string exr = test::scratch_dir() + "/render_aov.exr";
   std::string err;
-  ASSERT_EQ(render(scene("checker-plane.json") + " --res 16x16 --aov depth,N --filter point -o " + exr, &err), 0) << err;
+  ASSERT_EQ(render(scene("checker-plane.json") + " --res 16x16 --aov depth,N --filter point -o " + exr, &err), 0)
+      << err;
   auto in = OIIO::ImageInput::open(exr);
   ASSERT_TRUE(in);
   EXPECT_EQ(in->spec().nchannels, 3 + 1 + 3);
@@ -130,12 +133,13 @@ TEST(RenderCli, TexelLayoutAndFormatOptions) {
   const std::string common = " --res 24x24 --spp 1 --aov none --filter trilinear -o ";
   std::string err;
   ASSERT_EQ(render(scene("zone-plate.json") + common + dir + "/zp-row.exr", &err), 0) << err;
-  ASSERT_EQ(render(scene("zone-plate.json") + common + dir + "/zp-tiled.exr --texel-layout tiled --texel-format half --stats " +
-                       dir + "/zp-tiled.json",
+  ASSERT_EQ(render(scene("zone-plate.json") + common + dir +
+                       "/zp-tiled.exr --texel-layout tiled --texel-format half --stats " + dir + "/zp-tiled.json",
                    &err),
             0)
       << err;
-  ASSERT_EQ(render(scene("zone-plate.json") + common + dir + "/zp-tiled-float.exr --texel-layout tiled", &err), 0) << err;
+  ASSERT_EQ(render(scene("zone-plate.json") + common + dir + "/zp-tiled-float.exr --texel-layout tiled", &err), 0)
+      << err;
   const auto row = exr_pixels(dir + "/zp-row.exr");
   ASSERT_FALSE(row.empty());
   EXPECT_EQ(row, exr_pixels(dir + "/zp-tiled-float.exr"));
@@ -154,11 +158,13 @@ TEST(RenderCli, TexelLayoutAndFormatOptions) {
 TEST(RenderCli, ReferenceIsCachedAndReused) {
   const std::string dir = test::scratch_dir() + "/refs-cli";
   fs::remove_all(dir);
-  const std::string args = scene("gltf-box-textured.json") + " --reference --spp 4 --res 16x16 --aov none --ref-cache " + dir;
+  const std::string args =
+      scene("gltf-box-textured.json") + " --reference --spp 4 --res 16x16 --aov none --ref-cache " + dir;
   std::string err;
   for (const char* run : {"first", "second", "forced"}) {
     const std::string extra = std::string(run) == "forced" ? " --no-cache" : "";
-    ASSERT_EQ(render(args + extra + " -o " + dir + "/" + run + ".exr --stats " + dir + "/" + run + ".json", &err), 0) << err;
+    ASSERT_EQ(render(args + extra + " -o " + dir + "/" + run + ".exr --stats " + dir + "/" + run + ".json", &err), 0)
+        << err;
   }
   auto cached = [&](const char* run) {
     return nlohmann::json::parse(std::ifstream(dir + "/" + run + ".json"))["cached"].get<bool>();

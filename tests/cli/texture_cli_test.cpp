@@ -61,7 +61,8 @@ TEST(TexinfoCli, TexelFormatScalesLevelBytesOnly) {
     for (size_t i = 0; i < j["structures"].size(); ++i) {
       const auto &s = j["structures"][i], &r = f32["structures"][i];
       const bool level = s["name"] == "pyramid" || s["name"] == "rip-map";
-      EXPECT_EQ(s["bytes"].get<size_t>(), level ? r["bytes"].get<size_t>() * size_t(bytes) / 16 : r["bytes"].get<size_t>())
+      EXPECT_EQ(s["bytes"].get<size_t>(),
+                level ? r["bytes"].get<size_t>() * size_t(bytes) / 16 : r["bytes"].get<size_t>())
           << name << " " << s["name"];
       if (level) {
         EXPECT_EQ(s["bytes_per_entry"], bytes);
@@ -113,10 +114,14 @@ TEST(LookupCli, WrapModesPerAxis) {
   std::string out, err;
   // u = -0.01 under clamp reads column 0 (black), under repeat column 253 (white square 15 starts at 240).
   ASSERT_EQ(test::run(tracer("lookup " + checker_png() + " --filter point --wrap clamp,repeat"), &out, &err,
-                      "-0.01 0.01 0 0 0 0\n"), 0) << err;
+                      "-0.01 0.01 0 0 0 0\n"),
+            0)
+      << err;
   EXPECT_EQ(out, "0 0 0 1\n");
   ASSERT_EQ(test::run(tracer("lookup " + checker_png() + " --filter point --wrap repeat"), &out, &err,
-                      "-0.01 0.01 0 0 0 0\n"), 0) << err;
+                      "-0.01 0.01 0 0 0 0\n"),
+            0)
+      << err;
   EXPECT_EQ(out, "1 1 1 1\n");
 }
 

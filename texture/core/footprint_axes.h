@@ -23,10 +23,10 @@
 namespace tt {
 
 struct FootprintAxes {
-  double major = 0.0;        // s1, level-0 texels; +inf when J is NaN or infinite
-  double minor = 0.0;        // s2 <= s1
-  double major2 = 0.0;       // s1^2 (the larger eigenvalue of M M^T, before its square root)
-  double det = 0.0;          // |det M| = s1 s2
+  double major = 0.0;              // s1, level-0 texels; +inf when J is NaN or infinite
+  double minor = 0.0;              // s2 <= s1
+  double major2 = 0.0;             // s1^2 (the larger eigenvalue of M M^T, before its square root)
+  double det = 0.0;                // |det M| = s1 s2
   glm::dvec2 major_dir{1.0, 0.0};  // unit vector in texel space (x right, y down the rows)
   bool finite() const { return std::isfinite(major); }
 };

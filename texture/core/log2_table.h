@@ -12,9 +12,9 @@
 namespace tt {
 
 struct Log2Table {
-  double inv_c[129];  // 1 / c_i, rounded once
-  double log2_c[129]; // log2 c_i, rounded once
-  double a[8];        // a[k] = (-1)^(k+1) / (k ln 2): log2(1 + r) = r (a1 + a2 r + ... + a7 r^6)
+  double inv_c[129];   // 1 / c_i, rounded once
+  double log2_c[129];  // log2 c_i, rounded once
+  double a[8];         // a[k] = (-1)^(k+1) / (k ln 2): log2(1 + r) = r (a1 + a2 r + ... + a7 r^6)
 };
 
 namespace detail {

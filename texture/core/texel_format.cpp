@@ -118,8 +118,8 @@ uint64_t encode_half(glm::vec4 t) {
 }
 
 uint32_t encode_srgb8(glm::vec4 t) {
-  return uint32_t(linear_to_srgb8(t.r)) | uint32_t(linear_to_srgb8(t.g)) << 8 |
-         uint32_t(linear_to_srgb8(t.b)) << 16 | uint32_t(linear_to_alpha8(t.a)) << 24;
+  return uint32_t(linear_to_srgb8(t.r)) | uint32_t(linear_to_srgb8(t.g)) << 8 | uint32_t(linear_to_srgb8(t.b)) << 16 |
+         uint32_t(linear_to_alpha8(t.a)) << 24;
 }
 
 glm::vec4 round_through(glm::vec4 t, TexelFormat format) {

@@ -50,8 +50,8 @@ uint16_t float_to_half(float f);
 // cost four mispredictions where normal and subnormal values mix.
 inline float half_to_float(uint16_t h) {
   const uint32_t sign = uint32_t(h & 0x8000u) << 16, mag = h & 0x7fffu;
-  uint32_t normal = (mag << 13) + 0x38000000u;  // exponent rebiased from 15 to 127
-  if (mag >= 0x7c00u) normal += 0x38000000u;     // inf / NaN: exponent 31 -> 255
+  uint32_t normal = (mag << 13) + 0x38000000u;       // exponent rebiased from 15 to 127
+  if (mag >= 0x7c00u) normal += 0x38000000u;         // inf / NaN: exponent 31 -> 255
   const float sub = float(int32_t(mag)) * 0x1p-24f;  // zero and subnormal: mant * 2^-24, exact and normal
   uint32_t sub_bits;
   std::memcpy(&sub_bits, &sub, 4);

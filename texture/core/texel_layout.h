@@ -31,8 +31,8 @@ inline constexpr uint8_t kMortonSpread[8] = {0, 1, 4, 5, 16, 17, 20, 21};
 // the odd Morton bits, x the tile column and the even ones; the low 2 * kTileShift bits of the two parts
 // are disjoint and above them the tile numbers add, so the sum is the tile's start plus the Morton offset.
 inline size_t tiled_row_part(int64_t y, int tiles_x) {
-  return (size_t(y >> kTileShift) * size_t(tiles_x) << (2 * kTileShift)) |
-         size_t(kMortonSpread[y & (kTileSide - 1)]) << 1;
+  return (size_t(y >> kTileShift) * size_t(tiles_x) << (2 * kTileShift)) | size_t(kMortonSpread[y & (kTileSide - 1)])
+                                                                               << 1;
 }
 inline size_t tiled_col_part(int64_t x) {
   return size_t(x >> kTileShift) << (2 * kTileShift) | size_t(kMortonSpread[x & (kTileSide - 1)]);

@@ -23,7 +23,10 @@ std::string_view to_string(Wrap w);
 inline int64_t wrap_index(int64_t i, int64_t n, Wrap w) {
   if (i >= 0 && i < n) return i;
   switch (w) {
-    case Wrap::Repeat: { int64_t r = i % n; return r < 0 ? r + n : r; }
+    case Wrap::Repeat: {
+      int64_t r = i % n;
+      return r < 0 ? r + n : r;
+    }
     case Wrap::Clamp: return i < 0 ? 0 : n - 1;
     case Wrap::Mirror: {
       int64_t p = i % (2 * n);
@@ -40,8 +43,8 @@ inline int64_t wrap_index(int64_t i, int64_t n, Wrap w) {
 // truncation to int64 and one comparison give it.
 inline double floor_exact(double x) {
   if (!(std::abs(x) < 4503599627370496.0)) return std::floor(x);  // integers already, inf, NaN
-  const double t = double(int64_t(x));  // towards zero
-  return t > x ? t - 1.0 : std::copysign(t, x);  // copysign: floor(-0.0) is -0.0
+  const double t = double(int64_t(x));                            // towards zero
+  return t > x ? t - 1.0 : std::copysign(t, x);                   // copysign: floor(-0.0) is -0.0
 }
 
 // Brings a texture coordinate into a range where texel arithmetic cannot overflow, without changing

@@ -48,7 +48,7 @@ class AnisoFilter final : public TextureFilter {
   TrilinearFilter trilinear_;
   int max_aniso_;
   static constexpr int kLog2Table = 1024;  // the command line's largest max_aniso; beyond it, libm's log2
-  std::vector<double> log2_n_;  // log2(n), n = 0 .. min(max_aniso_, kLog2Table) (entry 0 unused)
+  std::vector<double> log2_n_;             // log2(n), n = 0 .. min(max_aniso_, kLog2Table) (entry 0 unused)
 };
 
 }  // namespace tt

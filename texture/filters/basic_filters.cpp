@@ -23,14 +23,18 @@ Texel PointFilter::lookup(const Footprint& fp, LookupStats* stats) const {
 }
 
 MipNearestFilter::MipNearestFilter(TexturePtr tex, const FilterOptions& opt)
-    : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)), wrap_(opt.wrap) {}
+    : tex_(std::move(tex)),
+      pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)),
+      wrap_(opt.wrap) {}
 
 Texel MipNearestFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   const double lod = lod_from_width(footprint_width_texels(fp, tex_->width(), tex_->height()));
   const int top = pyramid_->levels() - 1;
   int level = 0;
-  if (lod >= double(top)) level = top;
-  else if (lod > 0.0) level = int(std::floor(lod + 0.5));
+  if (lod >= double(top))
+    level = top;
+  else if (lod > 0.0)
+    level = int(std::floor(lod + 0.5));
   if (stats) {
     stats->lod = lod;
     stats->add_level(level, 1.0);
@@ -96,7 +100,9 @@ simd::FastRead FastLevels::read(int width, int height) const {
 }
 
 BilinearFilter::BilinearFilter(TexturePtr tex, const FilterOptions& opt)
-    : tex_(std::move(tex)), wrap_(opt.wrap), fast_({&tex_->base()}, wrap_),
+    : tex_(std::move(tex)),
+      wrap_(opt.wrap),
+      fast_({&tex_->base()}, wrap_),
       read_(fast_.read(tex_->width(), tex_->height())) {}
 
 // The AVX2 read alone in lookup, the rest out of line: one function for both made the compiler save three
@@ -121,13 +127,17 @@ Texel BilinearFilter::lookup(const Footprint& fp, LookupStats* stats) const {
 }
 
 TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
-    : tex_(std::move(tex)), pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)),
-      wrap_(opt.wrap), fast_(levels_of(*pyramid_), wrap_), read_(fast_.read(tex_->width(), tex_->height())),
+    : tex_(std::move(tex)),
+      pyramid_(&tex_->pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)),
+      wrap_(opt.wrap),
+      fast_(levels_of(*pyramid_), wrap_),
+      read_(fast_.read(tex_->width(), tex_->height())),
       levels_(pyramid_->levels()) {}
 
 // at_lod's body, inlined into lookup as well: no call, argument moves or spill of the blend (trilinear
 // plane 29.5 -> 29.2 us per 1024).
-[[gnu::always_inline]] inline Texel TrilinearFilter::at_lod_inline(glm::dvec2 uv, double lod, LookupStats* stats) const {
+[[gnu::always_inline]] inline Texel TrilinearFilter::at_lod_inline(glm::dvec2 uv, double lod,
+                                                                   LookupStats* stats) const {
   // The counting mode needs every read through note_read, and statistics the general path's bookkeeping.
 #if TT_X86_KERNELS
   if (fast_.wide() && !stats && !detail::active_counter) [[likely]]
@@ -149,7 +159,8 @@ TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
 #if defined(__GNUC__) && !defined(__clang__)
 [[gnu::optimize("no-tree-slp-vectorize")]]
 #endif
-glm::dvec2 probe_point(glm::dvec2 uv, glm::dvec2 axis, int k, int n) {
+glm::dvec2
+probe_point(glm::dvec2 uv, glm::dvec2 axis, int k, int n) {
   const double s = (k + 0.5) / n - 0.5;
   return {uv.x + s * axis.x, uv.y + s * axis.y};
 }
@@ -185,7 +196,9 @@ glm::dvec4 TrilinearFilter::sum_along(glm::dvec2 uv, glm::dvec2 axis, int n, dou
   return sum;
 }
 
-Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const { return at_lod_inline(uv, lod, stats); }
+Texel TrilinearFilter::at_lod(glm::dvec2 uv, double lod, LookupStats* stats) const {
+  return at_lod_inline(uv, lod, stats);
+}
 
 // Out of line, so the fast path above keeps its registers to itself.
 [[gnu::noinline]] Texel TrilinearFilter::at_levels(const LevelBlend& b, glm::dvec2 reduced, LookupStats* stats) const {

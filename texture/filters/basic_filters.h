@@ -77,7 +77,7 @@ class BilinearFilter final : public TextureFilter {
 
   TexturePtr tex_;
   WrapMode wrap_;
-  FastLevels fast_;  // the base, when it takes the fast read
+  FastLevels fast_;        // the base, when it takes the fast read
   simd::FastRead read_{};  // fast_.read(), when fast_.wide()
 };
 
@@ -127,9 +127,9 @@ class TrilinearFilter final : public TextureFilter {
   TexturePtr tex_;
   const MipPyramid* pyramid_;
   WrapMode wrap_;
-  FastLevels fast_;  // every level, when they take the fast read
+  FastLevels fast_;        // every level, when they take the fast read
   simd::FastRead read_{};  // fast_.read(), when fast_.wide()
-  int levels_;  // pyramid_->levels(), kept (a division by sizeof(Image) a lookup)
+  int levels_;             // pyramid_->levels(), kept (a division by sizeof(Image) a lookup)
 };
 
 }  // namespace tt

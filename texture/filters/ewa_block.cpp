@@ -51,16 +51,24 @@ void combine_lanes(const float (&acc)[simd::kEwaBlockMax][4], const float (&wacc
 
 float ewa_block_edge(float exp2_scale) { return exp2_block(exp2_scale); }
 
-float ewa_block_weight(const simd::EwaBlockView& v, float r2) { return ewa_block_weight_impl(v.exp2_scale, v.edge, r2); }
+float ewa_block_weight(const simd::EwaBlockView& v, float r2) {
+  return ewa_block_weight_impl(v.exp2_scale, v.edge, r2);
+}
 
 void ewa_block_scalar(const simd::EwaBlockView& v, simd::EwaBlockSum& out) {
   // A box is n_outer lines of n_inner positions from the same start: the lines kernel's sums, the same
   // bits (a line of at most 8 positions is one chunk, its inside bits one byte).
   simd::EwaLine lines[simd::kEwaBlockMax];
   for (int o = 0; o < v.n_outer; ++o)
-    lines[o] = v.inner_offsets
-                   ? simd::EwaLine{v.texels + 4 * ptrdiff_t(v.outer_offsets[o]), 4, v.n_inner, v.d0, v.e0 + float(o), v.inner_offsets}
-                   : simd::EwaLine{v.texels + o * v.outer_stride, v.inner_stride, v.n_inner, v.d0, v.e0 + float(o), nullptr};
+    lines[o] =
+        v.inner_offsets
+            ? simd::EwaLine{v.texels + 4 * ptrdiff_t(v.outer_offsets[o]),
+                            4,
+                            v.n_inner,
+                            v.d0,
+                            v.e0 + float(o),
+                            v.inner_offsets}
+            : simd::EwaLine{v.texels + o * v.outer_stride, v.inner_stride, v.n_inner, v.d0, v.e0 + float(o), nullptr};
   simd::EwaLinesView lv{lines, v.n_outer, v.a, v.b, v.c, v.exp2_scale, v.edge, out.inside};
   ewa_lines_scalar(lv, out);
 }

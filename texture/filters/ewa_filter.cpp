@@ -20,7 +20,7 @@ EwaFilter::EwaFilter(TexturePtr tex, const FilterOptions& opt)
       radius2_(opt.ewa_radius > 0.0 ? opt.ewa_radius * opt.ewa_radius : 1.0),
       max_texels_(std::max(16, opt.ewa_max_texels)),
       exp2_scale_(float(-alpha_ * 1.4426950408889634)),  // log2(e)
-      edge_(ewa_block_edge(exp2_scale_)),  // weights fall to 0 at r = 1: no pop as a texel enters
+      edge_(ewa_block_edge(exp2_scale_)),                // weights fall to 0 at r = 1: no pop as a texel enters
       block_kernel_(ewa_block_kernel(active_simd_path())),
       lines_kernel_(ewa_lines_kernel(active_simd_path())) {
   for (int k = 0; k < pyramid_->levels(); ++k) {
@@ -31,7 +31,6 @@ EwaFilter::EwaFilter(TexturePtr tex, const FilterOptions& opt)
     parts_.push_back(img.format == TexelFormat::Float32 ? level_parts(img, wrap_) : std::nullopt);
   }
 }
-
 
 namespace {
 
@@ -171,7 +170,8 @@ void EwaFilter::block_sum(const Scan& s, simd::EwaBlockSum& r) const {
     return;
   for (int o = 0; o < n_outer; ++o)  // counting mode: the texels inside the ellipse, as the line scan notes them
     for (int k = 0; k < n_inner; ++k)
-      if (r.inside[o] >> k & 1) note_read(img.address(s.outer_part(s.o0 + o) + s.inner_part(s.i0 + k)), img.texel_bytes());
+      if (r.inside[o] >> k & 1)
+        note_read(img.address(s.outer_part(s.o0 + o) + s.inner_part(s.i0 + k)), img.texel_bytes());
 }
 
 bool EwaFilter::is_block(const Scan& s) {

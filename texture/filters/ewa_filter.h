@@ -83,7 +83,7 @@ class EwaFilter final : public TextureFilter {
     glm::dvec2 uv;
     double a, B, c, ci, co;
     int64_t n_inner, n_outer, o0, o1;
-    int64_t i0, i1;  // the ellipse's bounding box along the lines
+    int64_t i0, i1;     // the ellipse's bounding box along the lines
     double box_texels;  // texels in the bounding box (with the reconstruction term), for the cap
     Wrap wrap_inner, wrap_outer;
     bool by_columns;
@@ -124,7 +124,7 @@ class EwaFilter final : public TextureFilter {
   float edge_;
   EwaBlockKernel block_kernel_;
   EwaLinesKernel lines_kernel_;
-  std::vector<glm::dvec2> level_scale_;  // level k's size over level 0's, per axis
+  std::vector<glm::dvec2> level_scale_;           // level k's size over level 0's, per axis
   std::vector<std::optional<LevelParts>> parts_;  // per level: the tables of a float32 level
 };
 

@@ -48,8 +48,7 @@ class TextureFilter {
   // out[i] = lookup(fps[i]) for every i (within the bounds texture/batch/batch_lookup.h states), through
   // batch_plan(path) where the filter has one, else through lookup. No LookupStats. out.size() must equal
   // fps.size(), and `path` must be one the CPU has (else Error).
-  void lookup_batch(std::span<const Footprint> fps, std::span<Texel> out,
-                    SimdPath path = active_simd_path()) const;
+  void lookup_batch(std::span<const Footprint> fps, std::span<Texel> out, SimdPath path = active_simd_path()) const;
   // The plan lookup_batch follows for `path`, its decisions made once; nullptr where the filter has no
   // kernel for it (the default). Filters with SIMD kernels override this, in their own files.
   virtual std::unique_ptr<const BatchPlan> batch_plan(SimdPath path) const;

@@ -96,8 +96,8 @@ Texel OiioFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   OIIO::TextureOpt o = state_->opt;  // TextureOpt is mutated by the lookup
   float rgba[4] = {0, 0, 0, 0};
   auto* thread_info = state_->ts->get_perthread_info();
-  state_->ts->texture(state_->handle, thread_info, o, s, t, clampd(dx.x), clampd(dx.y), clampd(dy.x), clampd(dy.y),
-                      4, rgba);
+  state_->ts->texture(state_->handle, thread_info, o, s, t, clampd(dx.x), clampd(dx.y), clampd(dy.x), clampd(dy.y), 4,
+                      rgba);
   (void)stats;  // OIIO reports neither its levels nor its texel reads: lod stays NaN, levels empty
   Texel out(rgba[0], rgba[1], rgba[2], rgba[3]);
   for (int c = 0; c < 4; ++c)

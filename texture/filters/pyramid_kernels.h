@@ -33,9 +33,11 @@ const SimdKernels* simd_kernels(SimdPath path);
 // The levels a kernel reads; `ok` false: the kernels cannot read them.
 class LevelsView {
  public:
-  LevelsView(const Image& level0, WrapMode wrap);       // one level (bilinear)
+  LevelsView(const Image& level0, WrapMode wrap);        // one level (bilinear)
   LevelsView(const MipPyramid& pyramid, WrapMode wrap);  // every level (trilinear, aniso)
-  LevelsView(const LevelsView& other) : levels_(other.levels_), p_(other.p_), ok_(other.ok_) { p_.levels = levels_.data(); }
+  LevelsView(const LevelsView& other) : levels_(other.levels_), p_(other.p_), ok_(other.ok_) {
+    p_.levels = levels_.data();
+  }
   LevelsView& operator=(const LevelsView&) = delete;
 
   bool ok() const { return ok_; }

@@ -14,8 +14,8 @@ ReferenceFilter::ReferenceFilter(TexturePtr tex, const FilterOptions& opt)
       mean_(texel_mean(tex_->base())) {}
 
 Texel ReferenceFilter::lookup(const Footprint& fp, LookupStats* stats) const {
-  const bool finite = std::isfinite(fp.dx.x) && std::isfinite(fp.dx.y) && std::isfinite(fp.dy.x) &&
-                      std::isfinite(fp.dy.y);
+  const bool finite =
+      std::isfinite(fp.dx.x) && std::isfinite(fp.dx.y) && std::isfinite(fp.dy.x) && std::isfinite(fp.dy.y);
   if (stats) stats->add_level(0, 1.0);
   if (!finite) {
     if (stats) stats->lod = std::numeric_limits<double>::infinity();

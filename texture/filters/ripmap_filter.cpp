@@ -8,7 +8,9 @@
 namespace tt {
 
 RipMapFilter::RipMapFilter(TexturePtr tex, const FilterOptions& opt)
-    : tex_(std::move(tex)), wrap_(opt.wrap), ripmap_(std::make_unique<RipMap>(tex_->base(), opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)) {}
+    : tex_(std::move(tex)),
+      wrap_(opt.wrap),
+      ripmap_(std::make_unique<RipMap>(tex_->base(), opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format)) {}
 
 Texel RipMapFilter::lookup(const Footprint& fp, LookupStats* stats) const {
   const double eu = (std::abs(fp.dx.x) + std::abs(fp.dy.x)) * tex_->width();

@@ -28,7 +28,8 @@ inline Texel sample_nearest(const Image& img, glm::dvec2 uv, WrapMode wrap) {
   float tx = float(x - fx), ty = float(y - fy);
   const int64_t xs[2] = {wrap_index(x0, img.width, wrap.u), wrap_index(x0 + 1, img.width, wrap.u)};
   const int64_t ys[2] = {wrap_index(y0, img.height, wrap.v), wrap_index(y0 + 1, img.height, wrap.v)};
-  if (img.format != TexelFormat::Float32) [[unlikely]] return sample_bilinear_packed(img, xs[0], xs[1], ys[0], ys[1], tx, ty);
+  if (img.format != TexelFormat::Float32) [[unlikely]]
+    return sample_bilinear_packed(img, xs[0], xs[1], ys[0], ys[1], tx, ty);
   const Texel* p[4] = {nullptr, nullptr, nullptr, nullptr};  // a, b, c, d; null: black outside
   // Two column and two row parts instead of four indices (an outside -1 makes a part never used).
   const size_t cols[2] = {img.col_part(xs[0]), img.col_part(xs[1])};

@@ -10,7 +10,7 @@ namespace tt {
 namespace {
 
 constexpr uint32_t kMultiPartBit = 1u << 12;
-constexpr size_t kMaxNameLength = 255;     // with the long-names flag; 31 without
+constexpr size_t kMaxNameLength = 255;  // with the long-names flag; 31 without
 
 class Reader {
  public:
@@ -90,10 +90,10 @@ uint32_t le32(const std::string& v, size_t at) {
 // problem too.
 std::optional<std::string> value_problem(const std::string& type, const std::string& v) {
   static const std::map<std::string, size_t> fixed = {
-      {"box2i", 16}, {"box2f", 16}, {"compression", 1}, {"envmap", 1}, {"lineOrder", 1}, {"deepImageState", 1},
-      {"float", 4}, {"double", 8}, {"int", 4}, {"rational", 8}, {"timecode", 8}, {"keycode", 28},
-      {"tiledesc", 9}, {"v2i", 8}, {"v2f", 8}, {"v2d", 16}, {"v3i", 12}, {"v3f", 12}, {"v3d", 24},
-      {"m33f", 36}, {"m33d", 72}, {"m44f", 64}, {"m44d", 128}, {"chromaticities", 32}};
+      {"box2i", 16},   {"box2f", 16}, {"compression", 1}, {"envmap", 1},   {"lineOrder", 1}, {"deepImageState", 1},
+      {"float", 4},    {"double", 8}, {"int", 4},         {"rational", 8}, {"timecode", 8},  {"keycode", 28},
+      {"tiledesc", 9}, {"v2i", 8},    {"v2f", 8},         {"v2d", 16},     {"v3i", 12},      {"v3f", 12},
+      {"v3d", 24},     {"m33f", 36},  {"m33d", 72},       {"m44f", 64},    {"m44d", 128},    {"chromaticities", 32}};
   const std::string declared = " declares " + std::to_string(v.size()) + " bytes, ";
   if (auto it = fixed.find(type); it != fixed.end())
     return v.size() == it->second ? std::nullopt
@@ -102,7 +102,10 @@ std::optional<std::string> value_problem(const std::string& type, const std::str
     for (size_t at = 0;;) {
       const size_t end = v.find('\0', at);
       if (end == std::string::npos) return declared + "but its channel list has no end";
-      if (end == at) return end + 1 == v.size() ? std::nullopt : std::optional(declared + "but its channel list ends at byte " + std::to_string(end + 1));
+      if (end == at)
+        return end + 1 == v.size()
+                   ? std::nullopt
+                   : std::optional(declared + "but its channel list ends at byte " + std::to_string(end + 1));
       at = end + 1 + 16;
       if (at > v.size()) return declared + "but a channel entry runs past them";
     }
@@ -128,11 +131,12 @@ std::optional<std::string> walk_header(Reader& r, std::string name) {
     // The format's size is a signed 32-bit count; a negative one reads here as more than 2^31.
     const uint64_t left = r.remaining();
     if (size > left)
-      return "OpenEXR header attribute '" + printable(name) + "' (" + printable(type) + ") declares " + std::to_string(size) +
-             " bytes, but only " + std::to_string(left) + " remain in the file";
+      return "OpenEXR header attribute '" + printable(name) + "' (" + printable(type) + ") declares " +
+             std::to_string(size) + " bytes, but only " + std::to_string(left) + " remain in the file";
     std::string value;
     if (!r.bytes(value, size)) return "the OpenEXR header ends inside attribute '" + printable(name) + "'";
-    if (auto problem = value_problem(type, value)) return "OpenEXR header attribute '" + printable(name) + "' (" + printable(type) + ")" + *problem;
+    if (auto problem = value_problem(type, value))
+      return "OpenEXR header attribute '" + printable(name) + "' (" + printable(type) + ")" + *problem;
     if (!r.name(name)) return "the OpenEXR header ends inside an attribute name (or one is over 255 bytes)";
   }
   return std::nullopt;
@@ -196,15 +200,15 @@ std::optional<std::string> photoshop_problem(const std::string& d) {
   if (d.size() < 26) return where + " ends inside its IPTC block's header";
   const size_t size = be16(d, 24), end = 26 + size;
   if (end > d.size())
-    return "JPEG APP13 IPTC block declares " + std::to_string(size) + " bytes, but only " + std::to_string(d.size() - 26) +
-           " remain in the segment";
+    return "JPEG APP13 IPTC block declares " + std::to_string(size) + " bytes, but only " +
+           std::to_string(d.size() - 26) + " remain in the segment";
   for (size_t at = 26; at < end && uint8_t(d[at]) == 0x1C;) {
     if (at + 5 > end) return "JPEG APP13 IPTC block ends inside a dataset header at byte " + std::to_string(at - 26);
     const size_t length = be16(d, at + 3);
     if (at + 5 + length > end)
-      return "JPEG APP13 IPTC dataset " + std::to_string(uint8_t(d[at + 1])) + ":" + std::to_string(uint8_t(d[at + 2])) +
-             " declares " + std::to_string(length) + " bytes, but only " + std::to_string(end - at - 5) +
-             " remain in its block";
+      return "JPEG APP13 IPTC dataset " + std::to_string(uint8_t(d[at + 1])) + ":" +
+             std::to_string(uint8_t(d[at + 2])) + " declares " + std::to_string(length) + " bytes, but only " +
+             std::to_string(end - at - 5) + " remain in its block";
     at += 5 + length;
   }
   return std::nullopt;
@@ -220,7 +224,7 @@ std::optional<std::string> jpeg_problem(Reader& r) {
     if (!r.byte(lead) || lead != 0xFF) return std::nullopt;
     while (marker == 0xFF)  // fill bytes may come before a marker
       if (!r.byte(marker)) return std::nullopt;
-    if (marker == 0xD9 || marker == 0xDA) return std::nullopt;  // end of image, start of scan
+    if (marker == 0xD9 || marker == 0xDA) return std::nullopt;           // end of image, start of scan
     if (marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;  // no length
     uint16_t length = 0;
     if (!r.u16_big(length) || length < 2) return std::nullopt;

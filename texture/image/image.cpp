@@ -8,7 +8,8 @@ namespace tt {
 
 TexelRange texel_range(const Image& image) {
   TexelRange r;
-  const size_t slots = image.format == TexelFormat::Float32 ? image.texels.size() : image.packed.size() * 4 / image.texel_bytes();
+  const size_t slots =
+      image.format == TexelFormat::Float32 ? image.texels.size() : image.packed.size() * 4 / image.texel_bytes();
   if (slots == 0) return r;
   r.min = r.max = image.texel(0);
   for (size_t i = 0; i < slots; ++i) {
@@ -49,7 +50,8 @@ Image with_layout(const Image& src, TexelLayout layout) {
   const int64_t ph = layout == TexelLayout::Tiled ? int64_t(tiles_for(src.height)) * kTileSide : src.height;
   for (int64_t y = 0; y < ph; ++y)
     for (int64_t x = 0; x < pw; ++x)
-      out.texels[out.index(x, y)] = src.at(int(std::min<int64_t>(x, src.width - 1)), int(std::min<int64_t>(y, src.height - 1)));
+      out.texels[out.index(x, y)] =
+          src.at(int(std::min<int64_t>(x, src.width - 1)), int(std::min<int64_t>(y, src.height - 1)));
   return out;
 }
 

@@ -54,7 +54,8 @@ struct Image {
 
   // Storage slot i (an index() result) decoded to linear float32. Float32 images pay one predictable branch.
   Texel texel(size_t i) const {
-    if (format == TexelFormat::Float32) [[likely]] return texels[i];
+    if (format == TexelFormat::Float32) [[likely]]
+      return texels[i];
     return decode_packed(i);
   }
   Texel decode_packed(size_t i) const {
@@ -67,7 +68,8 @@ struct Image {
   }
   // Where slot i is stored and how many bytes it takes: what counting mode records for a read.
   const void* address(size_t i) const {
-    if (format == TexelFormat::Float32) [[likely]] return &texels[i];
+    if (format == TexelFormat::Float32) [[likely]]
+      return &texels[i];
     return &packed[format == TexelFormat::Half ? 2 * i : i];
   }
   size_t texel_bytes() const { return bytes_per_texel(format); }

@@ -11,13 +11,15 @@ namespace tt {
 std::vector<StructureInfo> describe_structures(const Texture& tex, const FilterOptions& opt) {
   std::vector<StructureInfo> out;
   const Image& base = tex.base();
-  out.push_back({"base", base.bytes(), base.texel_count(), "float32 x 4", {{base.width, base.height}}, 0.0, kBytesPerTexel});
+  out.push_back(
+      {"base", base.bytes(), base.texel_count(), "float32 x 4", {{base.width, base.height}}, 0.0, kBytesPerTexel});
 
   const MipPyramid& mip = tex.pyramid(opt.mip_filter, opt.wrap, opt.texel_layout, opt.texel_format);
   const std::string format_element = opt.texel_format == TexelFormat::Half    ? "half x 4"
                                      : opt.texel_format == TexelFormat::Srgb8 ? "srgb8 x 3 + alpha8"
                                                                               : "float32 x 4";
-  const std::string level_element = format_element + (opt.texel_layout == TexelLayout::Tiled ? ", 8x8 tiles (Morton inside)" : "");
+  const std::string level_element =
+      format_element + (opt.texel_layout == TexelLayout::Tiled ? ", 8x8 tiles (Morton inside)" : "");
   const size_t level_bytes = bytes_per_texel(opt.texel_format);
   StructureInfo p{"pyramid", mip.bytes(), mip.texel_count(), level_element, {}, mip.build_ms(), level_bytes};
   for (int i = 0; i < mip.levels(); ++i) p.images.emplace_back(mip.level(i).width, mip.level(i).height);

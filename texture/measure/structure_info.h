@@ -11,13 +11,13 @@
 namespace tt {
 
 struct StructureInfo {
-  std::string name;                           // "base", "pyramid", ...
+  std::string name;  // "base", "pyramid", ...
   size_t bytes = 0;
-  size_t texels = 0;                          // entries held (texels or table cells), all images
-  std::string element;                        // storage of one entry, e.g. "float32 x 4"
-  std::vector<std::pair<int, int>> images;    // width x height of each image, in order
-  double build_ms = 0.0;                      // wall time to build it (0 for the base, which is loaded)
-  size_t entry_bytes = 0;                     // bytes of one entry (a texel in the structure's format)
+  size_t texels = 0;                        // entries held (texels or table cells), all images
+  std::string element;                      // storage of one entry, e.g. "float32 x 4"
+  std::vector<std::pair<int, int>> images;  // width x height of each image, in order
+  double build_ms = 0.0;                    // wall time to build it (0 for the base, which is loaded)
+  size_t entry_bytes = 0;                   // bytes of one entry (a texel in the structure's format)
 };
 
 // Builds (or reuses) every structure of `tex` as the filters would with `opt` (its mip filter, wrap,

@@ -12,8 +12,8 @@
 // the table, wrapped, instead of copying them. The margin is for the coarsest levels, 1 or 2 texels wide,
 // whose EWA lines run over several periods (on the receding plane, the lines a copy was left with once the
 // range was [-n - 1, 2n]). For a black axis only the entries of [0, n) are parts (outside, wrap_index has
-// no texel; the entries there repeat the clamp's and must not be read). Trilinear's fast bilinear read: four loads from two pairs of adjacent
-// entries, no multiply, no Morton bits and no wrap compare.
+// no texel; the entries there repeat the clamp's and must not be read). Trilinear's fast bilinear read: four loads from
+// two pairs of adjacent entries, no multiply, no Morton bits and no wrap compare.
 //
 // Entries are 32-bit: a level of 2^32 slots or more has no tables (level_parts returns nothing).
 #include <cstdint>
@@ -28,7 +28,9 @@ inline constexpr int64_t kPartsMargin = 64;
 
 // The first index an axis of n texels tabulates, and whether positions first .. last are all tabulated.
 inline int64_t parts_first(int64_t n) { return -n - 1 - kPartsMargin; }
-inline bool parts_cover(int64_t first, int64_t last, int64_t n) { return first >= parts_first(n) && last <= 2 * n + kPartsMargin; }
+inline bool parts_cover(int64_t first, int64_t last, int64_t n) {
+  return first >= parts_first(n) && last <= 2 * n + kPartsMargin;
+}
 
 struct LevelParts {
   std::vector<uint32_t> rows;  // row(y) at rows[y - parts_first(H)]
@@ -44,7 +46,8 @@ inline std::optional<LevelParts> level_parts(const Image& img, WrapMode wrap) {
   const auto axis = [](int64_t n, Wrap w, auto part) {
     const Wrap tabulated = w == Wrap::Black ? Wrap::Clamp : w;
     std::vector<uint32_t> t;
-    for (int64_t i = parts_first(n); i <= 2 * n + kPartsMargin; ++i) t.push_back(uint32_t(part(wrap_index(i, n, tabulated))));
+    for (int64_t i = parts_first(n); i <= 2 * n + kPartsMargin; ++i)
+      t.push_back(uint32_t(part(wrap_index(i, n, tabulated))));
     return t;
   };
   LevelParts p;

@@ -60,12 +60,10 @@ double kernel_integral(MipFilter f, double a, double b) {
     }
     default: break;
   }
-  static constexpr double xg[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
-                                   -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
-                                   0.7966664774136267,  0.9602898564975363};
-  static constexpr double wg[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                                   0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                                   0.2223810344533745, 0.1012285362903763};
+  static constexpr double xg[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
+                                   0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
+  static constexpr double wg[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
+                                   0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
   auto gauss = [&](double lo, double hi) {
     const int pieces = std::max(1, int(std::ceil((hi - lo) * 8.0)));
     const double h = (hi - lo) / pieces;
@@ -122,8 +120,10 @@ std::vector<std::vector<ResampleTap>> resample_taps(MipFilter f, int n, int m, W
       const int64_t idx = wrap_index(s, n, wrap);
       // A texel reached twice (small n, wide kernel) gets one tap with the summed weight.
       auto same = std::find_if(out.begin(), out.end(), [&](const ResampleTap& t) { return t.index == int(idx); });
-      if (same != out.end()) same->weight += w;
-      else out.push_back({int(idx), w});
+      if (same != out.end())
+        same->weight += w;
+      else
+        out.push_back({int(idx), w});
     }
     if (renormalise && total != 0.0)
       for (ResampleTap& t : out) t.weight /= total;

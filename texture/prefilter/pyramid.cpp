@@ -60,7 +60,7 @@ MipPyramid::MipPyramid(const Image& base, MipFilter filter, WrapMode wrap, Texel
     prev = &coarser_.back();
   }
   if (layout != base.layout || format != base.format) {  // built in row-major float32, then reordered
-    base_copy_ = stored_as(base, layout, format);       // (the same bits) and rounded (format)
+    base_copy_ = stored_as(base, layout, format);        // (the same bits) and rounded (format)
     base_ = &base_copy_;
     for (Image& l : coarser_) l = stored_as(l, layout, format);
   }

@@ -17,7 +17,8 @@ RipMap::RipMap(const Image& base, MipFilter filter, WrapMode wrap, TexelLayout l
         images_[size_t(i)] = downsample(left, std::max(1, left.width / 2), left.height, filter, wrap);
       } else {
         const Image& up = image(i, j - 1);
-        images_[size_t(j) * size_t(nu_) + size_t(i)] = downsample(up, up.width, std::max(1, up.height / 2), filter, wrap);
+        images_[size_t(j) * size_t(nu_) + size_t(i)] =
+            downsample(up, up.width, std::max(1, up.height / 2), filter, wrap);
       }
     }
   if (layout != base.layout || format != base.format) {  // as MipPyramid: reordered, then rounded

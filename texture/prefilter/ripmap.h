@@ -31,7 +31,7 @@ class RipMap {
   }
 
   size_t texel_count() const;  // every image, R(0, 0) included
-  size_t bytes() const;  // storage, tile padding included
+  size_t bytes() const;        // storage, tile padding included
 
  private:
   const Image* base_;

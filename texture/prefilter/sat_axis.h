@@ -29,8 +29,8 @@
 namespace tt {
 
 struct AxisTerm {
-  int order;   // 1: P1, 2: P2
-  int index;   // node 0 .. n
+  int order;  // 1: P1, 2: P2
+  int index;  // node 0 .. n
   double coeff;
 };
 
@@ -103,9 +103,7 @@ inline void add_prefix1(AxisFunctional& f, double x, int n, Wrap w, double sign)
         inside1(f, x, n, sign);
       }
       return;
-    case Wrap::Black:
-      inside1(f, std::clamp(x, 0.0, double(n)), n, sign);
-      return;
+    case Wrap::Black: inside1(f, std::clamp(x, 0.0, double(n)), n, sign); return;
   }
 }
 

@@ -49,8 +49,10 @@ int to_segments(const AxisFunctional& f, Segment* out) {
   std::sort(t.begin(), t.begin() + n);
   int m = 0;  // merge equal nodes
   for (int k = 0; k < n; ++k) {
-    if (m > 0 && t[size_t(m - 1)].first == t[size_t(k)].first) t[size_t(m - 1)].second += t[size_t(k)].second;
-    else t[size_t(m++)] = t[size_t(k)];
+    if (m > 0 && t[size_t(m - 1)].first == t[size_t(k)].first)
+      t[size_t(m - 1)].second += t[size_t(k)].second;
+    else
+      t[size_t(m++)] = t[size_t(k)];
   }
   int s = 0, prev = 0;
   double tail = 0.0;
@@ -99,7 +101,8 @@ SummedAreaTable::SummedAreaTable(const Image& img, SatStorage storage)
       break;
     case SatStorage::Sum64:
       scale_ = 65535.0;
-      table_ = build<uint64_t>(img, [&](int x, int y, int c) { return uint64_t(std::lround(texel(x, y, c) * 65535.0)); });
+      table_ =
+          build<uint64_t>(img, [&](int x, int y, int c) { return uint64_t(std::lround(texel(x, y, c) * 65535.0)); });
       break;
     case SatStorage::Double:
       offset_ = texel_mean(img);
@@ -112,7 +115,7 @@ SummedAreaTable::SummedAreaTable(const Image& img, SatStorage storage)
 }
 
 glm::dvec4 SummedAreaTable::box_mean(double x1, double x2, double y1, double y2, WrapMode wrap,
-                                      long long* nodes) const {
+                                     long long* nodes) const {
   AxisFunctional fx, fy;
   add_prefix1(fx, x2, w_, wrap.u, 1.0);
   add_prefix1(fx, x1, w_, wrap.u, -1.0);

@@ -81,8 +81,8 @@ class SummedAreaTable {
  private:
   int w_, h_;
   SatStorage storage_;
-  double scale_ = 1.0;            // texel value = stored integer / scale_ (+ offset_)
-  glm::dvec4 offset_{0.0};        // the mean subtracted before summing (Double)
+  double scale_ = 1.0;      // texel value = stored integer / scale_ (+ offset_)
+  glm::dvec4 offset_{0.0};  // the mean subtracted before summing (Double)
   std::variant<PrefixTable<uint32_t>, PrefixTable<uint64_t>, PrefixTable<double>, PrefixTable<float>> table_;
 };
 

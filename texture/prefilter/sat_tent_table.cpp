@@ -35,16 +35,19 @@ TentTable::TentTable(const Image& img) : w_(img.width), h_(img.height), mean_(te
   std::vector<double> x1(nodes_x * size_t(h_)), x2(nodes_x * size_t(h_));
   for (int c = 0; c < 4; ++c) {
     for (int y = 0; y < h_; ++y)
-      prefix_pair(w_, [&](int k) { return double(img.at(k, y)[c]) - mean_[c]; }, &x1[size_t(y) * nodes_x],
-                  &x2[size_t(y) * nodes_x], 1);
+      prefix_pair(
+          w_, [&](int k) { return double(img.at(k, y)[c]) - mean_[c]; }, &x1[size_t(y) * nodes_x],
+          &x2[size_t(y) * nodes_x], 1);
     // Pass y over each node column: S_a1 and S_a2 from the order-a x prefix. Channel c of node (i, j)
     // sits at ((j * (W + 1)) + i) * 4 + c, so the column stride is (W + 1) * 4.
     const size_t stride = nodes_x * 4;
     for (int i = 0; i <= w_; ++i) {
-      prefix_pair(h_, [&](int k) { return x1[size_t(k) * nodes_x + size_t(i)]; }, &tables_[0].data[size_t(i) * 4 + size_t(c)],
-                  &tables_[1].data[size_t(i) * 4 + size_t(c)], stride);
-      prefix_pair(h_, [&](int k) { return x2[size_t(k) * nodes_x + size_t(i)]; }, &tables_[2].data[size_t(i) * 4 + size_t(c)],
-                  &tables_[3].data[size_t(i) * 4 + size_t(c)], stride);
+      prefix_pair(
+          h_, [&](int k) { return x1[size_t(k) * nodes_x + size_t(i)]; }, &tables_[0].data[size_t(i) * 4 + size_t(c)],
+          &tables_[1].data[size_t(i) * 4 + size_t(c)], stride);
+      prefix_pair(
+          h_, [&](int k) { return x2[size_t(k) * nodes_x + size_t(i)]; }, &tables_[2].data[size_t(i) * 4 + size_t(c)],
+          &tables_[3].data[size_t(i) * 4 + size_t(c)], stride);
     }
   }
 }

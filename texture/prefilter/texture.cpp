@@ -84,7 +84,8 @@ double load_bytes(const OIIO::ImageSpec& spec) {
   const double native = double(spec.pixel_bytes(true));
   double need = texels * (double(kBytesPerTexel) + 2.0 * native) + double(spec.width) * spec.nchannels * sizeof(float);
   if (spec.tile_width > 0)
-    need += round_up(spec.width, spec.tile_width) * std::max(spec.tile_height, 1) * std::max(spec.tile_depth, 1) * native;
+    need +=
+        round_up(spec.width, spec.tile_width) * std::max(spec.tile_height, 1) * std::max(spec.tile_depth, 1) * native;
   return need;
 }
 
@@ -111,16 +112,16 @@ TexturePtr load_texture(const std::string& path, ColorSpaceChoice color, size_t 
   }
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throw Error(path + ": texture has no texels (" + std::to_string(spec.width) + " x " +
-                std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) + " channels)");
+    throw Error(path + ": texture has no texels (" + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                ", " + std::to_string(spec.nchannels) + " channels)");
   if (spec.depth > 1 || spec.deep)
     throw Error(path + ": " + (spec.deep ? "a deep image" : std::to_string(spec.depth) + " slices deep (a volume)") +
                 " is not a texture; expected a flat 2D image");
   const int w = spec.width, h = spec.height, nc = spec.nchannels, used = std::min(nc, 4);
   const double need = load_bytes(spec);
   if (need > double(budget_bytes))
-    throw Error(path + ": texture of " + std::to_string(w) + " x " + std::to_string(h) + " x " +
-                std::to_string(nc) + " channels needs " + std::to_string(size_t(need / (1024 * 1024))) +
+    throw Error(path + ": texture of " + std::to_string(w) + " x " + std::to_string(h) + " x " + std::to_string(nc) +
+                " channels needs " + std::to_string(size_t(need / (1024 * 1024))) +
                 " MiB to load, more than the budget of " + std::to_string(budget_bytes / (1024 * 1024)) + " MiB");
   // Read in the file's own format, straight into this buffer: asked for float, OpenImageIO converts
   // through a scratch buffer of at least 64 MiB, and of 64 whole scanlines when they are wide, which no
@@ -135,15 +136,16 @@ TexturePtr load_texture(const std::string& path, ColorSpaceChoice color, size_t 
   info.source = path;
   info.channels = used;
   info.source_type = spec.format.c_str();
-  const bool srgb = color == ColorSpaceChoice::SRGB ||
-                    (color == ColorSpaceChoice::Auto && is_integer_format(spec.format));
+  const bool srgb =
+      color == ColorSpaceChoice::SRGB || (color == ColorSpaceChoice::Auto && is_integer_format(spec.format));
   info.color_space = srgb ? ColorSpace::SRGB : ColorSpace::Linear;
 
   Image base(w, h);
   std::vector<float> row(size_t(w) * size_t(nc));
   for (int y = 0; y < h; ++y) {
     if (!to_float_row(spec, native.data() + size_t(y) * native_row, row.data()))
-      throw Error(path + ": cannot decode texture: no conversion from " + std::string(spec.format.c_str()) + " to float");
+      throw Error(path + ": cannot decode texture: no conversion from " + std::string(spec.format.c_str()) +
+                  " to float");
     for (int x = 0; x < w; ++x) {
       Texel t = expand(&row[size_t(x) * size_t(nc)], used);
       if (srgb)

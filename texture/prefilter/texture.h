@@ -14,9 +14,9 @@
 namespace tt {
 
 struct TextureInfo {
-  std::string source;            // file path, or a description for generated textures
-  int channels = 4;              // channels in the source (1..4); storage always holds 4
-  std::string source_type = "float";  // "uint8", "uint16", "half", "float", ...
+  std::string source;                           // file path, or a description for generated textures
+  int channels = 4;                             // channels in the source (1..4); storage always holds 4
+  std::string source_type = "float";            // "uint8", "uint16", "half", "float", ...
   ColorSpace color_space = ColorSpace::Linear;  // how the source was encoded (storage is linear)
 };
 

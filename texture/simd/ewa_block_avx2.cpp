@@ -91,14 +91,15 @@ void block(const EwaBlockView& v, EwaBlockSum& out) {
     const __m256 w = _mm256_and_ps(_mm256_max_ps(_mm256_sub_ps(exp2_block(_mm256_mul_ps(x, scale)), edge), zero), in);
     wacc = _mm256_add_ps(wacc, w);
     count += __builtin_popcount(unsigned(bits));
-    const float* line = kAccess == kOffsets ? v.texels + 4 * ptrdiff_t(v.outer_offsets[o]) : v.texels + o * v.outer_stride;
+    const float* line =
+        kAccess == kOffsets ? v.texels + 4 * ptrdiff_t(v.outer_offsets[o]) : v.texels + o * v.outer_stride;
     for (int p = 0; p < kPairs; ++p) {
       const __m256i spread = _mm256_setr_epi32(2 * p, 2 * p, 2 * p, 2 * p, 2 * p + 1, 2 * p + 1, 2 * p + 1, 2 * p + 1);
       const bool second = p + 1 < kPairs || last_pair_full;
       const __m256 tex = kAccess == kOffsets ? load_pair_offsets(line, v.inner_offsets, 2 * p, second)
                                              : load_pair(line + 2 * p * step, step, second);
-      const __m256 prod = _mm256_and_ps(_mm256_mul_ps(_mm256_permutevar8x32_ps(w, spread), tex),
-                                        _mm256_permutevar8x32_ps(in, spread));
+      const __m256 prod =
+          _mm256_and_ps(_mm256_mul_ps(_mm256_permutevar8x32_ps(w, spread), tex), _mm256_permutevar8x32_ps(in, spread));
       acc[p] = _mm256_add_ps(acc[p], prod);
     }
   }
@@ -133,7 +134,8 @@ inline int lines_chunk(const tt::simd::EwaLinesView& v, const tt::simd::EwaLine&
                                   _mm256_cmp_ps(k, _mm256_set1_ps(float(line.count)), _CMP_LT_OQ));
   const __m256 x = _mm256_min_ps(_mm256_max_ps(r2, zero), one);
   const __m256 w = _mm256_and_ps(
-      _mm256_max_ps(_mm256_sub_ps(exp2_block(_mm256_mul_ps(x, _mm256_set1_ps(v.exp2_scale))), _mm256_set1_ps(v.edge)), zero),
+      _mm256_max_ps(_mm256_sub_ps(exp2_block(_mm256_mul_ps(x, _mm256_set1_ps(v.exp2_scale))), _mm256_set1_ps(v.edge)),
+                    zero),
       in);
   wacc = _mm256_add_ps(wacc, w);
   const int remaining = line.count - j < 8 ? line.count - j : 8;
@@ -144,8 +146,8 @@ inline int lines_chunk(const tt::simd::EwaLinesView& v, const tt::simd::EwaLine&
     const __m256i spread = _mm256_setr_epi32(2 * p, 2 * p, 2 * p, 2 * p, 2 * p + 1, 2 * p + 1, 2 * p + 1, 2 * p + 1);
     const __m256 tex = kOffsets ? load_pair_offsets(line.texels, line.offsets, j + 2 * p, 2 * p + 1 < remaining)
                                 : load_pair(first + 2 * p * step, step, 2 * p + 1 < remaining);
-    const __m256 prod = _mm256_and_ps(_mm256_mul_ps(_mm256_permutevar8x32_ps(w, spread), tex),
-                                      _mm256_permutevar8x32_ps(in, spread));
+    const __m256 prod =
+        _mm256_and_ps(_mm256_mul_ps(_mm256_permutevar8x32_ps(w, spread), tex), _mm256_permutevar8x32_ps(in, spread));
     acc[p] = _mm256_add_ps(acc[p], prod);
   }
   return _mm256_movemask_ps(in);
@@ -175,7 +177,6 @@ void ewa_lines_avx2(const EwaLinesView& v, EwaBlockSum& out) {
   const __m256 s = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(acc[0], acc[1]), acc[2]), acc[3]);
   finish(s, wacc, count, out);
 }
-
 
 void ewa_block_avx2(const EwaBlockView& v, EwaBlockSum& out) {
   if (v.inner_offsets) return block_any<kOffsets>(v, out);

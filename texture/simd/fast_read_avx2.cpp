@@ -138,7 +138,9 @@ TexelBits bilinear_read_avx2(const FastRead& r, const double* uv) {
   return bits(bilinear_fast(r.levels[0], reduce(r, _mm_loadu_pd(uv))));
 }
 
-TexelBits trilinear_read_avx2(const FastRead& r, const double* fp) { return bits(at_blend(r, fp, footprint_blend(r, fp))); }
+TexelBits trilinear_read_avx2(const FastRead& r, const double* fp) {
+  return bits(at_blend(r, fp, footprint_blend(r, fp)));
+}
 
 TexelBits trilinear_at_lod_read_avx2(const FastRead& r, const double* uv, double lod) {
   return bits(at_blend(r, uv, blend(lod, r.count)));
@@ -167,7 +169,8 @@ void trilinear_sum_along_avx2(const FastRead& r, const double* uv, const double*
   }
   if (k < n) {
     const double s = (k + 0.5) / n - 0.5;
-    const __m128d p = _mm_add_pd(_mm256_castpd256_pd128(centre), _mm_mul_pd(_mm256_castpd256_pd128(along), _mm_set1_pd(s)));
+    const __m128d p =
+        _mm_add_pd(_mm256_castpd256_pd128(centre), _mm_mul_pd(_mm256_castpd256_pd128(along), _mm_set1_pd(s)));
     const __m128d reduced = reduce(r, p);
     __m128 v = bilinear_fast(fine, reduced);
     if (blends) v = lerp(v, bilinear_fast(coarse, reduced), _mm256_castps256_ps128(t));

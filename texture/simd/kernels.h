@@ -25,10 +25,10 @@ struct LevelView {
 // A MIP pyramid's levels, finest first (a single level for the bilinear filter).
 struct PyramidView {
   const LevelView* levels;
-  int32_t count;   // 1 .. 32
-  int32_t width;   // level 0; level k must be max(1, width >> k) x max(1, height >> k), as MipPyramid builds
+  int32_t count;  // 1 .. 32
+  int32_t width;  // level 0; level k must be max(1, width >> k) x max(1, height >> k), as MipPyramid builds
   int32_t height;
-  int32_t tiled;   // 0: every level row-major; 1: every level in 8 x 8 Morton tiles (trilinear kernels only)
+  int32_t tiled;  // 0: every level row-major; 1: every level in 8 x 8 Morton tiles (trilinear kernels only)
 };
 
 // Trilinear from whole footprints: `fps` holds n footprints of 6 doubles each (uv, dx, dy: the layout of
@@ -56,15 +56,15 @@ struct SatView {
   int32_t kind;       // 0: uint32, 1: uint64 (every entry below 2^52), 2: double
   int32_t width;      // texels
   int32_t height;
-  double scale;       // value = node / scale + offset
+  double scale;  // value = node / scale + offset
   double offset[4];
 };
 
 // Box means over [x1, x2] x [y1, y2] (texel units, inside [0, width] x [0, height], non-empty): the
 // table bilinearly interpolated at the four corners (exact for piecewise-constant texels), 4 channels in
 // one 256-bit vector. One kernel serves the avx2 and avx512 paths.
-void sat_boxes_avx2(const SatView& t, const double* x1, const double* x2, const double* y1, const double* y2,
-                    size_t n, float* out);
+void sat_boxes_avx2(const SatView& t, const double* x1, const double* x2, const double* y1, const double* y2, size_t n,
+                    float* out);
 
 // EWA's small-ellipse block (texture/filters/ewa_block.h): Gaussian-weighted sums over a box of at most
 // kEwaBlockMax x kEwaBlockMax texels. The AVX2 kernel and the scalar one (texture/filters/ewa_block.cpp) round
@@ -72,15 +72,15 @@ void sat_boxes_avx2(const SatView& t, const double* x1, const double* x2, const 
 inline constexpr int kEwaBlockMax = 8;
 
 struct EwaBlockView {
-  const float* texels;      // the box's first texel (line 0, position 0), 4 floats
-  ptrdiff_t inner_stride;   // floats from a texel to the next along a line
-  ptrdiff_t outer_stride;   // floats from a line to the next
-  int32_t n_inner;          // texels a line, 1 .. kEwaBlockMax
-  int32_t n_outer;          // lines, 1 .. kEwaBlockMax
+  const float* texels;     // the box's first texel (line 0, position 0), 4 floats
+  ptrdiff_t inner_stride;  // floats from a texel to the next along a line
+  ptrdiff_t outer_stride;  // floats from a line to the next
+  int32_t n_inner;         // texels a line, 1 .. kEwaBlockMax
+  int32_t n_outer;         // lines, 1 .. kEwaBlockMax
   // r^2 at position k of line o: (a d + b e) d + c e^2, d = d0 + k, e = e0 + o (offsets from the centre)
   float a, b, c, d0, e0;
-  float exp2_scale;         // -alpha log2(e): exp(-alpha r^2) = 2^(exp2_scale r^2)
-  float edge;               // exp(-alpha) as the kernels compute it (ewa_block_edge), subtracted: w(1) = 0
+  float exp2_scale;  // -alpha log2(e): exp(-alpha r^2) = 2^(exp2_scale r^2)
+  float edge;        // exp(-alpha) as the kernels compute it (ewa_block_edge), subtracted: w(1) = 0
   // Null, or texel (o, k) at texels + 4 (outer_offsets[o] + inner_offsets[k]), the strides unused: a tiled
   // level read in place through its part tables (texture/prefilter/level_parts.h). Both or neither.
   const uint32_t* inner_offsets = nullptr;
@@ -89,15 +89,15 @@ struct EwaBlockView {
 
 // The weight's 2^f polynomial (texture/filters/ewa_block.h), constant term first, and the shift that rounds a
 // float to an integer.
-inline constexpr float kExp2Poly[6] = {1.0000001192092896f, 0.6931469440460205f, 0.24022121727466583f,
+inline constexpr float kExp2Poly[6] = {1.0000001192092896f,  0.6931469440460205f,   0.24022121727466583f,
                                        0.05550742521882057f, 0.009675459936261177f, 0.0013266970636323094f};
 inline constexpr float kExp2Shift = 12582912.0f;  // 1.5 * 2^23
 
 struct EwaBlockSum {
-  float sum[4];                    // sum of w * texel over the texels with r^2 <= 1
-  float wsum;                      // sum of their weights
-  int32_t count;                   // how many
-  uint8_t inside[kEwaBlockMax];    // per line (the first n_outer), bit k: position k has r^2 <= 1
+  float sum[4];                  // sum of w * texel over the texels with r^2 <= 1
+  float wsum;                    // sum of their weights
+  int32_t count;                 // how many
+  uint8_t inside[kEwaBlockMax];  // per line (the first n_outer), bit k: position k has r^2 <= 1
 };
 
 void ewa_block_avx2(const EwaBlockView& v, EwaBlockSum& out);
@@ -123,9 +123,9 @@ inline const float* ewa_texel(const EwaLine& line, int k) {
 struct EwaLinesView {
   const EwaLine* lines;
   int32_t n_lines;
-  float a, b, c;              // r^2 = (a d + b e) d + c e^2
-  float exp2_scale, edge;     // as EwaBlockView's
-  uint8_t* inside;            // null, or (count + 7) / 8 bytes a line, consecutive: bit k of byte j is position 8 j + k
+  float a, b, c;           // r^2 = (a d + b e) d + c e^2
+  float exp2_scale, edge;  // as EwaBlockView's
+  uint8_t* inside;         // null, or (count + 7) / 8 bytes a line, consecutive: bit k of byte j is position 8 j + k
 };
 
 void ewa_lines_avx2(const EwaLinesView& v, EwaBlockSum& out);  // out.inside is not written

@@ -30,8 +30,12 @@ __m256d u64_to_double(__m256i x) {
 __m256d node(const tt::simd::SatView& t, int i, int j) {
   const size_t at = (size_t(j) * size_t(t.width + 1) + size_t(i)) * 4;
   switch (t.kind) {
-    case 0: return u64_to_double(_mm256_cvtepu32_epi64(_mm_loadu_si128(reinterpret_cast<const __m128i*>(static_cast<const uint32_t*>(t.nodes) + at))));
-    case 1: return u64_to_double(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(static_cast<const uint64_t*>(t.nodes) + at)));
+    case 0:
+      return u64_to_double(_mm256_cvtepu32_epi64(
+          _mm_loadu_si128(reinterpret_cast<const __m128i*>(static_cast<const uint32_t*>(t.nodes) + at))));
+    case 1:
+      return u64_to_double(
+          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(static_cast<const uint64_t*>(t.nodes) + at)));
     default: return _mm256_loadu_pd(static_cast<const double*>(t.nodes) + at);
   }
 }
@@ -62,8 +66,8 @@ __m256d prefix(const tt::simd::SatView& t, double x, double y) {
 
 namespace tt::simd {
 
-void sat_boxes_avx2(const SatView& t, const double* x1, const double* x2, const double* y1, const double* y2,
-                    size_t n, float* out) {
+void sat_boxes_avx2(const SatView& t, const double* x1, const double* x2, const double* y1, const double* y2, size_t n,
+                    float* out) {
   const __m256d offset = _mm256_loadu_pd(t.offset), inv_scale = _mm256_set1_pd(1.0 / t.scale);
   for (size_t k = 0; k < n; ++k) {
     const __m256d sum = _mm256_add_pd(_mm256_sub_pd(prefix(t, x2[k], y2[k]), prefix(t, x1[k], y2[k])),

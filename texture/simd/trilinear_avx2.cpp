@@ -34,7 +34,9 @@ struct V {
   static D max(D a, D b) { return _mm256_max_pd(a, b); }
   static D floor(D a) { return _mm256_round_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
   template <int P>
-  static M cmp(D a, D b) { return _mm256_cmp_pd(a, b, P); }
+  static M cmp(D a, D b) {
+    return _mm256_cmp_pd(a, b, P);
+  }
   static M or_m(M a, M b) { return _mm256_or_pd(a, b); }
   static D select(M m, D a, D b) { return _mm256_blendv_pd(b, a, m); }  // m ? a : b
   static F cvt_d_f(D a) { return _mm256_cvtpd_ps(a); }
@@ -53,9 +55,13 @@ struct V {
   static I srlv_i(I a, I count) { return _mm_srlv_epi32(a, count); }
   static I or_i(I a, I b) { return _mm_or_si128(a, b); }
   template <int k>
-  static I slli_i(I a) { return _mm_slli_epi32(a, k); }
+  static I slli_i(I a) {
+    return _mm_slli_epi32(a, k);
+  }
   template <int k>
-  static I srli_i(I a) { return _mm_srli_epi32(a, k); }
+  static I srli_i(I a) {
+    return _mm_srli_epi32(a, k);
+  }
   // The low three bits of each lane spread to the even positions (0b cba -> 0b 0c0b0a), by a table
   // look-up across lanes (vpermd reads only those bits of the index).
   static I spread3_i(I a) {
@@ -71,7 +77,9 @@ struct V {
   static Q and_q(Q a, Q b) { return _mm256_and_si256(a, b); }
   static Q or_q(Q a, Q b) { return _mm256_or_si256(a, b); }
   template <int k>
-  static Q srli_q(Q a) { return _mm256_srli_epi64(a, k); }
+  static Q srli_q(Q a) {
+    return _mm256_srli_epi64(a, k);
+  }
   static Q add_q(Q a, Q b) { return _mm256_add_epi64(a, b); }
   static D gather(const double* table, Q i) { return _mm256_i64gather_pd(table, i, 8); }  // table[i] lane by lane
 };

@@ -34,7 +34,9 @@ struct V {
   static D max(D a, D b) { return _mm512_max_pd(a, b); }
   static D floor(D a) { return _mm512_roundscale_pd(a, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
   template <int P>
-  static M cmp(D a, D b) { return _mm512_cmp_pd_mask(a, b, P); }
+  static M cmp(D a, D b) {
+    return _mm512_cmp_pd_mask(a, b, P);
+  }
   static M or_m(M a, M b) { return M(a | b); }
   static D select(M m, D a, D b) { return _mm512_mask_blend_pd(m, b, a); }  // m ? a : b
   static F cvt_d_f(D a) { return _mm512_cvtpd_ps(a); }
@@ -53,14 +55,16 @@ struct V {
   static I srlv_i(I a, I count) { return _mm256_srlv_epi32(a, count); }
   static I or_i(I a, I b) { return _mm256_or_si256(a, b); }
   template <int k>
-  static I slli_i(I a) { return _mm256_slli_epi32(a, k); }
+  static I slli_i(I a) {
+    return _mm256_slli_epi32(a, k);
+  }
   template <int k>
-  static I srli_i(I a) { return _mm256_srli_epi32(a, k); }
+  static I srli_i(I a) {
+    return _mm256_srli_epi32(a, k);
+  }
   // The low three bits of each lane spread to the even positions (0b cba -> 0b 0c0b0a), by a table
   // look-up across lanes (vpermd reads only those bits of the index).
-  static I spread3_i(I a) {
-    return _mm256_permutevar8x32_epi32(_mm256_setr_epi32(0, 1, 4, 5, 16, 17, 20, 21), a);
-  }
+  static I spread3_i(I a) { return _mm256_permutevar8x32_epi32(_mm256_setr_epi32(0, 1, 4, 5, 16, 17, 20, 21), a); }
   static I max_i(I a, I b) { return _mm256_max_epi32(a, b); }
   static void store_i(int32_t* p, I a) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), a); }
 
@@ -70,7 +74,9 @@ struct V {
   static Q and_q(Q a, Q b) { return _mm512_and_si512(a, b); }
   static Q or_q(Q a, Q b) { return _mm512_or_si512(a, b); }
   template <int k>
-  static Q srli_q(Q a) { return _mm512_srli_epi64(a, k); }
+  static Q srli_q(Q a) {
+    return _mm512_srli_epi64(a, k);
+  }
   static Q add_q(Q a, Q b) { return _mm512_add_epi64(a, b); }
   static D gather(const double* table, Q i) { return _mm512_i64gather_pd(i, table, 8); }  // table[i] lane by lane
 };

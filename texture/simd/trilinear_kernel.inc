@@ -42,7 +42,8 @@ I tiled_row(I y, I tiles_x) {
 }
 
 // One level's bilinear set-up: texel indices (repeat wrap) and weights, into slot `which` of the block.
-[[gnu::always_inline]] inline void bilinear_setup(const tt::simd::PyramidView& p, D ru, D rv, I level, Block& b, int which, int o) {
+[[gnu::always_inline]] inline void bilinear_setup(const tt::simd::PyramidView& p, D ru, D rv, I level, Block& b,
+                                                  int which, int o) {
   // Level k is max(1, W >> k) x max(1, H >> k) (pyramid.h; batch_lookup.cpp checks it before calling).
   const I one = V::set1_i(1);
   const I w = V::max_i(V::srlv_i(V::set1_i(p.width), level), one);
@@ -242,7 +243,8 @@ void footprint_block(const tt::simd::PyramidView& p, double top_w2, const double
   for (int o = 0; o < kBlock; o += V::kLanes) {
     // One level (the bilinear filter's view): every lod reads level 0 alone, so none is computed.
     const D lod = p.count == 1 ? V::set1(0.0)
-                               : lod_from_axes(p, top_w2, V::load(f[2] + o), V::load(f[3] + o), V::load(f[4] + o), V::load(f[5] + o));
+                               : lod_from_axes(p, top_w2, V::load(f[2] + o), V::load(f[3] + o), V::load(f[4] + o),
+                                               V::load(f[5] + o));
     setup_lanes(p, V::load(f[0] + o), V::load(f[1] + o), lod, b, o);
   }
   finish(p, b, m, out);
@@ -289,8 +291,7 @@ void fields(const tt::simd::PyramidView& p, const tt::simd::FootprintFields& fps
   footprint_block(p, top_w2, f, m, b, out + 4 * i);
 }
 
-void at_lod(const tt::simd::PyramidView& p, const double* u, const double* v, const double* lod, size_t n,
-            float* out) {
+void at_lod(const tt::simd::PyramidView& p, const double* u, const double* v, const double* lod, size_t n, float* out) {
   Block b;
   alignas(64) double pad[3][kBlock];
   for (size_t i = 0; i < n; i += kBlock) {

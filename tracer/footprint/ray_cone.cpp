@@ -7,10 +7,14 @@
 namespace tt {
 
 bool parse_footprint_method(const std::string& name, FootprintMethod* out) {
-  if (name == "differentials") *out = FootprintMethod::Differentials;
-  else if (name == "cones") *out = FootprintMethod::Cones;
-  else if (name == "cones-aniso") *out = FootprintMethod::ConesAniso;
-  else return false;
+  if (name == "differentials")
+    *out = FootprintMethod::Differentials;
+  else if (name == "cones")
+    *out = FootprintMethod::Cones;
+  else if (name == "cones-aniso")
+    *out = FootprintMethod::ConesAniso;
+  else
+    return false;
   return true;
 }
 

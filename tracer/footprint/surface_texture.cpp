@@ -20,7 +20,10 @@ bool is_identity(const UvTransform& t) {
 class FilteredImage final : public SurfaceTexture {
  public:
   FilteredImage(const TextureDesc& desc, TexturePtr tex, const SurfaceTextureOptions& o)
-      : uv_(desc.uv), identity_(is_identity(desc.uv)), w_(tex->width()), h_(tex->height()),
+      : uv_(desc.uv),
+        identity_(is_identity(desc.uv)),
+        w_(tex->width()),
+        h_(tex->height()),
         base_bytes_(tex->base().bytes()) {
     FilterOptions opt = o.filtering;
     opt.wrap = desc.wrap;

@@ -89,8 +89,8 @@ RayDifferential Camera::generate(double x, double y, double lx, double ly) const
   return rd;
 }
 
-void Camera::generate_lanes(const double* x, const double* y, const double* lx, const double* ly, int n,
-                            double scale, RayLanes& out) const {
+void Camera::generate_lanes(const double* x, const double* y, const double* lx, const double* ly, int n, double scale,
+                            RayLanes& out) const {
   if (type_ != CameraDesc::Type::Perspective || lens_radius_ > 0.0) {
     for (int i = 0; i < n; ++i) {
       RayDifferential r = generate(x[i], y[i], lx[i], ly[i]);

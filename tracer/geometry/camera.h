@@ -50,7 +50,7 @@ class Camera {
  private:
   CameraDesc::Type type_;
   glm::dvec3 eye_, forward_, right_, up_;
-  double half_h_ = 1.0;       // tan(fov/2) or ortho_height / 2
+  double half_h_ = 1.0;  // tan(fov/2) or ortho_height / 2
   double aspect_ = 1.0;
   double two_over_w_ = 1.0, two_over_h_ = 1.0;  // 2 / width, 2 / height: the film-to-screen scale
   double lens_radius_ = 0.0;

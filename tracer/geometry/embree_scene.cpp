@@ -129,7 +129,8 @@ RTCRayHit make_rayhit(const Ray& ray, float tnear) {
 
 EmbreeScene::EmbreeScene(const SceneDescription& scene) {
   device_ = rtcNewDevice(nullptr);
-  if (!device_) throw Error("Embree: cannot create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+  if (!device_)
+    throw Error("Embree: cannot create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
   scene_ = rtcNewScene(device_);
   // Embree emulates a packet wider than the CPU's vectors, which is slower than the native width
   // (bench/render_bench.cpp, BM_RawIntersect8 / 16 measure both). The width follows the SIMD path, so
@@ -223,8 +224,8 @@ EmbreeScene::~EmbreeScene() {
 
 void EmbreeScene::add_mesh(Mesh m) {
   RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                        3 * sizeof(float), m.positions.size()));
+  auto* v = static_cast<float*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.positions.size()));
   for (size_t i = 0; i < m.positions.size(); ++i) {
     v[3 * i] = float(m.positions[i].x);
     v[3 * i + 1] = float(m.positions[i].y);
@@ -303,8 +304,8 @@ EmbreeScene::TriangleBasis EmbreeScene::triangle_basis(const Mesh& m, unsigned p
   return tb;
 }
 
-void EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, const TriangleBasis& tb, double t, double b1,
-                                 double b2, const Ray& ray, SurfaceHit& hit) const {
+void EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, const TriangleBasis& tb, double t, double b1, double b2,
+                                 const Ray& ray, SurfaceHit& hit) const {
   const uint32_t i0 = m.indices[3 * prim], i1 = m.indices[3 * prim + 1], i2 = m.indices[3 * prim + 2];
   const double b0 = 1.0 - b1 - b2;
   hit.t = t;
@@ -313,7 +314,7 @@ void EmbreeScene::triangle_frame(const Mesh& m, unsigned prim, const TriangleBas
   hit.material = m.material;
   hit.ng = tb.ng;
   glm::dvec3 N = hit.ng, dN1{0.0}, dN2{0.0};  // interpolated normal and its change along p0->p1, p0->p2
-  if (!tb.flat && !m.normals.empty()) {  // (flat: dN1 = dN2 = +0, as the differences are)
+  if (!tb.flat && !m.normals.empty()) {       // (flat: dN1 = dN2 = +0, as the differences are)
     const glm::dvec3 &n0 = m.normals[i0], &n1 = m.normals[i1], &n2 = m.normals[i2];
     glm::dvec3 Ni = b0 * n0 + b1 * n1 + b2 * n2;
     if (glm::dot(Ni, Ni) > 0.0) {
@@ -532,7 +533,8 @@ void EmbreeScene::intersect_lanes(const RayLanes& lanes, int n, HitLanes& out) c
       out.kind[i] = HitLanes::Kind::Frame;
       continue;
     }
-    const Ray ray{{lanes.o[0][i], lanes.o[1][i], lanes.o[2][i]}, {lanes.d[0][i], lanes.d[1][i], lanes.d[2][i]}, 0.0, 1e300};
+    const Ray ray{
+        {lanes.o[0][i], lanes.o[1][i], lanes.o[2][i]}, {lanes.d[0][i], lanes.d[1][i], lanes.d[2][i]}, 0.0, 1e300};
     const bool found = finish_lane(ray, geom[i], prim[i], out.hit[i]);
     out.kind[i] = found ? HitLanes::Kind::Hit : HitLanes::Kind::Miss;
   }
@@ -569,8 +571,8 @@ lanes::LaneTriangle EmbreeScene::lane_triangle(const Mesh& m, unsigned prim) {
   return r;
 }
 
-void EmbreeScene::frame_lanes(const RayLanes& rays, int n, const Mesh* const* mesh, const unsigned* prim,
-                              HitLanes& out, bool* framed) const {
+void EmbreeScene::frame_lanes(const RayLanes& rays, int n, const Mesh* const* mesh, const unsigned* prim, HitLanes& out,
+                              bool* framed) const {
   // Each candidate's record; other lanes, up to whole vectors, read zeros (det = 0 fails them).
   static const lanes::LaneTriangle kNone{};
   const lanes::LaneTriangle* tri[kLanes];

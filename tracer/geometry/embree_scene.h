@@ -85,11 +85,11 @@ class EmbreeScene {
  private:
   // What a triangle's frame needs that does not depend on where it is hit (see triangle_frame).
   struct TriangleBasis {
-    glm::dvec3 e1, e2;        // p1 - p0, p2 - p0: Moller-Trumbore's edges and d p / d(b1, b2)
-    glm::dvec3 ng;            // unit normal of the winding, before the authored normals choose the side
-    bool uv_valid = false;    // the uvs are there and not degenerate
+    glm::dvec3 e1, e2;      // p1 - p0, p2 - p0: Moller-Trumbore's edges and d p / d(b1, b2)
+    glm::dvec3 ng;          // unit normal of the winding, before the authored normals choose the side
+    bool uv_valid = false;  // the uvs are there and not degenerate
     double b1u = 0.0, b2u = 0.0, b1v = 0.0, b2v = 0.0;  // d(b1, b2) / d(u, v) when uv_valid
-    glm::dvec3 dpdu, dpdv;    // dp/du, dp/dv (d p / d(b1, b2) when !uv_valid)
+    glm::dvec3 dpdu, dpdv;                              // dp/du, dp/dv (d p / d(b1, b2) when !uv_valid)
     // Whether the shading normal is one vector over the whole triangle: no authored normals, or n1 - n0
     // and n2 - n0 are +0 in every component. Then the frame takes ns, normalize(n0) (normalize(ng) where
     // n0 is zero or absent), instead of normalizing b0 n0 + b1 n1 + b2 n2 per hit, which is n0 only to

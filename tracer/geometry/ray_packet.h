@@ -12,12 +12,16 @@ struct PacketOf;
 template <>
 struct PacketOf<8> {
   using Type = RTCRayHit8;
-  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, Type* rh) { rtcIntersect8(valid, s, c, rh); }
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, Type* rh) {
+    rtcIntersect8(valid, s, c, rh);
+  }
 };
 template <>
 struct PacketOf<16> {
   using Type = RTCRayHit16;
-  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, Type* rh) { rtcIntersect16(valid, s, c, rh); }
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, Type* rh) {
+    rtcIntersect16(valid, s, c, rh);
+  }
 };
 template <int W>
 using Packet = typename PacketOf<W>::Type;

@@ -26,8 +26,15 @@ void roots(double a, double b, double c, double disc4, double& t0, double& t1) {
 }  // namespace
 
 AnalyticShape::AnalyticShape(const ShapeDesc& desc, int shape_index)
-    : kind_(desc.kind), shape_(shape_index), material_(desc.material), to_world_(desc.transform),
-      center_(desc.center), radius_(desc.radius), y_min_(desc.y_min), y_max_(desc.y_max), uv_scale_(desc.uv_scale) {
+    : kind_(desc.kind),
+      shape_(shape_index),
+      material_(desc.material),
+      to_world_(desc.transform),
+      center_(desc.center),
+      radius_(desc.radius),
+      y_min_(desc.y_min),
+      y_max_(desc.y_max),
+      uv_scale_(desc.uv_scale) {
   linear_ = glm::dmat3(to_world_);
   double det = glm::determinant(linear_);
   if (!(std::abs(det) > 1e-300) || !std::isfinite(det)) {
@@ -40,8 +47,8 @@ AnalyticShape::AnalyticShape(const ShapeDesc& desc, int shape_index)
     throw Error("shapes[" + std::to_string(shape_index) + "].radius: " + std::to_string(radius_) + ", expected > 0");
   }
   if (kind_ == ShapeDesc::Kind::Cylinder && !(y_max_ > y_min_)) {
-    throw Error("shapes[" + std::to_string(shape_index) + "]: y_max " + std::to_string(y_max_) +
-                " must exceed y_min " + std::to_string(y_min_));
+    throw Error("shapes[" + std::to_string(shape_index) + "]: y_max " + std::to_string(y_max_) + " must exceed y_min " +
+                std::to_string(y_min_));
   }
   if (uv_scale_.x == 0.0 || uv_scale_.y == 0.0) {
     throw Error("shapes[" + std::to_string(shape_index) + "].uv_scale: must be non-zero");
@@ -68,7 +75,7 @@ std::optional<double> AnalyticShape::intersect(const glm::dvec3& ow, const glm::
   }
   // Cylinder x^2 + z^2 = r^2, y in [y_min, y_max].
   double a = d.x * d.x + d.z * d.z, b = o.x * d.x + o.z * d.z, c = o.x * o.x + o.z * o.z - radius_ * radius_;
-  if (!(a > 0.0)) return std::nullopt;  // parallel to the axis
+  if (!(a > 0.0)) return std::nullopt;   // parallel to the axis
   double cross = o.x * d.z - o.z * d.x;  // b^2 - a c = a r^2 - (o x d)_y^2, again free of cancellation
   double disc4 = a * radius_ * radius_ - cross * cross;
   if (!(disc4 >= 0.0)) return std::nullopt;

@@ -7,7 +7,6 @@
 namespace tt {
 namespace {
 
-
 // Drops the differentials of `r` unless every one of them is finite.
 void keep_if_finite(RayDifferential& r) {
   if (!(finite(r.dodx) && finite(r.dody) && finite(r.dddx) && finite(r.dddy))) {

@@ -67,8 +67,12 @@ inline constexpr double kMaxJacobian = 1e8;
 struct TangentToUv {
   double a, b, c, det, inv_det;
   explicit TangentToUv(const SurfaceHit& h)
-      : a(dot3(h.dpdu, h.dpdu)), b(dot3(h.dpdu, h.dpdv)), c(dot3(h.dpdv, h.dpdv)), det(a * c - b * b),
-        inv_det(1.0 / det), hit(&h) {}
+      : a(dot3(h.dpdu, h.dpdu)),
+        b(dot3(h.dpdu, h.dpdv)),
+        c(dot3(h.dpdv, h.dpdv)),
+        det(a * c - b * b),
+        inv_det(1.0 / det),
+        hit(&h) {}
   // False for a singular parameterisation (det below kSingular relative to a c, e.g. a sphere's pole).
   bool ok() const { return a > 0.0 && c > 0.0 && det > kSingular * a * c; }
   glm::dvec2 operator()(const glm::dvec3& v) const {

@@ -30,7 +30,8 @@ void for_each_rgb(const OutputImage& test, const OutputImage& ref, F&& f) {
   const RgbIndex ti = rgb_of(test), ri = rgb_of(ref);
   const size_t tn = test.channels.size(), rn = ref.channels.size();
   for (size_t i = 0, n = pixel_count(test); i < n; ++i)
-    for (int c = 0; c < 3; ++c) f(double(test.data[i * tn + size_t(ti.c[c])]), double(ref.data[i * rn + size_t(ri.c[c])]), i, c);
+    for (int c = 0; c < 3; ++c)
+      f(double(test.data[i * tn + size_t(ti.c[c])]), double(ref.data[i * rn + size_t(ri.c[c])]), i, c);
 }
 
 // "Valid" separable filtering of a w x h map with a k-tap kernel: the result is (w-k+1) x (h-k+1).
@@ -58,10 +59,11 @@ std::vector<double> filter_valid(const std::vector<double>& in, int w, int h, co
 void check_comparable(const OutputImage& test, const OutputImage& ref, const std::string& test_name,
                       const std::string& ref_name) {
   if (test.width != ref.width || test.height != ref.height)
-    throw Error("cannot compare images of different sizes: " + test_name + " is " + std::to_string(test.width) +
-                " x " + std::to_string(test.height) + ", " + ref_name + " is " + std::to_string(ref.width) + " x " +
+    throw Error("cannot compare images of different sizes: " + test_name + " is " + std::to_string(test.width) + " x " +
+                std::to_string(test.height) + ", " + ref_name + " is " + std::to_string(ref.width) + " x " +
                 std::to_string(ref.height));
-  const std::set<std::string> a(test.channels.begin(), test.channels.end()), b(ref.channels.begin(), ref.channels.end());
+  const std::set<std::string> a(test.channels.begin(), test.channels.end()),
+      b(ref.channels.begin(), ref.channels.end());
   if (a != b)
     throw Error("cannot compare images with different channels: " + test_name + " has " + channel_list(test) + ", " +
                 ref_name + " has " + channel_list(ref));
@@ -161,7 +163,8 @@ std::optional<double> ssim_luminance(const OutputImage& test, const OutputImage&
 
 std::vector<float> abs_error_map(const OutputImage& test, const OutputImage& ref) {
   std::vector<float> map(pixel_count(test), 0.0f);
-  for_each_rgb(test, ref, [&](double t, double r, size_t i, int) { map[i] = std::max(map[i], float(std::abs(t - r))); });
+  for_each_rgb(test, ref,
+               [&](double t, double r, size_t i, int) { map[i] = std::max(map[i], float(std::abs(t - r))); });
   return map;
 }
 

@@ -134,12 +134,11 @@ Imath::Box2i data_window_of(const std::string& path, const OutputImage& img, con
   return Imath::Box2i({w.x0, w.y0}, {w.x1 - 1, w.y1 - 1});
 }
 
-void write_exr(const std::string& final_path, const std::string& file, const OutputImage& img,
-               const ImageValues& data, const ImageWriteOptions& options) {
+void write_exr(const std::string& final_path, const std::string& file, const OutputImage& img, const ImageValues& data,
+               const ImageWriteOptions& options) {
   const Imath::Box2i dw = data_window_of(final_path, img, options);
-  const Imath::Box2i display = options.display_width > 0
-                                   ? Imath::Box2i({0, 0}, {options.display_width - 1, options.display_height - 1})
-                                   : dw;
+  const Imath::Box2i display =
+      options.display_width > 0 ? Imath::Box2i({0, 0}, {options.display_width - 1, options.display_height - 1}) : dw;
   Imf::Header header(display, dw);
   header.compression() = Imf::ZIP_COMPRESSION;
   header.insert(kOrderAttribute, Imf::StringVectorAttribute(img.channels));
@@ -151,8 +150,8 @@ void write_exr(const std::string& final_path, const std::string& file, const Out
   halves.reserve(nc);
   for (size_t c = 0; c < nc; ++c) {
     const std::string& name = img.channels[c];
-    const bool half = options.all_half || std::find(options.half_channels.begin(), options.half_channels.end(),
-                                                    name) != options.half_channels.end();
+    const bool half = options.all_half || std::find(options.half_channels.begin(), options.half_channels.end(), name) !=
+                                              options.half_channels.end();
     header.channels().insert(name, Imf::Channel(half ? Imf::HALF : Imf::FLOAT));
     if (half) {
       std::vector<Imath::half>& plane = halves.emplace_back(pixels);
@@ -231,8 +230,7 @@ OutputImage read_exr(const std::string& path, ImageFileInfo* info) {
       if (auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
         info->attributes.emplace_back(it.name(), s->value());
   }
-  OutputImage img = make_output_image(dw.max.x - dw.min.x + 1, dw.max.y - dw.min.y + 1,
-                                      exr_channel_order(in.header()));
+  OutputImage img = make_output_image(dw.max.x - dw.min.x + 1, dw.max.y - dw.min.y + 1, exr_channel_order(in.header()));
   Imf::FrameBuffer fb;
   const size_t xstride = sizeof(float) * img.channels.size();
   for (size_t c = 0; c < img.channels.size(); ++c)
@@ -263,7 +261,8 @@ OutputImage read_other(const std::string& path) {
   const bool grey = colour == 1;
   const bool srgb = is_integer(spec.format);
   std::vector<std::string> names;
-  if (grey) names = {"R", "G", "B"};
+  if (grey)
+    names = {"R", "G", "B"};
   else
     for (int c = 0; c < nc; ++c)
       if (c != alpha) names.push_back(spec.channel_name(c));
@@ -301,8 +300,8 @@ void check_output_path(const std::string& path, bool create_dirs) {
   }
   if (!fs::is_directory(dir, ec)) throw Error(path + ": '" + dir.string() + "' is not a folder");
   if (access(dir.c_str(), W_OK | X_OK) != 0)
-    throw Error(path + ": output folder '" + dir.string() + "' is not writable: " +
-                std::error_code(errno, std::generic_category()).message());
+    throw Error(path + ": output folder '" + dir.string() +
+                "' is not writable: " + std::error_code(errno, std::generic_category()).message());
 }
 
 void write_image(const std::string& path, const OutputImage& img, const ImageWriteOptions& options) {
@@ -322,8 +321,10 @@ void write_image(const std::string& path, const OutputImage& img, const ImageWri
   const ImageValues& data = finite_data(path, img, copy);
   const fs::path tmp = temporary_name(dir / fs::path(path).filename());
   try {
-    if (format == Format::Exr) write_exr(path, tmp.string(), img, data, options);
-    else write_png(path, tmp.string(), img, data);
+    if (format == Format::Exr)
+      write_exr(path, tmp.string(), img, data, options);
+    else
+      write_png(path, tmp.string(), img, data);
     fs::rename(tmp, path);
   } catch (const Error&) {
     fs::remove(tmp, ec);

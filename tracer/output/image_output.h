@@ -72,8 +72,8 @@ OutputImage make_unwritten_output_image(int width, int height, std::vector<std::
 // Per-channel storage choice for EXR. Half (16-bit float) keeps ~3 decimal digits and overflows above
 // 65504, so it suits colour but not depth or uv; the default is float32 everywhere.
 struct ImageWriteOptions {
-  bool all_half = false;                    // every channel as half
-  std::vector<std::string> half_channels;   // these channels as half (names not in the image are an error)
+  bool all_half = false;                   // every channel as half
+  std::vector<std::string> half_channels;  // these channels as half (names not in the image are an error)
   // EXR only. When display_width > 0 the image is `data_window` of a display_width x display_height
   // picture: OpenEXR's data window inside its display window, so viewers place it and `tracer merge`
   // can assemble windows. The image's size must be the window's, and the window must lie inside.

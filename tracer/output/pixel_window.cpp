@@ -12,8 +12,8 @@ std::optional<PixelWindow> parse_pixel_window(std::string_view text) {
   std::istringstream in{std::string(text)};
   PixelWindow w;
   char c1 = 0, c2 = 0, c3 = 0, extra = 0;
-  if (!(in >> w.x0 >> c1 >> w.y0 >> c2 >> w.x1 >> c3 >> w.y1) || c1 != ',' || c2 != ',' || c3 != ',' ||
-      (in >> extra) || w.x1 <= w.x0 || w.y1 <= w.y0)
+  if (!(in >> w.x0 >> c1 >> w.y0 >> c2 >> w.x1 >> c3 >> w.y1) || c1 != ',' || c2 != ',' || c3 != ',' || (in >> extra) ||
+      w.x1 <= w.x0 || w.y1 <= w.y0)
     return std::nullopt;
   return w;
 }

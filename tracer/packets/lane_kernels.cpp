@@ -16,7 +16,7 @@ const Kernels kBaselineKernels = {pinhole, frame, footprints, TT_LANE_JITTER};
 
 const Kernels& kernels() {
 #if TT_X86_LANES
-  static const Kernels& chosen = [] () -> const Kernels& {
+  static const Kernels& chosen = []() -> const Kernels& {
     switch (active_simd_path()) {
       case SimdPath::Avx512: return kAvx512Kernels;
       case SimdPath::Avx2: return kAvx2Kernels;

@@ -37,8 +37,8 @@ struct Kernels {
   // Moller-Trumbore and triangle_frame for lanes i < n against tri[i], into out's Frame arrays;
   // framed[i] (i below n rounded up to whole vectors; tri[] and candidate[] that long) when candidate[i]
   // and the lane passes refine's checks with all three barycentrics above edge_margin.
-  void (*frame)(const RayLanes& rays, const LaneTriangle* const* tri, const bool* candidate, int n,
-                double edge_margin, HitLanes& out, bool* framed);
+  void (*frame)(const RayLanes& rays, const LaneTriangle* const* tri, const bool* candidate, int n, double edge_margin,
+                HitLanes& out, bool* framed);
   // The footprint's J of each lane i < n: compute_differentials then hit_footprint.
   void (*footprints)(const RayLanes& rays, const HitLanes& hits, int n, double (*dx)[kLanes], double (*dy)[kLanes]);
   // The first two numbers of SampleRng(Premixed{seed}, x[i], y[i], s) (sampling.h) for every lane

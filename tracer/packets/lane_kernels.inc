@@ -62,7 +62,8 @@ void frame(const RayLanes& R, const LaneTriangle* const* tri, const bool* candid
     };
     const DV ox = at(R.o[0]), oy = at(R.o[1]), oz = at(R.o[2]), dx = at(R.d[0]), dy = at(R.d[1]), dz = at(R.d[2]);
     const DV sx = ox - field(&T::p0, 0), sy = oy - field(&T::p0, 1), sz = oz - field(&T::p0, 2);
-    const DV ax = field(&T::e1, 0), ay = field(&T::e1, 1), az = field(&T::e1, 2), bx = field(&T::e2, 0), by = field(&T::e2, 1), bz = field(&T::e2, 2);
+    const DV ax = field(&T::e1, 0), ay = field(&T::e1, 1), az = field(&T::e1, 2), bx = field(&T::e2, 0),
+             by = field(&T::e2, 1), bz = field(&T::e2, 2);
     const DV pvx = dy * bz - by * dz, pvy = dz * bx - bz * dx, pvz = dx * by - bx * dy;
     const DV det = ax * pvx + ay * pvy + az * pvz;
     const DV inv = splat(1.0) / det;
@@ -72,8 +73,8 @@ void frame(const RayLanes& R, const LaneTriangle* const* tri, const bool* candid
     const DV t = (bx * qvx + by * qvy + bz * qvz) * inv;
     const DV b0 = splat(1.0) - b1 - b2;
     const DV margin = splat(edge_margin);
-    store_mask(framed + g, load_mask(candidate + g) & (det != splat(0.0)) & finite(det) & finite(t) &
-                               (t > splat(0.0)) & (t < splat(1e300)) & (b0 > margin) & (b1 > margin) & (b2 > margin));
+    store_mask(framed + g, load_mask(candidate + g) & (det != splat(0.0)) & finite(det) & finite(t) & (t > splat(0.0)) &
+                               (t < splat(1e300)) & (b0 > margin) & (b1 > margin) & (b2 > margin));
     store(out.t + g, t);
     store(out.p[0] + g, ox + t * dx);
     store(out.p[1] + g, oy + t * dy);
@@ -125,7 +126,8 @@ void frame(const RayLanes& R, const LaneTriangle* const* tri, const bool* candid
       store(out.dndu[k] + g, select(uv_valid, field(&T::b1u, 0) * db1 + field(&T::b2u, 0) * db2, db1));
       store(out.dndv[k] + g, select(uv_valid, field(&T::b1v, 0) * db1 + field(&T::b2v, 0) * db2, db2));
     }
-    for (int k = 0; k < 2; ++k) store(out.uv[k] + g, b0 * field(&T::t0, k) + b1 * field(&T::t1, k) + b2 * field(&T::t2, k));
+    for (int k = 0; k < 2; ++k)
+      store(out.uv[k] + g, b0 * field(&T::t0, k) + b1 * field(&T::t1, k) + b2 * field(&T::t2, k));
   };
   for (int g = 0; g < n; g += kW) {
     bool same = true;

@@ -20,7 +20,7 @@ inline constexpr int kW = 2;
 #endif
 
 typedef double DV __attribute__((vector_size(8 * kW)));
-typedef int64_t MV __attribute__((vector_size(8 * kW)));  // a comparison's mask (the type GCC gives it)
+typedef int64_t MV __attribute__((vector_size(8 * kW)));   // a comparison's mask (the type GCC gives it)
 typedef uint64_t UV __attribute__((vector_size(8 * kW)));  // hash states (sampling.h's mix64, lane by lane)
 
 [[gnu::always_inline]] inline DV load(const double* p) {

@@ -50,7 +50,10 @@ Next continue_path(const SceneDescription& scene, const EmbreeScene& geometry, c
 
 FootprintChainTracer::FootprintChainTracer(const SceneDescription& scene, const EmbreeScene& geometry, int width,
                                            int height, int spp)
-    : scene_(scene), geometry_(geometry), camera_(scene.camera, width, height), scale_(spp_footprint_scale(spp)),
+    : scene_(scene),
+      geometry_(geometry),
+      camera_(scene.camera, width, height),
+      scale_(spp_footprint_scale(spp)),
       cone_(camera_ray_cone(scene.camera, height)) {
   cone_.width *= scale_;
   cone_.spread *= scale_;
@@ -71,7 +74,8 @@ std::vector<ChainStep> FootprintChainTracer::walk(double x, double y) const {
     step.ray = ray;
     step.cone = cone;
     const HitDifferentials diff = compute_differentials(ray, *hit);
-    for (int i = 0; i < kFootprintMethods; ++i) step.footprint[size_t(i)] = methods_[size_t(i)].footprint_at(ray, cone, *hit, diff);
+    for (int i = 0; i < kFootprintMethods; ++i)
+      step.footprint[size_t(i)] = methods_[size_t(i)].footprint_at(ray, cone, *hit, diff);
     Next next;
     if (depth < scene_.film.max_depth) next = continue_path(scene_, geometry_, ray, cone, *hit, SpecularEvent::None);
     step.leave = next.event;

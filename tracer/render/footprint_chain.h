@@ -43,10 +43,10 @@ enum class SpecularEvent { None, Reflect, Refract };
 
 struct ChainStep {
   SurfaceHit hit;
-  RayDifferential ray;  // the ray arriving at the hit
-  RayCone cone;         // its cone
+  RayDifferential ray;                                 // the ray arriving at the hit
+  RayCone cone;                                        // its cone
   std::array<Footprint, kFootprintMethods> footprint;  // indexed like kAllFootprintMethods
-  SpecularEvent leave = SpecularEvent::None;            // how the path goes on (None: it ends here)
+  SpecularEvent leave = SpecularEvent::None;           // how the path goes on (None: it ends here)
 };
 
 // The 2x2 Jacobian of one step by central differences and Richardson's estimate of its truncation error.
@@ -82,7 +82,7 @@ class FootprintChainTracer {
   double scale_;
   RayCone cone_;
   std::vector<std::unique_ptr<SurfaceTexture>> no_textures_;  // footprint_at reads none
-  std::vector<Integrator> methods_;                            // indexed like kAllFootprintMethods
+  std::vector<Integrator> methods_;                           // indexed like kAllFootprintMethods
 };
 
 }  // namespace tt

@@ -69,8 +69,8 @@ glm::dvec3 Integrator::radiance(const RayDifferential& ray, const RayCone& cone,
   return finite_or_black(trace(ray, cone, 0, 1.0, first, rays));
 }
 
-void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int n, const RayCone& cone,
-                                glm::dvec3* L, FirstHit* first, uint64_t& rays_traced) const {
+void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int n, const RayCone& cone, glm::dvec3* L,
+                                FirstHit* first, uint64_t& rays_traced) const {
   const bool arrays = lanes_in_arrays();
   FootprintLanes derivatives;  // left uninitialised: written for every Frame lane, read only there
   if (arrays) frame_footprint_lanes(rays, hits, n, derivatives);
@@ -162,8 +162,8 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
   }
 }
 
-glm::dvec3 Integrator::direct(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& ng,
-                              const glm::dvec3& albedo, uint64_t& rays) const {
+glm::dvec3 Integrator::direct(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& ng, const glm::dvec3& albedo,
+                              uint64_t& rays) const {
   glm::dvec3 L(0.0);
   const glm::dvec3 origin = p + geometry_.shadow_offset() * ng;
   for (const LightDesc& light : scene_.lights) {
@@ -198,8 +198,8 @@ glm::dvec3 Integrator::direct(const glm::dvec3& p, const glm::dvec3& n, const gl
   return L;
 }
 
-glm::dvec3 Integrator::trace(const RayDifferential& ray, const RayCone& cone, int depth, double weight,
-                             FirstHit* first, uint64_t& rays) const {
+glm::dvec3 Integrator::trace(const RayDifferential& ray, const RayCone& cone, int depth, double weight, FirstHit* first,
+                             uint64_t& rays) const {
   ++rays;
   SurfaceHit found;
   if (!geometry_.intersect(ray.ray, found)) return scene_.film.background;

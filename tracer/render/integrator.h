@@ -53,7 +53,7 @@ struct FirstHit {
   glm::dvec2 uv{0.0};
   glm::dvec2 dx{0.0}, dy{0.0};  // the uv footprint handed to the shading, per sample
   double lod = 0.0, aniso = 0.0, depth = 0.0;
-  glm::dvec3 n{0.0};            // shading normal turned towards the camera
+  glm::dvec3 n{0.0};  // shading normal turned towards the camera
 
   // What the texture lookup at the hit reports (its lod and aniso in texels replace the footprint's).
   void record_lookup(const TextureLookupInfo& info) {

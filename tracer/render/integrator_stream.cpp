@@ -16,8 +16,8 @@ namespace tt {
 
 struct Integrator::StreamNode {
   Bounce b;
-  glm::dvec3 value{0.0};   // final for Black nodes (0, or the background of a miss) and once lit or combined
-  int child = -1;          // the node of its first branch; the others follow it
+  glm::dvec3 value{0.0};  // final for Black nodes (0, or the background of a miss) and once lit or combined
+  int child = -1;         // the node of its first branch; the others follow it
   int depth = 0;
   FirstHit* first = nullptr;
 };
@@ -45,9 +45,8 @@ struct StreamScratch {
 
 }  // namespace
 
-void Integrator::radiance_stream(const RayDifferential* rays, const SurfaceHit* const* hits, int n,
-                                 const RayCone& cone, glm::dvec3* L, FirstHit* const* first,
-                                 uint64_t& rays_traced) const {
+void Integrator::radiance_stream(const RayDifferential* rays, const SurfaceHit* const* hits, int n, const RayCone& cone,
+                                 glm::dvec3* L, FirstHit* const* first, uint64_t& rays_traced) const {
   thread_local std::vector<StreamNode> nodes;
   thread_local StreamScratch x;
   nodes.clear();

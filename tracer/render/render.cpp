@@ -34,12 +34,9 @@ struct AovGroup {
 
 const std::vector<AovGroup>& aov_groups() {
   static const std::vector<AovGroup> groups = {
-      {"uv", {"uv.u", "uv.v"}},
-      {"J", {"J.dudx", "J.dvdx", "J.dudy", "J.dvdy"}},
-      {"lod", {"lod"}},
-      {"aniso", {"aniso"}},
-      {"depth", {"depth"}},
-      {"N", {"N.x", "N.y", "N.z"}},
+      {"uv", {"uv.u", "uv.v"}}, {"J", {"J.dudx", "J.dvdx", "J.dudy", "J.dvdy"}},
+      {"lod", {"lod"}},         {"aniso", {"aniso"}},
+      {"depth", {"depth"}},     {"N", {"N.x", "N.y", "N.z"}},
   };
   return groups;
 }
@@ -51,8 +48,18 @@ void aov_values(const FirstHit& f, double inv_scale, double* v) {
     std::fill(v, v + kAovValues, 0.0);
     return;
   }
-  const double all[kAovValues] = {f.uv.x,  f.uv.y, f.dx.x * inv_scale, f.dx.y * inv_scale, f.dy.x * inv_scale,
-                                  f.dy.y * inv_scale, f.lod, f.aniso, f.depth, f.n.x, f.n.y, f.n.z};
+  const double all[kAovValues] = {f.uv.x,
+                                  f.uv.y,
+                                  f.dx.x * inv_scale,
+                                  f.dx.y * inv_scale,
+                                  f.dy.x * inv_scale,
+                                  f.dy.y * inv_scale,
+                                  f.lod,
+                                  f.aniso,
+                                  f.depth,
+                                  f.n.x,
+                                  f.n.y,
+                                  f.n.z};
   std::copy(all, all + kAovValues, v);
 }
 
@@ -201,10 +208,18 @@ class FrameWork {
  public:
   FrameWork(const SceneDescription& scene, const RenderOptions& opt, const Camera& camera, const EmbreeScene& geometry,
             const Integrator& integrator, OutputImage& img)
-      : opt_(opt), camera_(camera), geometry_(geometry), integrator_(integrator), img_(img),
-        win_(opt.crop.value_or(PixelWindow{0, 0, opt.width, opt.height})), sampler_(opt.seed, opt.spp),
-        scale_(spp_footprint_scale(opt.spp)), inv_scale_(1.0 / scale_), inv_spp_(1.0 / opt.spp),
-        centred_(opt.samples == PixelSamples::Centred && !opt.reference), lens_(camera.has_lens()),
+      : opt_(opt),
+        camera_(camera),
+        geometry_(geometry),
+        integrator_(integrator),
+        img_(img),
+        win_(opt.crop.value_or(PixelWindow{0, 0, opt.width, opt.height})),
+        sampler_(opt.seed, opt.spp),
+        scale_(spp_footprint_scale(opt.spp)),
+        inv_scale_(1.0 / scale_),
+        inv_spp_(1.0 / opt.spp),
+        centred_(opt.samples == PixelSamples::Centred && !opt.reference),
+        lens_(camera.has_lens()),
         cone_(camera_ray_cone(scene.camera, opt.height)) {
     cone_.width *= scale_;  // per sample, like the differentials
     cone_.spread *= scale_;

@@ -46,14 +46,14 @@ namespace tt {
 enum class PixelSamples { Jittered, Centred };
 
 struct RenderOptions {
-  std::string filter;                     // texture filter name
+  std::string filter;  // texture filter name
   // Every texture's filter options: mip_filter for textures that name none, texel_layout and
   // texel_format for every image texture's pyramid and rip-map levels (the tiled layout gives the
   // row-major image bit for bit; half and srgb8 round the levels' texels). Each texture's own wrap
   // replaces filtering.wrap. See ewa_from_pixel_filter for ewa_alpha and ewa_radius.
   FilterOptions filtering;
   FootprintMethod footprint = FootprintMethod::Differentials;  // ray differentials or ray cones
-  bool reference = false;                 // no footprint: level 0, bilinear (the supersampled truth)
+  bool reference = false;                         // no footprint: level 0, bilinear (the supersampled truth)
   PixelSamples samples = PixelSamples::Jittered;  // ignored (jittered) for the reference
   int width = 0, height = 0, spp = 1;
   uint64_t seed = 0;
@@ -61,13 +61,13 @@ struct RenderOptions {
   // ewa's kernel (texture/filters/ewa_filter.h) is the one matching pixel_filter (ewa_kernel_for); off:
   // filtering.ewa_alpha and ewa_radius.
   bool ewa_from_pixel_filter = true;
-  int threads = 0;                        // 0: TBB's default
+  int threads = 0;  // 0: TBB's default
   // Camera rays traced in blocks of 8 x 8 pixels (Embree packets of one or two rows,
   // EmbreeScene::packet_width) and shaded as lanes (Integrator::radiance_lanes); off: each traced and
   // shaded alone (Integrator::radiance). The same image either way, bit for bit
   // (tests/tracer/packets/packet_render_test.cpp).
   bool packets = true;
-  std::vector<std::string> aovs;          // AOV group names (see above), in output order
+  std::vector<std::string> aovs;  // AOV group names (see above), in output order
   // Only this window of the width x height image: the image is the window's size and its pixel (0, 0) is
   // the full render's (x0, y0), the same bits (a pixel depends only on the seed, its coordinates and the
   // sample index). Unset: the whole image.
@@ -91,8 +91,8 @@ void require_aov_names(const std::vector<std::string>& names);
 
 struct RenderStats {
   uint64_t rays = 0;
-  double seconds = 0.0;           // rendering alone (what Mrays/s divides by)
-  double build_seconds = 0.0;     // textures, their structures, the Embree scene (render() only)
+  double seconds = 0.0;        // rendering alone (what Mrays/s divides by)
+  double build_seconds = 0.0;  // textures, their structures, the Embree scene (render() only)
   long nonfinite = 0;
   size_t texture_bytes = 0;       // what the filters' structures hold, over every texture rendered
   size_t texture_base_bytes = 0;  // the same textures' level 0 alone

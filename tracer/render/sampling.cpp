@@ -52,7 +52,10 @@ glm::dvec2 pixel_sample(uint64_t seed, int x, int y, int s, int spp) { return Pi
 glm::dvec2 lens_sample(uint64_t seed, int x, int y, int s, int spp) { return PixelSampler(seed, spp).lens(x, y, s); }
 
 PixelSampler::PixelSampler(uint64_t seed, int spp)
-    : spp_(spp), n_(square_side(spp)), pixel_(dimension(seed, 1)), lens_(dimension(seed, 2)),
+    : spp_(spp),
+      n_(square_side(spp)),
+      pixel_(dimension(seed, 1)),
+      lens_(dimension(seed, 2)),
       lens_order_(dimension(seed, 3)) {}
 
 PixelSampler::Dimension PixelSampler::dimension(uint64_t seed, uint64_t d) {

@@ -74,7 +74,7 @@ class PixelSampler {
   static Dimension dimension(uint64_t seed, uint64_t d);
   glm::dvec2 stratified(int x, int y, int s, const Dimension& dim) const;
 
-  int spp_, n_;  // n_ = sqrt(spp) when spp is a square, else 0
+  int spp_, n_;                          // n_ = sqrt(spp) when spp is a square, else 0
   Dimension pixel_, lens_, lens_order_;  // dimensions 1, 2 and 3 of the hash
 };
 

@@ -33,13 +33,14 @@ class GltfReader {
     std::string err, warn;
     const bool binary = path_.size() >= 4 && (path_.compare(path_.size() - 4, 4, ".glb") == 0 ||
                                               path_.compare(path_.size() - 4, 4, ".GLB") == 0);
-    const bool ok = binary ? loader.LoadBinaryFromFile(&m_, &err, &warn, path_)
-                           : loader.LoadASCIIFromFile(&m_, &err, &warn, path_);
+    const bool ok =
+        binary ? loader.LoadBinaryFromFile(&m_, &err, &warn, path_) : loader.LoadASCIIFromFile(&m_, &err, &warn, path_);
     if (!ok) throw Error(path_ + ": not a readable glTF 2.0 file: " + (err.empty() ? "unknown reason" : trim(err)));
     if (!warn.empty()) warn_("glTF reader: " + trim(warn));
     for (const std::string& e : m_.extensionsUsed)
       if (e != "KHR_texture_transform") warn_("extension " + e + " is not supported; ignored");
-    if (!m_.skins.empty()) warn_(std::to_string(m_.skins.size()) + " skin(s) are not supported; meshes are drawn in bind pose");
+    if (!m_.skins.empty())
+      warn_(std::to_string(m_.skins.size()) + " skin(s) are not supported; meshes are drawn in bind pose");
     for (const auto& mesh : m_.meshes)
       if (!mesh.weights.empty() || std::any_of(mesh.primitives.begin(), mesh.primitives.end(),
                                                [](const auto& p) { return !p.targets.empty(); })) {
@@ -106,7 +107,8 @@ class GltfReader {
         throw Error(path_ + ": textures[" + std::to_string(i) + "].source: " + std::to_string(t.source) +
                     " is not an image index; expected 0.." + std::to_string(int(m_.images.size()) - 1));
       const tinygltf::Image& im = m_.images[size_t(t.source)];
-      d.file = im.uri.empty() || im.uri.rfind("data:", 0) == 0 ? path_ + " (images[" + std::to_string(t.source) + "])" : im.uri;
+      d.file = im.uri.empty() || im.uri.rfind("data:", 0) == 0 ? path_ + " (images[" + std::to_string(t.source) + "])"
+                                                               : im.uri;
       d.texels = texels_of(im, "images[" + std::to_string(t.source) + "]");
       if (t.sampler >= 0 && size_t(t.sampler) < m_.samplers.size()) {
         const tinygltf::Sampler& s = m_.samplers[size_t(t.sampler)];
@@ -139,8 +141,8 @@ class GltfReader {
       UvChoice c;
       if (ti.index >= 0) {
         if (size_t(ti.index) >= out_.textures.size())
-          throw Error(path_ + ": materials[" + std::to_string(i) + "].baseColorTexture.index: " + std::to_string(ti.index) +
-                      " is not a texture index");
+          throw Error(path_ + ": materials[" + std::to_string(i) +
+                      "].baseColorTexture.index: " + std::to_string(ti.index) + " is not a texture index");
         d.texture = ti.index;
         c.set = ti.texCoord;
         auto ext = ti.extensions.find("KHR_texture_transform");
@@ -160,8 +162,10 @@ class GltfReader {
     auto num = [](const tinygltf::Value& x) { return x.IsNumber() ? x.GetNumberAsDouble() : 0.0; };
     glm::dvec2 offset(0.0), scale(1.0);
     double rot = 0.0;
-    if (v.Has("offset") && v.Get("offset").ArrayLen() == 2) offset = {num(v.Get("offset").Get(0)), num(v.Get("offset").Get(1))};
-    if (v.Has("scale") && v.Get("scale").ArrayLen() == 2) scale = {num(v.Get("scale").Get(0)), num(v.Get("scale").Get(1))};
+    if (v.Has("offset") && v.Get("offset").ArrayLen() == 2)
+      offset = {num(v.Get("offset").Get(0)), num(v.Get("offset").Get(1))};
+    if (v.Has("scale") && v.Get("scale").ArrayLen() == 2)
+      scale = {num(v.Get("scale").Get(0)), num(v.Get("scale").Get(1))};
     if (v.Has("rotation")) rot = num(v.Get("rotation"));
     if (v.Has("texCoord") && v.Get("texCoord").IsInt()) c.set = v.Get("texCoord").GetNumberAsInt();
     const double co = std::cos(rot), si = std::sin(rot);
@@ -186,7 +190,8 @@ class GltfReader {
     if (a.bufferView < 0 || size_t(a.bufferView) >= m_.bufferViews.size())
       throw Error(path_ + ": " + at + ": bufferView " + std::to_string(a.bufferView) + " does not exist");
     const tinygltf::BufferView& bv = m_.bufferViews[size_t(a.bufferView)];
-    if (bv.buffer < 0 || size_t(bv.buffer) >= m_.buffers.size()) throw Error(path_ + ": " + at + ": its buffer does not exist");
+    if (bv.buffer < 0 || size_t(bv.buffer) >= m_.buffers.size())
+      throw Error(path_ + ": " + at + ": its buffer does not exist");
     const auto& data = m_.buffers[size_t(bv.buffer)].data;
     const int stride = a.ByteStride(bv);
     const int csize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
@@ -196,19 +201,39 @@ class GltfReader {
     const size_t start = bv.byteOffset + a.byteOffset;
     const size_t need = a.count == 0 ? 0 : size_t(stride) * (a.count - 1) + elem;
     if (start > data.size() || need > data.size() - start || a.byteOffset + need > bv.byteLength)
-      throw Error(path_ + ": " + at + ": " + std::to_string(a.count) + " elements reach past the end of their buffer (" +
-                  std::to_string(data.size()) + " bytes)");
+      throw Error(path_ + ": " + at + ": " + std::to_string(a.count) +
+                  " elements reach past the end of their buffer (" + std::to_string(data.size()) + " bytes)");
     return {data.data() + start, size_t(stride), a.count, a.componentType, a.type, a.normalized};
   }
   static double component(const View& v, size_t i, int k) {
     const unsigned char* p = v.base + i * v.stride;
     switch (v.component) {
-      case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p + 4 * k, 4); return f; }
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float f;
+        std::memcpy(&f, p + 4 * k, 4);
+        return f;
+      }
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return p[k] / (v.normalized ? 255.0 : 1.0);
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t s; std::memcpy(&s, p + 2 * k, 2); return s / (v.normalized ? 65535.0 : 1.0); }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t u; std::memcpy(&u, p + 4 * k, 4); return u; }
-      case TINYGLTF_COMPONENT_TYPE_BYTE: { int8_t b; std::memcpy(&b, p + k, 1); return v.normalized ? std::max(b / 127.0, -1.0) : b; }
-      case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t s; std::memcpy(&s, p + 2 * k, 2); return v.normalized ? std::max(s / 32767.0, -1.0) : s; }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t s;
+        std::memcpy(&s, p + 2 * k, 2);
+        return s / (v.normalized ? 65535.0 : 1.0);
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        uint32_t u;
+        std::memcpy(&u, p + 4 * k, 4);
+        return u;
+      }
+      case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        int8_t b;
+        std::memcpy(&b, p + k, 1);
+        return v.normalized ? std::max(b / 127.0, -1.0) : b;
+      }
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        int16_t s;
+        std::memcpy(&s, p + 2 * k, 2);
+        return v.normalized ? std::max(s / 32767.0, -1.0) : s;
+      }
       default: return 0.0;
     }
   }
@@ -216,7 +241,8 @@ class GltfReader {
   std::vector<Vec> read_vec(int index, const std::string& what) {
     const View v = view(index, what);
     if (tinygltf::GetNumComponentsInType(uint32_t(v.type)) != N)
-      throw Error(path_ + ": " + what + " (accessors[" + std::to_string(index) + "]): expected " + std::to_string(N) + " components");
+      throw Error(path_ + ": " + what + " (accessors[" + std::to_string(index) + "]): expected " + std::to_string(N) +
+                  " components");
     std::vector<Vec> out(v.count);
     for (size_t i = 0; i < v.count; ++i)
       for (int k = 0; k < N; ++k) {
@@ -236,7 +262,10 @@ class GltfReader {
       warn_(what + ": Draco compression is not supported; skipped");
       return;
     }
-    auto attr = [&](const char* n) { auto it = p.attributes.find(n); return it == p.attributes.end() ? -1 : it->second; };
+    auto attr = [&](const char* n) {
+      auto it = p.attributes.find(n);
+      return it == p.attributes.end() ? -1 : it->second;
+    };
     if (attr("POSITION") < 0) {
       warn_(what + ": no POSITION attribute; skipped");
       return;
@@ -259,14 +288,15 @@ class GltfReader {
     if (!mesh.normals.empty() && mesh.normals.size() != n)
       throw Error(path_ + ": " + what + ": NORMAL count differs from POSITION count");
     for (auto* set : {&mesh.uvs, &mesh.uvs1})
-      if (!set->empty() && set->size() != n) throw Error(path_ + ": " + what + ": TEXCOORD count differs from POSITION count");
+      if (!set->empty() && set->size() != n)
+        throw Error(path_ + ": " + what + ": TEXCOORD count differs from POSITION count");
     if (p.indices >= 0) {
       const View v = view(p.indices, what + ".indices");
       for (size_t i = 0; i < v.count; ++i) {
         const double k = component(v, i, 0);
         if (!(k >= 0.0 && k < double(n)))
-          throw Error(path_ + ": " + what + ".indices: element " + std::to_string(i) + " is " + std::to_string(uint64_t(k)) +
-                      "; expected an index below the " + std::to_string(n) + " vertices");
+          throw Error(path_ + ": " + what + ".indices: element " + std::to_string(i) + " is " +
+                      std::to_string(uint64_t(k)) + "; expected an index below the " + std::to_string(n) + " vertices");
         mesh.indices.push_back(uint32_t(k));
       }
     } else {
@@ -316,8 +346,10 @@ class GltfReader {
   static glm::dmat4 local_matrix(const tinygltf::Node& n) {
     if (n.matrix.size() == 16) return glm::make_mat4(n.matrix.data());  // column-major in both
     glm::dmat4 m(1.0);
-    if (n.translation.size() == 3) m = glm::translate(m, glm::dvec3(n.translation[0], n.translation[1], n.translation[2]));
-    if (n.rotation.size() == 4) m = m * glm::mat4_cast(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]));
+    if (n.translation.size() == 3)
+      m = glm::translate(m, glm::dvec3(n.translation[0], n.translation[1], n.translation[2]));
+    if (n.rotation.size() == 4)
+      m = m * glm::mat4_cast(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]));
     if (n.scale.size() == 3) m = glm::scale(m, glm::dvec3(n.scale[0], n.scale[1], n.scale[2]));
     return m;
   }
@@ -337,7 +369,8 @@ class GltfReader {
   }
 
   void node(int index, const glm::dmat4& parent, std::set<int>& path) {
-    if (index < 0 || size_t(index) >= m_.nodes.size()) throw Error(path_ + ": nodes[" + std::to_string(index) + "] does not exist");
+    if (index < 0 || size_t(index) >= m_.nodes.size())
+      throw Error(path_ + ": nodes[" + std::to_string(index) + "] does not exist");
     if (!path.insert(index).second) {
       warn_("nodes[" + std::to_string(index) + "] is its own ancestor; the cycle is cut there");
       return;
@@ -345,12 +378,15 @@ class GltfReader {
     const tinygltf::Node& n = m_.nodes[size_t(index)];
     const glm::dmat4 world = parent * local_matrix(n);
     if (n.skin >= 0) warn_("nodes[" + std::to_string(index) + "]: skinning ignored");
-    if (n.camera >= 0 && size_t(n.camera) < m_.cameras.size() && !out_.camera) camera(m_.cameras[size_t(n.camera)], world);
+    if (n.camera >= 0 && size_t(n.camera) < m_.cameras.size() && !out_.camera)
+      camera(m_.cameras[size_t(n.camera)], world);
     if (n.mesh >= 0) {
-      if (size_t(n.mesh) >= m_.meshes.size()) throw Error(path_ + ": nodes[" + std::to_string(index) + "].mesh: no such mesh");
+      if (size_t(n.mesh) >= m_.meshes.size())
+        throw Error(path_ + ": nodes[" + std::to_string(index) + "].mesh: no such mesh");
       const tinygltf::Mesh& mesh = m_.meshes[size_t(n.mesh)];
       for (size_t p = 0; p < mesh.primitives.size(); ++p)
-        primitive(mesh.primitives[p], "meshes[" + std::to_string(n.mesh) + "].primitives[" + std::to_string(p) + "]", world);
+        primitive(mesh.primitives[p], "meshes[" + std::to_string(n.mesh) + "].primitives[" + std::to_string(p) + "]",
+                  world);
     }
     for (int c : n.children) node(c, world, path);
     path.erase(index);

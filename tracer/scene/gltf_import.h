@@ -28,10 +28,10 @@ namespace tt {
 
 struct ImportedModel {
   std::vector<TextureDesc> textures;
-  std::vector<MaterialDesc> materials;   // texture indices refer to `textures`
-  std::vector<ShapeDesc> shapes;         // material indices refer to `materials`; transforms are model space
-  std::optional<CameraDesc> camera;      // the first camera node, in model space
-  std::string default_filter;            // from the sampler's minFilter; empty when the model names none
+  std::vector<MaterialDesc> materials;          // texture indices refer to `textures`
+  std::vector<ShapeDesc> shapes;                // material indices refer to `materials`; transforms are model space
+  std::optional<CameraDesc> camera;             // the first camera node, in model space
+  std::string default_filter;                   // from the sampler's minFilter; empty when the model names none
   glm::dvec3 bounds_min{0.0}, bounds_max{0.0};  // of every transformed vertex (model space)
 };
 

@@ -54,7 +54,8 @@ SceneDescription model_scene(const std::string& path, uint64_t mesh_limit) {
   cam.eye = centre + distance * dir;
   cam.look_at = centre;
   s.camera = m.camera ? *m.camera : cam;
-  const glm::dvec3 to_light = glm::normalize(glm::normalize(s.camera.eye - s.camera.look_at) + glm::dvec3(0.0, 0.6, 0.0));
+  const glm::dvec3 to_light =
+      glm::normalize(glm::normalize(s.camera.eye - s.camera.look_at) + glm::dvec3(0.0, 0.6, 0.0));
   s.lights.push_back({LightDesc::Kind::Directional, glm::dvec3(0.0), -to_light, glm::dvec3(0.8)});
   s.lights.push_back({LightDesc::Kind::Ambient, glm::dvec3(0.0), glm::dvec3(0.0, -1.0, 0.0), glm::dvec3(0.2)});
   s.film.width = 512;

@@ -94,8 +94,7 @@ MeshData load_obj_geometry(const std::string& path, std::vector<std::string>* wa
   config.triangulate = true;
   config.vertex_color = false;
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromString(text.str(), "", config))
-    throw Error(path + ": malformed OBJ: " + reader.Error());
+  if (!reader.ParseFromString(text.str(), "", config)) throw Error(path + ": malformed OBJ: " + reader.Error());
 
   MeshBudget own;
   return build_mesh(reader, path, -2, warnings, budget ? *budget : own);
@@ -121,7 +120,8 @@ TextureDesc obj_texture(const tinyobj::material_t& m, const std::filesystem::pat
   if (o.clamp) t.wrap = {Wrap::Clamp, Wrap::Clamp};
   std::error_code ec;
   if (!std::filesystem::is_regular_file(t.file, ec))
-    throw Error(path + ": material '" + m.name + "': map_Kd '" + m.diffuse_texname + "' is not a file ('" + t.file + "')");
+    throw Error(path + ": material '" + m.name + "': map_Kd '" + m.diffuse_texname + "' is not a file ('" + t.file +
+                "')");
   return t;
 }
 

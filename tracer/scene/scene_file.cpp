@@ -52,7 +52,8 @@ class DuplicateKeyCheck {
         Frame& f = frames_.back();
         f.key = value.get<std::string>();
         if (!f.keys.insert(f.key).second)
-          throw Error(file_ + ": " + format_path(path()) + ": duplicate key '" + f.key + "' (each key may appear once)");
+          throw Error(file_ + ": " + format_path(path()) + ": duplicate key '" + f.key +
+                      "' (each key may appear once)");
         break;
       }
       case E::object_end:
@@ -229,8 +230,9 @@ class SceneReader {
     if (j.contains("scale")) {
       t.scale = pair(j["scale"]);
       if (t.scale.x == 0.0 || t.scale.y == 0.0)
-        fail(child(at, "scale"), "got " + describe_value(j["scale"]) + "; expected non-zero scale factors "
-                                 "(a zero factor collapses the texture to one line)");
+        fail(child(at, "scale"), "got " + describe_value(j["scale"]) +
+                                     "; expected non-zero scale factors "
+                                     "(a zero factor collapses the texture to one line)");
     }
     if (j.contains("rotate")) t.rotation_deg = j["rotate"].get<double>();
     if (j.contains("offset")) t.offset = vec2(j["offset"]);
@@ -254,9 +256,10 @@ class SceneReader {
                : pattern == "zone_plate" ? TextureDesc::Kind::GeneratedZonePlate
                                          : TextureDesc::Kind::GeneratedUvGrid;
       // The schema admits every generated pattern's keys; a key the pattern ignores is a mistake.
-      const std::vector<std::string> unused = pattern == "zone_plate" ? std::vector<std::string>{"checks", "color_a", "color_b"}
-                                              : pattern == "uv_grid"  ? std::vector<std::string>{"color_a", "color_b"}
-                                                                      : std::vector<std::string>{};
+      const std::vector<std::string> unused = pattern == "zone_plate"
+                                                  ? std::vector<std::string>{"checks", "color_a", "color_b"}
+                                              : pattern == "uv_grid" ? std::vector<std::string>{"color_a", "color_b"}
+                                                                     : std::vector<std::string>{};
       for (const std::string& k : unused)
         if (j.contains(k)) fail(child(at, k), "key '" + k + "' does not apply to pattern '" + pattern + "'; remove it");
       if (j.contains("resolution")) t.resolution = j["resolution"].get<int>();
@@ -267,10 +270,11 @@ class SceneReader {
     if ((t.kind == TextureDesc::Kind::GeneratedChecker || t.kind == TextureDesc::Kind::GeneratedUvGrid) &&
         t.checks > t.resolution)
       fail(child(at, "checks"), "got " + std::to_string(t.checks) + (j.contains("checks") ? "" : " (the default)") +
-                                    "; expected at most the resolution (" +
-                                    std::to_string(t.resolution) + "): a check or grid cell needs at least one texel");
+                                    "; expected at most the resolution (" + std::to_string(t.resolution) +
+                                    "): a check or grid cell needs at least one texel");
     if (j.contains("wrap")) t.wrap = wrap(j["wrap"]);
-    if (j.contains("mip_filter")) t.mip_filter = parse_mip_filter(j["mip_filter"].get<std::string>());  // schema-checked
+    if (j.contains("mip_filter"))
+      t.mip_filter = parse_mip_filter(j["mip_filter"].get<std::string>());  // schema-checked
     if (j.contains("uv_transform")) t.uv = uv_transform(j["uv_transform"], child(at, "uv_transform"));
     return t;
   }
@@ -348,8 +352,8 @@ class SceneReader {
     if (j.contains("normals")) {
       for (const json& p : j["normals"]) mesh.normals.push_back(vec3(p));
       if (mesh.normals.size() != n)
-        fail(child(at, "normals"), "got " + std::to_string(mesh.normals.size()) + " normals; expected one per position (" +
-                                       std::to_string(n) + ")");
+        fail(child(at, "normals"), "got " + std::to_string(mesh.normals.size()) +
+                                       " normals; expected one per position (" + std::to_string(n) + ")");
       for (size_t i = 0; i < n; ++i)
         if (glm::length(mesh.normals[i]) == 0.0)
           fail(child(child(at, "normals"), i), "got [0,0,0]; expected a non-zero normal");
@@ -357,17 +361,18 @@ class SceneReader {
     if (j.contains("uvs")) {
       for (const json& p : j["uvs"]) mesh.uvs.push_back(vec2(p));
       if (mesh.uvs.size() != n)
-        fail(child(at, "uvs"), "got " + std::to_string(mesh.uvs.size()) + " uvs; expected one per position (" +
-                                   std::to_string(n) + ")");
+        fail(child(at, "uvs"),
+             "got " + std::to_string(mesh.uvs.size()) + " uvs; expected one per position (" + std::to_string(n) + ")");
     }
     const json& idx = j["indices"];
     if (idx.size() % 3 != 0)
-      fail(child(at, "indices"), "got " + std::to_string(idx.size()) + " indices; expected a multiple of 3 (three per triangle)");
+      fail(child(at, "indices"),
+           "got " + std::to_string(idx.size()) + " indices; expected a multiple of 3 (three per triangle)");
     for (size_t i = 0; i < idx.size(); ++i) {
       const uint64_t k = idx[i].get<uint64_t>();
       if (k >= n)
-        fail(child(child(at, "indices"), i), "got " + std::to_string(k) + "; expected a vertex index below the " +
-                                                 std::to_string(n) + " positions");
+        fail(child(child(at, "indices"), i),
+             "got " + std::to_string(k) + "; expected a vertex index below the " + std::to_string(n) + " positions");
       mesh.indices.push_back(uint32_t(k));
     }
   }
@@ -398,7 +403,8 @@ class SceneReader {
       if (j.contains("file")) {
         for (const char* k : {"positions", "normals", "uvs", "indices"})
           if (j.contains(k))
-            fail(child(at, k), std::string("key '") + k + "' cannot be used with 'file'; expected either an OBJ file or inline data");
+            fail(child(at, k),
+                 std::string("key '") + k + "' cannot be used with 'file'; expected either an OBJ file or inline data");
         sh.file = resolve_file(j["file"], child(at, "file"), "OBJ").string();
         try {
           sh.mesh = load_obj_geometry(sh.file, &warnings_, &meshes_);
@@ -419,11 +425,13 @@ class SceneReader {
   // An imported model (glTF, or OBJ with its MTL materials): its textures, materials and meshes join
   // the scene, placed by `transform`.
   void model(const json& j, const JsonPath& at, SceneDescription& s) {
-    const glm::dmat4 place = j.contains("transform") ? transform(j["transform"], child(at, "transform")) : glm::dmat4(1.0);
+    const glm::dmat4 place =
+        j.contains("transform") ? transform(j["transform"], child(at, "transform")) : glm::dmat4(1.0);
     const bool obj = j["type"] == "obj";
     const std::string path = resolve_file(j["file"], child(at, "file"), obj ? "OBJ" : "glTF").string();
     try {
-      append_model(s, obj ? load_obj_model(path, &warnings_, &meshes_) : import_gltf(path, &warnings_, &meshes_), place);
+      append_model(s, obj ? load_obj_model(path, &warnings_, &meshes_) : import_gltf(path, &warnings_, &meshes_),
+                   place);
     } catch (const Error& e) {
       fail(child(at, "file"), e.what());
     }
@@ -449,7 +457,8 @@ class SceneReader {
 
   CameraDesc camera(const json& j, const JsonPath& at) const {
     CameraDesc c;
-    c.type = j["type"].get<std::string>() == "orthographic" ? CameraDesc::Type::Orthographic : CameraDesc::Type::Perspective;
+    c.type =
+        j["type"].get<std::string>() == "orthographic" ? CameraDesc::Type::Orthographic : CameraDesc::Type::Perspective;
     c.eye = vec3(j["eye"]);
     c.look_at = vec3(j["look_at"]);
     if (j.contains("up")) c.up = vec3(j["up"]);
@@ -466,7 +475,8 @@ class SceneReader {
     if (!up) fail(child(at, "up"), "got " + up_text + "; expected a non-zero up vector");
     // sin of the angle between view and up; below 1e-9 the camera's roll is undefined.
     if (glm::length(glm::cross(*view, *up)) < 1e-9)
-      fail(child(at, "up"), "got " + up_text + "; expected an up vector not parallel to the view direction look_at - eye");
+      fail(child(at, "up"),
+           "got " + up_text + "; expected an up vector not parallel to the view direction look_at - eye");
     if (j.contains("fov")) c.fov_deg = j["fov"].get<double>();
     if (j.contains("aperture")) c.aperture = j["aperture"].get<double>();
     if (j.contains("focus_distance")) c.focus_distance = j["focus_distance"].get<double>();

@@ -120,7 +120,7 @@ Located locate(const json& document, const JsonPath& path) {
     if (step.index >= 0) {
       at.node = at.node ? items_node(at.node) : nullptr;
       at.inst = at.inst && at.inst->is_array() && size_t(step.index) < at.inst->size() ? &(*at.inst)[size_t(step.index)]
-                                                                                        : nullptr;
+                                                                                       : nullptr;
     } else {
       at.node = at.node ? property_node(at.node, at.inst, step.key) : nullptr;
       at.inst = at.inst && at.inst->is_object() && at.inst->contains(step.key) ? &(*at.inst)[step.key] : nullptr;
@@ -180,7 +180,8 @@ SchemaProblem translate(const std::vector<std::string>& context, const std::stri
   if (starts_with(what, "Object contains a property that could not be validated")) {
     const std::string key = quoted_tail(what);
     const std::vector<std::string> keys = allowed_keys(document, path);
-    return {child(path, key), "unknown key '" + key + "'" + did_you_mean(key, keys) + "; valid keys here: " + join_names(keys)};
+    return {child(path, key),
+            "unknown key '" + key + "'" + did_you_mean(key, keys) + "; valid keys here: " + join_names(keys)};
   }
   if (starts_with(what, "Missing required property")) {
     const std::string key = quoted_tail(what);

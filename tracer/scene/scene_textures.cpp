@@ -23,8 +23,7 @@ TexturePtr realize_texture(const TextureDesc& desc) {
     case TextureDesc::Kind::GeneratedUvGrid:
       return make_texture(make_uv_grid_image(desc.resolution, desc.checks),
                           "generated uv grid " + size + ", " + std::to_string(desc.checks) + " lines per uv unit");
-    case TextureDesc::Kind::Checker:
-      break;
+    case TextureDesc::Kind::Checker: break;
   }
   throw Error("texture '" + desc.name + "' is a procedural checker and has no texels; read it through its closed form");
 }

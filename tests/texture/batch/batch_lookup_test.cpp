@@ -42,15 +42,17 @@ std::vector<Footprint> footprints() {
   for (int i = 0; i < 900; ++i) {  // widths 1e-4 .. 3 periods, any orientation, ratios up to 1000
     const double major = std::pow(10.0, -4.0 + 4.5 * unit(rng)), minor = major * std::pow(10.0, -3.0 * unit(rng));
     const double a = 6.283185307179586 * unit(rng);
-    fps.push_back({{u(rng), u(rng)}, {major * std::cos(a), major * std::sin(a)}, {-minor * std::sin(a), minor * std::cos(a)}});
+    fps.push_back(
+        {{u(rng), u(rng)}, {major * std::cos(a), major * std::sin(a)}, {-minor * std::sin(a), minor * std::cos(a)}});
   }
   // Widths of exactly 2^k level-0 texels (integer lods) and texel-centre coordinates.
-  for (int k = 0; k < 8; ++k) fps.push_back({{(3 + 0.5) / 67, (7 + 0.5) / 45}, {std::ldexp(1.0, k) / 67, 0.0}, {0.0, 0.0}});
+  for (int k = 0; k < 8; ++k)
+    fps.push_back({{(3 + 0.5) / 67, (7 + 0.5) / 45}, {std::ldexp(1.0, k) / 67, 0.0}, {0.0, 0.0}});
   const double odd[] = {0.0, kNaN, kInf, -kInf, 1e300, -1e300, 1e-300, 5e-324, 1e18, -1e-20, 1.0, -1.0, 0.5};
   for (double x : odd) {
-    fps.push_back({{0.3, 0.7}, {x, 0.0}, {0.0, x}});        // J itself
-    fps.push_back({{0.3, 0.7}, {0.01, x}, {x, 0.02}});      // one entry of J
-    fps.push_back({{x, 0.7}, {0.01, 0.0}, {0.0, 0.01}});    // the coordinates
+    fps.push_back({{0.3, 0.7}, {x, 0.0}, {0.0, x}});      // J itself
+    fps.push_back({{0.3, 0.7}, {0.01, x}, {x, 0.02}});    // one entry of J
+    fps.push_back({{x, 0.7}, {0.01, 0.0}, {0.0, 0.01}});  // the coordinates
     fps.push_back({{0.3, x}, {0.0, 0.0}, {0.0, 0.0}});
     fps.push_back({{x, x}, {x, x}, {x, x}});
   }
@@ -62,7 +64,8 @@ std::vector<Footprint> footprints() {
 double worst(const std::vector<Texel>& a, const std::vector<Texel>& b) {
   double w = 0.0;
   for (size_t i = 0; i < a.size(); ++i)
-    for (int c = 0; c < 4; ++c) w = std::max(w, std::abs(double(a[i][c]) - b[i][c]) / std::max(1.0, std::abs(double(b[i][c]))));
+    for (int c = 0; c < 4; ++c)
+      w = std::max(w, std::abs(double(a[i][c]) - b[i][c]) / std::max(1.0, std::abs(double(b[i][c]))));
   return w;
 }
 
@@ -203,7 +206,8 @@ TEST_P(BatchLookup, FallsBackForOtherFormatsAndWraps) {
       EXPECT_FALSE(batch_has_kernel(*filter, path)) << name;
       std::vector<Texel> batched(fps.size());
       filter->lookup_batch(fps, batched, path);
-      for (size_t i = 0; i < fps.size(); ++i) ASSERT_EQ(batched[i], filter->lookup(fps[i], nullptr)) << name << " " << i;
+      for (size_t i = 0; i < fps.size(); ++i)
+        ASSERT_EQ(batched[i], filter->lookup(fps[i], nullptr)) << name << " " << i;
     }
 }
 

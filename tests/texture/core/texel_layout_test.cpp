@@ -31,7 +31,8 @@ TEST(TexelLayout, RowPartPlusColumnPartIsTheTileStartPlusTheMortonOffset) {
   for (int64_t y = 0; y < 3 * kTileSide; ++y)
     for (int64_t x = 0; x < tiles_x * kTileSide; ++x) {
       size_t morton = 0;
-      for (int b = 0; b < kTileShift; ++b) morton |= size_t((x >> b) & 1) << (2 * b) | size_t((y >> b) & 1) << (2 * b + 1);
+      for (int b = 0; b < kTileShift; ++b)
+        morton |= size_t((x >> b) & 1) << (2 * b) | size_t((y >> b) & 1) << (2 * b + 1);
       const size_t tile = size_t(y / kTileSide) * tiles_x + size_t(x / kTileSide);
       ASSERT_EQ(tiled_row_part(y, tiles_x) + tiled_col_part(x), tile * 64 + morton) << x << "," << y;
     }

@@ -33,9 +33,29 @@ TEST(Wrap, IndexMapping) {
 // scalar/SIMD agreement is tested bit for bit): every edge of its fast range and random values across it.
 TEST(Wrap, FloorExactIsStdFloor) {
   const double big = 4503599627370496.0;  // 2^52
-  std::vector<double> xs = {0.0, -0.0, 1e-300, -1e-300, 5e-324, -5e-324, 0.5, -0.5, 1.0, -1.0, 1.5, -1.5,
-                            std::nextafter(1.0, 0.0), -std::nextafter(1.0, 0.0), big - 0.5, -(big - 0.5), big, -big,
-                            big + 1.0, -(big + 1.0), 1e300, -1e300, std::numeric_limits<double>::infinity(),
+  std::vector<double> xs = {0.0,
+                            -0.0,
+                            1e-300,
+                            -1e-300,
+                            5e-324,
+                            -5e-324,
+                            0.5,
+                            -0.5,
+                            1.0,
+                            -1.0,
+                            1.5,
+                            -1.5,
+                            std::nextafter(1.0, 0.0),
+                            -std::nextafter(1.0, 0.0),
+                            big - 0.5,
+                            -(big - 0.5),
+                            big,
+                            -big,
+                            big + 1.0,
+                            -(big + 1.0),
+                            1e300,
+                            -1e300,
+                            std::numeric_limits<double>::infinity(),
                             -std::numeric_limits<double>::infinity()};
   std::mt19937_64 rng(1);
   for (int i = 0; i < 100000; ++i) {

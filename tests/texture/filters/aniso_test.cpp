@@ -31,7 +31,7 @@ TEST(FootprintAxes, ShearedNeedleHasATinyMinorAxis) {
   Footprint fp{{0.5, 0.5}, {8.0 / 64, 0.0}, {8.0 / 64, 0.01 / 64}};
   FootprintAxes ax = footprint_axes(fp, 64, 64);
   EXPECT_NEAR(ax.major * ax.minor, 8 * 0.01, 1e-12);  // s1 * s2 = |det M|
-  EXPECT_NEAR(ax.major, std::sqrt(128.0), 1e-3);     // the diagonal of the (degenerate) parallelogram
+  EXPECT_NEAR(ax.major, std::sqrt(128.0), 1e-3);      // the diagonal of the (degenerate) parallelogram
 }
 
 TEST(Aniso, FastProbeSumsGiveTheGeneralPathsBits) {
@@ -43,28 +43,30 @@ TEST(Aniso, FastProbeSumsGiveTheGeneralPathsBits) {
   std::mt19937 rng(29);
   std::uniform_real_distribution<double> uv(-3.0, 3.0), e(-8.0, 2.0), turn(0.0, 6.283185307179586), ratio(1.0, 24.0);
   for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled})
-  for (const WrapMode wrap : {WrapMode{Wrap::Repeat, Wrap::Repeat}, WrapMode{Wrap::Clamp, Wrap::Clamp},
-                              WrapMode{Wrap::Mirror, Wrap::Mirror}, WrapMode{Wrap::Clamp, Wrap::Mirror},
-                              WrapMode{Wrap::Repeat, Wrap::Mirror}}) {
-    FilterOptions o;
-    o.texel_layout = layout;
-    o.wrap = wrap;
-    AnisoFilter f(tex, o);
-    for (int i = 0; i < 3000; ++i) {
-      const double minor = std::exp2(e(rng)), major = minor * ratio(rng), a = turn(rng);
-      Footprint fp{{uv(rng), uv(rng)}, {major * std::cos(a), major * std::sin(a)}, {-minor * std::sin(a), minor * std::cos(a)}};
-      if (i % 50 == 0) fp.uv = {-1e-20, 1.0};
-      if (i % 50 == 1) fp.uv = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-      if (i % 50 == 2) fp.uv = {0.25, std::nan("")};
-      const Texel fast = f.lookup(fp, nullptr);
-      Texel general;
-      {
-        CacheLineCounter counting;
-        general = f.lookup(fp, nullptr);
+    for (const WrapMode wrap : {WrapMode{Wrap::Repeat, Wrap::Repeat}, WrapMode{Wrap::Clamp, Wrap::Clamp},
+                                WrapMode{Wrap::Mirror, Wrap::Mirror}, WrapMode{Wrap::Clamp, Wrap::Mirror},
+                                WrapMode{Wrap::Repeat, Wrap::Mirror}}) {
+      FilterOptions o;
+      o.texel_layout = layout;
+      o.wrap = wrap;
+      AnisoFilter f(tex, o);
+      for (int i = 0; i < 3000; ++i) {
+        const double minor = std::exp2(e(rng)), major = minor * ratio(rng), a = turn(rng);
+        Footprint fp{{uv(rng), uv(rng)},
+                     {major * std::cos(a), major * std::sin(a)},
+                     {-minor * std::sin(a), minor * std::cos(a)}};
+        if (i % 50 == 0) fp.uv = {-1e-20, 1.0};
+        if (i % 50 == 1) fp.uv = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+        if (i % 50 == 2) fp.uv = {0.25, std::nan("")};
+        const Texel fast = f.lookup(fp, nullptr);
+        Texel general;
+        {
+          CacheLineCounter counting;
+          general = f.lookup(fp, nullptr);
+        }
+        for (int c = 0; c < 4; ++c) ASSERT_EQ(std::memcmp(&general[c], &fast[c], sizeof(float)), 0) << i << " " << c;
       }
-      for (int c = 0; c < 4; ++c) ASSERT_EQ(std::memcmp(&general[c], &fast[c], sizeof(float)), 0) << i << " " << c;
     }
-  }
 }
 
 TEST(Aniso, ProbeCountAndLevelFollowTheRatio) {

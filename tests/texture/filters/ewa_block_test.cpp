@@ -131,7 +131,8 @@ TEST(EwaBlock, TexelsOutsideTheEllipseNeverReachTheSum) {
       if (!simd_path_supported(path)) continue;
       simd::EwaBlockSum dirty;
       ewa_block_kernel(path)(box.v, dirty);
-      for (int ch = 0; ch < 4; ++ch) EXPECT_EQ(std::bit_cast<uint32_t>(dirty.sum[ch]), std::bit_cast<uint32_t>(clean.sum[ch]));
+      for (int ch = 0; ch < 4; ++ch)
+        EXPECT_EQ(std::bit_cast<uint32_t>(dirty.sum[ch]), std::bit_cast<uint32_t>(clean.sum[ch]));
       EXPECT_EQ(dirty.wsum, clean.wsum);
     }
   }
@@ -168,7 +169,8 @@ TEST(EwaBlock, OffsetsGiveTheStridedBoxsBits) {
     if (!simd_path_supported(path)) continue;
     const EwaBlockKernel kernel = ewa_block_kernel(path);
     for (int trial = 0; trial < 2000; ++trial) {
-      const Box box = random_box(rng, 1 + trial % simd::kEwaBlockMax, 1 + (trial / 8) % simd::kEwaBlockMax, trial % 2 ? 1 : 3);
+      const Box box =
+          random_box(rng, 1 + trial % simd::kEwaBlockMax, 1 + (trial / 8) % simd::kEwaBlockMax, trial % 2 ? 1 : 3);
       const int ni = box.v.n_inner, no = box.v.n_outer;
       std::vector<uint32_t> inner(32), outer(static_cast<size_t>(no));
       std::iota(inner.begin(), inner.end(), 0u);
@@ -190,7 +192,8 @@ TEST(EwaBlock, OffsetsGiveTheStridedBoxsBits) {
       kernel(v, b);
       ASSERT_EQ(a.count, b.count) << trial;
       for (int o = 0; o < no; ++o) ASSERT_EQ(a.inside[o], b.inside[o]) << trial;
-      for (int ch = 0; ch < 4; ++ch) ASSERT_EQ(std::bit_cast<uint32_t>(a.sum[ch]), std::bit_cast<uint32_t>(b.sum[ch])) << trial;
+      for (int ch = 0; ch < 4; ++ch)
+        ASSERT_EQ(std::bit_cast<uint32_t>(a.sum[ch]), std::bit_cast<uint32_t>(b.sum[ch])) << trial;
       ASSERT_EQ(std::bit_cast<uint32_t>(a.wsum), std::bit_cast<uint32_t>(b.wsum)) << trial;
     }
   }
@@ -272,7 +275,8 @@ TEST(EwaLines, Avx2KernelEqualsScalarBitForBit) {
     avx2(b.v, rb);
     ASSERT_EQ(ra.count, rb.count) << trial;
     ASSERT_EQ(a.inside, b.inside) << trial;
-    for (int ch = 0; ch < 4; ++ch) ASSERT_EQ(std::bit_cast<uint32_t>(ra.sum[ch]), std::bit_cast<uint32_t>(rb.sum[ch])) << trial;
+    for (int ch = 0; ch < 4; ++ch)
+      ASSERT_EQ(std::bit_cast<uint32_t>(ra.sum[ch]), std::bit_cast<uint32_t>(rb.sum[ch])) << trial;
     ASSERT_EQ(std::bit_cast<uint32_t>(ra.wsum), std::bit_cast<uint32_t>(rb.wsum)) << trial;
   }
 }
@@ -284,10 +288,12 @@ TEST(EwaLines, BoxLinesGiveTheBlockKernelsBits) {
   for (SimdPath path : {SimdPath::Scalar, SimdPath::Avx2}) {
     if (!simd_path_supported(path)) continue;
     for (int trial = 0; trial < 1000; ++trial) {
-      const Box box = random_box(rng, 1 + trial % simd::kEwaBlockMax, 1 + (trial / 8) % simd::kEwaBlockMax, trial % 2 ? 1 : 3);
+      const Box box =
+          random_box(rng, 1 + trial % simd::kEwaBlockMax, 1 + (trial / 8) % simd::kEwaBlockMax, trial % 2 ? 1 : 3);
       std::vector<simd::EwaLine> lines;
       for (int o = 0; o < box.v.n_outer; ++o)
-        lines.push_back({box.v.texels + o * box.v.outer_stride, box.v.inner_stride, box.v.n_inner, box.v.d0, box.v.e0 + float(o)});
+        lines.push_back(
+            {box.v.texels + o * box.v.outer_stride, box.v.inner_stride, box.v.n_inner, box.v.d0, box.v.e0 + float(o)});
       simd::EwaLinesView lv = lines_view_like(box.v);
       lv.lines = lines.data();
       lv.n_lines = box.v.n_outer;
@@ -298,7 +304,8 @@ TEST(EwaLines, BoxLinesGiveTheBlockKernelsBits) {
       ewa_lines_kernel(path)(lv, rl);
       ASSERT_EQ(rb.count, rl.count);
       for (int o = 0; o < box.v.n_outer; ++o) ASSERT_EQ(rb.inside[o], inside[size_t(o)]);
-      for (int ch = 0; ch < 4; ++ch) ASSERT_EQ(std::bit_cast<uint32_t>(rb.sum[ch]), std::bit_cast<uint32_t>(rl.sum[ch]));
+      for (int ch = 0; ch < 4; ++ch)
+        ASSERT_EQ(std::bit_cast<uint32_t>(rb.sum[ch]), std::bit_cast<uint32_t>(rl.sum[ch]));
       ASSERT_EQ(std::bit_cast<uint32_t>(rb.wsum), std::bit_cast<uint32_t>(rl.wsum));
     }
   }

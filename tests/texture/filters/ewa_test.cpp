@@ -15,7 +15,7 @@ TEST(Ewa, LevelIsTheClampedMinorAxis) {
   EwaFilter f(tex, FilterOptions{});
   LookupStats a;
   f.lookup({{0.5, 0.5}, {16.0 / 64, 0.0}, {0.0, 2.0 / 64}}, &a);  // ratio 8 <= 16: minor 2 texels
-  EXPECT_NEAR(a.lod, 1.0, 1e-12);  // closed-form axes in double
+  EXPECT_NEAR(a.lod, 1.0, 1e-12);                                 // closed-form axes in double
   LookupStats b;
   f.lookup({{0.5, 0.5}, {64.0 / 64, 0.0}, {0.0, 1.0 / 64}}, &b);  // ratio 64: minor raised to 64 / 16
   EXPECT_NEAR(b.lod, 2.0, 1e-12);

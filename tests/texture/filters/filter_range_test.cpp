@@ -48,8 +48,8 @@ Footprint random_footprint(std::mt19937& rng) {
   fp.dx = {component(rng), component(rng)};
   fp.dy = {component(rng), component(rng)};
   switch (shape(rng)) {
-    case 0: fp.dy = glm::dvec2(0.0); break;                  // one axis zero
-    case 1: fp.dy = fp.dx * 1e-7; break;                     // two nearly parallel axes (a needle)
+    case 0: fp.dy = glm::dvec2(0.0); break;  // one axis zero
+    case 1: fp.dy = fp.dx * 1e-7; break;     // two nearly parallel axes (a needle)
     default: break;
   }
   return fp;

@@ -81,8 +81,8 @@ TEST(Rotation, AxisAlignedFiltersOverBlurAFortyFiveDegreeFootprint) {
   const double ref = effective_texels(*make_filter("reference", tex, opt), var_texel);
   const double rip = effective_texels(*make_filter("ripmap", tex, opt), var_texel);
   const double sat = effective_texels(*make_filter("sat", tex, opt), var_texel);
-  std::cout << "effective texels averaged, 45 deg 16x1 footprint: reference " << ref << ", ewa " << ewa
-            << ", ripmap " << rip << " (" << rip / ewa << "x ewa), sat " << sat << " (" << sat / ewa << "x ewa)\n";
+  std::cout << "effective texels averaged, 45 deg 16x1 footprint: reference " << ref << ", ewa " << ewa << ", ripmap "
+            << rip << " (" << rip / ewa << "x ewa), sat " << sat << " (" << sat / ewa << "x ewa)\n";
   EXPECT_GT(rip, 3.0 * ewa);  // measured 8.7x: the box plus bilinear reads of coarse images
   EXPECT_GT(sat, 2.5 * ewa);  // measured 3.2x: the box over (17 / sqrt 2)^2 texels
   // ... and ewa stays within a factor of 3 of the reference's own blur (Gaussian vs box weights).

@@ -54,7 +54,8 @@ TEST(Lod, FromTheSquaredWidthIsLog2OfTheWidth) {
   std::uniform_real_distribution<double> e(-20.0, 20.0), angle(0.0, 6.283185307179586);
   for (int i = 0; i < 2000; ++i) {
     const double la = std::exp2(e(rng)), lb = std::exp2(e(rng)), ta = angle(rng), tb = angle(rng);
-    Footprint fp{{0.3, 0.7}, {la * std::cos(ta) / 256, la * std::sin(ta) / 64},
+    Footprint fp{{0.3, 0.7},
+                 {la * std::cos(ta) / 256, la * std::sin(ta) / 64},
                  {lb * std::cos(tb) / 256, lb * std::sin(tb) / 64}};
     EXPECT_NEAR(footprint_lod(fp, 256, 64), lod_from_width(footprint_width_texels(fp, 256, 64)), 1e-14);
   }
@@ -115,27 +116,28 @@ TEST(Trilinear, FastPathGivesTheGeneralPathsBits) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> uv(-3.0, 3.0), e(-12.0, 4.0);
   const double inf = std::numeric_limits<double>::infinity();
-  const double edges[] = {-1e-20, -0.0, 0.0, 1.0, -1.0, 2.0, std::nextafter(1.0, 0.0), 1e-300, -1e-300, inf, -inf, std::nan("")};
+  const double edges[] = {-1e-20, -0.0,    0.0, 1.0,  -1.0,        2.0, std::nextafter(1.0, 0.0),
+                          1e-300, -1e-300, inf, -inf, std::nan("")};
   constexpr int kEdges = std::size(edges);
   for (TexelLayout layout : {TexelLayout::RowMajor, TexelLayout::Tiled})
-  for (const WrapMode wrap : {WrapMode{Wrap::Repeat, Wrap::Repeat}, WrapMode{Wrap::Clamp, Wrap::Clamp},
-                              WrapMode{Wrap::Mirror, Wrap::Mirror}, WrapMode{Wrap::Repeat, Wrap::Clamp},
-                              WrapMode{Wrap::Mirror, Wrap::Repeat}}) {
-    FilterOptions o;
-    o.texel_layout = layout;
-    o.wrap = wrap;
-    TrilinearFilter f(tex, o);
-    for (int i = 0; i < 3000; ++i) {
-      const double w = i % 100 == 0 ? 0.0 : i % 100 == 1 ? 1e300 : i % 100 == 2 ? std::nan("") : std::exp2(e(rng));
-      Footprint fp{{uv(rng), uv(rng)}, {w, 0.3 * w}, {-0.2 * w, 0.7 * w}};
-      if (i < kEdges * kEdges) fp.uv = {edges[i % kEdges], edges[i / kEdges]};
-      LookupStats st;
-      const Texel general = f.lookup(fp, &st), fast = f.lookup(fp, nullptr);
-      for (int c = 0; c < 4; ++c)
-        ASSERT_EQ(std::memcmp(&general[c], &fast[c], sizeof(float)), 0)
-            << i << " " << c << " wrap " << int(wrap.u) << "," << int(wrap.v);
+    for (const WrapMode wrap : {WrapMode{Wrap::Repeat, Wrap::Repeat}, WrapMode{Wrap::Clamp, Wrap::Clamp},
+                                WrapMode{Wrap::Mirror, Wrap::Mirror}, WrapMode{Wrap::Repeat, Wrap::Clamp},
+                                WrapMode{Wrap::Mirror, Wrap::Repeat}}) {
+      FilterOptions o;
+      o.texel_layout = layout;
+      o.wrap = wrap;
+      TrilinearFilter f(tex, o);
+      for (int i = 0; i < 3000; ++i) {
+        const double w = i % 100 == 0 ? 0.0 : i % 100 == 1 ? 1e300 : i % 100 == 2 ? std::nan("") : std::exp2(e(rng));
+        Footprint fp{{uv(rng), uv(rng)}, {w, 0.3 * w}, {-0.2 * w, 0.7 * w}};
+        if (i < kEdges * kEdges) fp.uv = {edges[i % kEdges], edges[i / kEdges]};
+        LookupStats st;
+        const Texel general = f.lookup(fp, &st), fast = f.lookup(fp, nullptr);
+        for (int c = 0; c < 4; ++c)
+          ASSERT_EQ(std::memcmp(&general[c], &fast[c], sizeof(float)), 0)
+              << i << " " << c << " wrap " << int(wrap.u) << "," << int(wrap.v);
+      }
     }
-  }
 }
 
 TEST(Bilinear, FastPathGivesTheGeneralPathsBits) {
@@ -145,7 +147,8 @@ TEST(Bilinear, FastPathGivesTheGeneralPathsBits) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> uv(-3.0, 3.0);
   const double inf = std::numeric_limits<double>::infinity();
-  const double edges[] = {-1e-20, -0.0, 0.0, 1.0, -1.0, 2.0, std::nextafter(1.0, 0.0), 1e300, std::nan(""), inf, -inf, 1e308};
+  const double edges[] = {-1e-20, -0.0,         0.0, 1.0,  -1.0, 2.0, std::nextafter(1.0, 0.0),
+                          1e300,  std::nan(""), inf, -inf, 1e308};
   constexpr int kEdges = std::size(edges);
   for (Wrap wrap : {Wrap::Repeat, Wrap::Clamp, Wrap::Mirror}) {
     FilterOptions o;

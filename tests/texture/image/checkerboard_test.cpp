@@ -20,7 +20,7 @@ TEST(SquareWave, IntegralIsTheTriangleWave) {
   EXPECT_EQ(square_wave_integral(1.0), 1.0);
   EXPECT_EQ(square_wave_integral(1.5), 0.5);
   EXPECT_EQ(square_wave_integral(2.0), 0.0);
-  EXPECT_EQ(square_wave_integral(7.25), 0.75);   // 7.25 mod 2 = 1.25 -> 1 - 0.25
+  EXPECT_EQ(square_wave_integral(7.25), 0.75);  // 7.25 mod 2 = 1.25 -> 1 - 0.25
   // s = -1 on [-1, 0), so the integral from 0 down to -0.5 is +0.5.
   EXPECT_EQ(square_wave_integral(-0.5), 0.5);
   EXPECT_EQ(square_wave(-0.5), -1.0);
@@ -29,20 +29,20 @@ TEST(SquareWave, IntegralIsTheTriangleWave) {
 }
 
 TEST(SquareWave, MeanOverWholePeriodsIsZero) {
-  EXPECT_NEAR(square_wave_mean(0.3, 4.3), 0.0, 1e-15);       // two periods, any phase
+  EXPECT_NEAR(square_wave_mean(0.3, 4.3), 0.0, 1e-15);  // two periods, any phase
   EXPECT_NEAR(square_wave_mean(-10.7, -2.7), 0.0, 1e-15);
-  EXPECT_EQ(square_wave_mean(0.0, 1.0), 1.0);                // one even cell
-  EXPECT_EQ(square_wave_mean(1.0, 2.0), -1.0);               // one odd cell
-  EXPECT_EQ(square_wave_mean(0.5, 1.5), 0.0);                // half of each
+  EXPECT_EQ(square_wave_mean(0.0, 1.0), 1.0);   // one even cell
+  EXPECT_EQ(square_wave_mean(1.0, 2.0), -1.0);  // one odd cell
+  EXPECT_EQ(square_wave_mean(0.5, 1.5), 0.0);   // half of each
 }
 
 TEST(Checkerboard, PointValuesAlternateByCell) {
   const Checkerboard c(4, kA, kB);
-  EXPECT_EQ(c.value({0.1, 0.1}), kA);    // cell (0, 0)
-  EXPECT_EQ(c.value({0.3, 0.1}), kB);    // cell (1, 0)
-  EXPECT_EQ(c.value({0.3, 0.3}), kA);    // cell (1, 1)
-  EXPECT_EQ(c.value({-0.1, 0.1}), kB);   // cell (-1, 0)
-  EXPECT_EQ(c.value({1.1, 2.1}), kA);    // cell (4, 8): period 2 / checks
+  EXPECT_EQ(c.value({0.1, 0.1}), kA);   // cell (0, 0)
+  EXPECT_EQ(c.value({0.3, 0.1}), kB);   // cell (1, 0)
+  EXPECT_EQ(c.value({0.3, 0.3}), kA);   // cell (1, 1)
+  EXPECT_EQ(c.value({-0.1, 0.1}), kB);  // cell (-1, 0)
+  EXPECT_EQ(c.value({1.1, 2.1}), kA);   // cell (4, 8): period 2 / checks
 }
 
 TEST(Checkerboard, BoxOfWholeCellsIsTheirAverage) {

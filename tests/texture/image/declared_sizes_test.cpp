@@ -23,7 +23,9 @@ std::string scratch(const std::string& name, const std::string& bytes) {
   return path;
 }
 
-std::string u32(uint32_t v) { return std::string{char(v & 0xff), char(v >> 8 & 0xff), char(v >> 16 & 0xff), char(v >> 24)}; }
+std::string u32(uint32_t v) {
+  return std::string{char(v & 0xff), char(v >> 8 & 0xff), char(v >> 16 & 0xff), char(v >> 24)};
+}
 
 std::string attribute(const std::string& name, const std::string& type, const std::string& value, uint32_t declared) {
   return name + '\0' + type + '\0' + u32(declared) + value;
@@ -52,7 +54,8 @@ TEST(DeclaredSizes, AnAttributeLargerThanTheRestOfTheFileIsNamed) {
   const std::string bytes = kMagicAndVersion + attribute("junk", "mystery", "abcd", 1162412032) + '\0' + "xyz";
   const auto problem = declared_size_problem(scratch("big-attribute.exr", bytes));
   ASSERT_TRUE(problem.has_value());
-  EXPECT_EQ(*problem, "OpenEXR header attribute 'junk' (mystery) declares 1162412032 bytes, but only 8 remain in the file");
+  EXPECT_EQ(*problem,
+            "OpenEXR header attribute 'junk' (mystery) declares 1162412032 bytes, but only 8 remain in the file");
 }
 
 TEST(DeclaredSizes, ANegativeSizeIsRefusedToo) {
@@ -61,7 +64,8 @@ TEST(DeclaredSizes, ANegativeSizeIsRefusedToo) {
 }
 
 TEST(DeclaredSizes, SizesThatFitPassAndAHeaderCutShortIsReported) {
-  const std::string whole = kMagicAndVersion + attribute("a", "int", "1234", 4) + attribute("b", "int", "5678", 4) + '\0';
+  const std::string whole =
+      kMagicAndVersion + attribute("a", "int", "1234", 4) + attribute("b", "int", "5678", 4) + '\0';
   EXPECT_FALSE(declared_size_problem(scratch("fits.exr", whole)).has_value());
   const std::string cut = whole.substr(0, kMagicAndVersion.size() + 5);  // inside attribute a's type name
   ASSERT_TRUE(declared_size_problem(scratch("cut.exr", cut)).has_value());
@@ -72,7 +76,8 @@ TEST(DeclaredSizes, AKnownTypeWhoseContentDisagreesWithItsSizeIsAProblem) {
   // An int is 4 bytes whatever the size field says; OpenEXR would read 4 and take the next 4 as a name.
   const std::string wrong_int = kMagicAndVersion + attribute("a", "int", "12345678", 8) + '\0';
   ASSERT_TRUE(declared_size_problem(scratch("int8.exr", wrong_int)).has_value());
-  EXPECT_EQ(*declared_size_problem(scratch("int8.exr", wrong_int)), "OpenEXR header attribute 'a' (int) declares 8 bytes, but a int holds 4");
+  EXPECT_EQ(*declared_size_problem(scratch("int8.exr", wrong_int)),
+            "OpenEXR header attribute 'a' (int) declares 8 bytes, but a int holds 4");
   // A channel list is read up to its empty name: one channel "R" is 2 + 16 bytes and the end 1 more.
   const std::string channel = std::string("R\0", 2) + std::string(16, '\1');
   const std::string good = kMagicAndVersion + attribute("channels", "chlist", channel + '\0', 19) + '\0';
@@ -87,15 +92,19 @@ TEST(DeclaredSizes, AKnownTypeWhoseContentDisagreesWithItsSizeIsAProblem) {
 
 TEST(DeclaredSizes, MultiPartHeadersAreEachWalked) {
   const std::string multi = std::string("\x76\x2f\x31\x01", 4) + u32(2 | 1u << 12);
-  const std::string ok = multi + attribute("a", "int", "1234", 4) + '\0' + attribute("b", "int", "5678", 4) + '\0' + '\0';
+  const std::string ok =
+      multi + attribute("a", "int", "1234", 4) + '\0' + attribute("b", "int", "5678", 4) + '\0' + '\0';
   EXPECT_FALSE(declared_size_problem(scratch("multi-ok.exr", ok)).has_value());
   // The second part's attribute lies; the first part alone would pass.
-  const std::string bad = multi + attribute("a", "int", "1234", 4) + '\0' + attribute("b", "int", "5678", 4000) + '\0' + '\0';
+  const std::string bad =
+      multi + attribute("a", "int", "1234", 4) + '\0' + attribute("b", "int", "5678", 4000) + '\0' + '\0';
   ASSERT_TRUE(declared_size_problem(scratch("multi-bad.exr", bad)).has_value());
   EXPECT_NE(declared_size_problem(scratch("multi-bad.exr", bad))->find("'b'"), std::string::npos);
 }
 
-std::string be32(uint32_t v) { return std::string{char(v >> 24), char(v >> 16 & 0xff), char(v >> 8 & 0xff), char(v & 0xff)}; }
+std::string be32(uint32_t v) {
+  return std::string{char(v >> 24), char(v >> 16 & 0xff), char(v >> 8 & 0xff), char(v & 0xff)};
+}
 
 TEST(DeclaredSizes, APngWhoseChunkClaimsMoreThanTheFileIsNamed) {
   EXPECT_FALSE(declared_size_problem(written("sizes-ok.png", OIIO::TypeDesc::UINT8)).has_value());
@@ -103,7 +112,8 @@ TEST(DeclaredSizes, APngWhoseChunkClaimsMoreThanTheFileIsNamed) {
   // 10 bytes remain after the type, 4 of them the CRC.
   const std::string lying = std::string("\x89PNG\r\n\x1a\n", 8) + be32(2130706525) + "tEXt" + "abcdef" + "crc!";
   ASSERT_TRUE(declared_size_problem(scratch("lying.png", lying)).has_value());
-  EXPECT_EQ(*declared_size_problem(scratch("lying.png", lying)), "PNG chunk tEXt declares 2130706525 bytes, but only 6 remain in the file");
+  EXPECT_EQ(*declared_size_problem(scratch("lying.png", lying)),
+            "PNG chunk tEXt declares 2130706525 bytes, but only 6 remain in the file");
 }
 
 std::string be16(uint16_t v) { return std::string{char(v >> 8), char(v & 0xff)}; }
@@ -118,7 +128,8 @@ std::string jpeg_with_app13(const std::string& data) {
 // then `block`.
 std::string iptc_resource(uint16_t declared, const std::string& block) {
   std::string r("Photoshop 3.0\0", 14);  // appended piece by piece: GCC 12 misreads the chained + (-Warray-bounds)
-  for (const std::string& part : {std::string("8BIM"), be16(0x0404), be16(0), be16(0), be16(declared), block}) r += part;
+  for (const std::string& part : {std::string("8BIM"), be16(0x0404), be16(0), be16(0), be16(declared), block})
+    r += part;
   return r;
 }
 
@@ -133,14 +144,20 @@ TEST(DeclaredSizes, AJpegWithIptcThatOpenImageIOWroteHasNoProblem) {
   out->close();
   std::ifstream in(path, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_NE(bytes.find(std::string("Photoshop 3.0\0" "8BIM", 18)), std::string::npos) << "the walk had an IPTC block to read";
+  ASSERT_NE(bytes.find(std::string("Photoshop 3.0\0"
+                                   "8BIM",
+                                   18)),
+            std::string::npos)
+      << "the walk had an IPTC block to read";
   EXPECT_FALSE(declared_size_problem(path).has_value());
 }
 
 TEST(DeclaredSizes, AJpegIptcBlockLongerThanItsSegmentIsNamed) {
   // The block declares 102 bytes; the segment holds 16 after the resource header (dataset 2:65, its
   // 5-byte header declaring 97 bytes, then 11).
-  const std::string data = iptc_resource(102, std::string("\x1c\x02\x41\x00\x61" "OpenImageIO", 16));
+  const std::string data = iptc_resource(102, std::string("\x1c\x02\x41\x00\x61"
+                                                          "OpenImageIO",
+                                                          16));
   const auto problem = declared_size_problem(scratch("iptc-long-block.jpg", jpeg_with_app13(data)));
   ASSERT_TRUE(problem.has_value());
   EXPECT_EQ(*problem, "JPEG APP13 IPTC block declares 102 bytes, but only 16 remain in the segment");
@@ -149,25 +166,35 @@ TEST(DeclaredSizes, AJpegIptcBlockLongerThanItsSegmentIsNamed) {
 TEST(DeclaredSizes, AJpegIptcDatasetLongerThanItsBlockIsNamed) {
   // Dataset 2:120 declares 97 bytes of a block of 16 (5 of header, 11 of value).
   const std::string block = std::string("\x1c\x02\x78\x00\x61", 5) + "OpenImageIO";
-  const auto problem = declared_size_problem(scratch("iptc-long-dataset.jpg", jpeg_with_app13(iptc_resource(16, block))));
+  const auto problem =
+      declared_size_problem(scratch("iptc-long-dataset.jpg", jpeg_with_app13(iptc_resource(16, block))));
   ASSERT_TRUE(problem.has_value());
   EXPECT_EQ(*problem, "JPEG APP13 IPTC dataset 2:120 declares 97 bytes, but only 11 remain in its block");
   // The same dataset at its true length passes.
   const std::string fits = std::string("\x1c\x02\x78\x00\x0b", 5) + "OpenImageIO";
-  EXPECT_FALSE(declared_size_problem(scratch("iptc-ok-dataset.jpg", jpeg_with_app13(iptc_resource(16, fits)))).has_value());
+  EXPECT_FALSE(
+      declared_size_problem(scratch("iptc-ok-dataset.jpg", jpeg_with_app13(iptc_resource(16, fits)))).has_value());
 }
 
 TEST(DeclaredSizes, AJpegApp13CutInsideWhatOpenImageIOComparesIsNamed) {
   // Each of these ends where OpenImageIO's reader would go on comparing or reading past the segment.
-  for (const std::string& data : {std::string("Photoshop 3"), std::string("Photoshop 3.0\0" "8B", 16),
-                                  std::string("Photoshop 3.0\0" "8BIM\x04", 19),
-                                  std::string("Photoshop 3.0\0" "8BIM\x04\x04\0\0\0", 23)}) {
+  for (const std::string& data : {std::string("Photoshop 3"),
+                                  std::string("Photoshop 3.0\0"
+                                              "8B",
+                                              16),
+                                  std::string("Photoshop 3.0\0"
+                                              "8BIM\x04",
+                                              19),
+                                  std::string("Photoshop 3.0\0"
+                                              "8BIM\x04\x04\0\0\0",
+                                              23)}) {
     SCOPED_TRACE(data.size());
     EXPECT_TRUE(declared_size_problem(scratch("iptc-cut.jpg", jpeg_with_app13(data))).has_value());
   }
   // Other APP13 contents and other resources are not OpenImageIO's to decode: no problem.
   EXPECT_FALSE(declared_size_problem(scratch("app13-other.jpg", jpeg_with_app13("Adobe_CM"))).has_value());
-  const std::string other_resource = std::string("Photoshop 3.0\0", 14) + "8BIM" + be16(0x03ed) + be16(0) + be16(0) + be16(500);
+  const std::string other_resource =
+      std::string("Photoshop 3.0\0", 14) + "8BIM" + be16(0x03ed) + be16(0) + be16(0) + be16(500);
   EXPECT_FALSE(declared_size_problem(scratch("app13-resolution.jpg", jpeg_with_app13(other_resource))).has_value());
 }
 

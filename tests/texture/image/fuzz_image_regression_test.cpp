@@ -53,7 +53,8 @@ TEST(FuzzImageRegressions, EveryKeptInputLoadsOrFailsWithAnError) {
 // scanline file) and the fuzzer's memory limit stopped it; now the texels are read in their own format
 // and the broken chunk is reported.
 TEST(FuzzImageRegressions, ExrWithBrokenChunkOffsetIsAClearError) {
-  const std::string path = save_like_the_fuzzer(fs::path(test::source_dir()) / "tests/fuzz/regressions/fuzz_image/exr-oom-header");
+  const std::string path =
+      save_like_the_fuzzer(fs::path(test::source_dir()) / "tests/fuzz/regressions/fuzz_image/exr-oom-header");
   try {
     load_texture(path, ColorSpaceChoice::Auto, kFuzzBudget);
     FAIL() << "expected an error";
@@ -68,13 +69,16 @@ TEST(FuzzImageRegressions, ExrWithBrokenChunkOffsetIsAClearError) {
 // OpenImageIO 2.4 copies the declared bytes out of libjpeg's copy of the segment (the fuzzer's
 // AddressSanitizer build caught the read past it); the walk before it now refuses the file.
 TEST(FuzzImageRegressions, JpegIptcBlockLongerThanItsSegmentIsAClearError) {
-  const std::string path = save_like_the_fuzzer(fs::path(test::source_dir()) / "tests/fuzz/regressions/fuzz_image/jpeg-iptc-block-overrun");
+  const std::string path =
+      save_like_the_fuzzer(fs::path(test::source_dir()) / "tests/fuzz/regressions/fuzz_image/jpeg-iptc-block-overrun");
   ASSERT_EQ(path.substr(path.size() - 4), ".jpg");
   try {
     load_texture(path, ColorSpaceChoice::Auto, kFuzzBudget);
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot read texture: JPEG APP13 IPTC block declares 102 bytes, but only 14 remain in the segment");
+    EXPECT_EQ(
+        std::string(e.what()),
+        path + ": cannot read texture: JPEG APP13 IPTC block declares 102 bytes, but only 14 remain in the segment");
   }
 }
 

@@ -46,7 +46,7 @@ TEST(ZonePlate, TexelsFollowTheFormula) {
   const Image img = make_zone_plate_image(8);
   const double phase = std::numbers::pi / 8 * 24.5;
   EXPECT_NEAR(img.at(0, 0).r, 0.5 + 0.5 * std::cos(phase), 1e-7);  // float rounding of a value in [0, 1]
-  EXPECT_NEAR(img.at(0, 0).r, 0.0096074, 1e-6);                   // = 1/2 - 1/2 cos(pi / 16), by hand
+  EXPECT_NEAR(img.at(0, 0).r, 0.0096074, 1e-6);                    // = 1/2 - 1/2 cos(pi / 16), by hand
   // Texel (4, 4): offset (0.5, 0.5), r^2 = 0.5: nearly white.
   EXPECT_NEAR(img.at(4, 4).r, 0.5 + 0.5 * std::cos(std::numbers::pi / 16), 1e-7);
 }

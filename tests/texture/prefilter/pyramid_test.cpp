@@ -44,7 +44,8 @@ TEST(Pyramid, PowerOfTwoLevelIsTheTwoByTwoBox) {
   for (int y = 0; y < 2; ++y)
     for (int x = 0; x < 4; ++x) {
       Texel expect = (base.at(2 * x, 2 * y) + base.at(2 * x + 1, 2 * y) + base.at(2 * x, 2 * y + 1) +
-                      base.at(2 * x + 1, 2 * y + 1)) * 0.25f;
+                      base.at(2 * x + 1, 2 * y + 1)) *
+                     0.25f;
       for (int c = 0; c < 4; ++c) EXPECT_NEAR(half.at(x, y)[c], expect[c], 1e-6f);
     }
 }
@@ -83,8 +84,8 @@ TEST_P(PyramidMean, EveryLevelKeepsTheMean) {
 
 INSTANTIATE_TEST_SUITE_P(Sizes, PyramidMean,
                          ::testing::Values(std::pair{256, 256}, std::pair{1000, 37}, std::pair{3, 5},
-                                           std::pair{4096, 1}, std::pair{1, 4096}, std::pair{7, 7},
-                                           std::pair{129, 65}, std::pair{1, 1}));
+                                           std::pair{4096, 1}, std::pair{1, 4096}, std::pair{7, 7}, std::pair{129, 65},
+                                           std::pair{1, 1}));
 
 TEST(Pyramid, ConstantTextureStaysConstantEverywhere) {
   // A margin (pbrt-v4 issue 290) would show as texels darker than the constant.

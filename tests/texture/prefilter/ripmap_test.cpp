@@ -84,7 +84,7 @@ TEST(StructureInfo, ListsTheRipMapAndTheTables) {
   EXPECT_EQ(s[2].bytes, 961u * 16u);
   EXPECT_EQ(s[3].name, "sat");
   EXPECT_EQ(s[3].element, "uint32 x 4");
-  EXPECT_EQ(s[3].bytes, 17u * 17u * 4u * 4u);   // (W+1)(H+1) nodes x 4 channels x 4 bytes
+  EXPECT_EQ(s[3].bytes, 17u * 17u * 4u * 4u);  // (W+1)(H+1) nodes x 4 channels x 4 bytes
   EXPECT_EQ(s[4].name, "sat-tent");
   EXPECT_EQ(s[4].bytes, 4u * 17u * 17u * 4u * 8u);  // four double tables
 }

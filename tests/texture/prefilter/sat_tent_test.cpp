@@ -23,8 +23,8 @@ TEST(TentTable, MatchesBruteForceOnRandomTents) {
         const double cx = centre(rng), cy = centre(rng), hx = half(rng), hy = half(rng);
         const glm::dvec4 got = table.tent_mean(cx, hx, cy, hy, wrap);
         const test::BruteResult want = test::brute_tent(img, wrap, cx, hx, cy, hy);
-        for (int c = 0; c < 4; ++c)  // 1e-6 of the weighted texel mass, as for the first-order table; 1e-12 absolute for
-                                     // filters wholly in black (true 0, double rounding of the mean)
+        for (int c = 0; c < 4; ++c)  // 1e-6 of the weighted texel mass, as for the first-order table; 1e-12 absolute
+                                     // for filters wholly in black (true 0, double rounding of the mean)
           ASSERT_NEAR(got[c], want.mean[c], 1e-6 * want.mass[c] + 1e-12)
               << to_string(wu) << "," << to_string(wv) << " tent " << cx << "+-" << hx << " x " << cy << "+-" << hy;
       }

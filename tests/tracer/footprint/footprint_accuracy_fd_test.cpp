@@ -22,7 +22,8 @@ std::vector<test::FootprintCase> fd_cases() {
 // (closed-form test), so what is measured here is the difference's own error, which kFdStep's estimate
 // puts near 1e-9 and Richardson's check below kFdConverged = 1e-7 on every accepted pixel.
 TEST(FootprintAccuracyFd, FiniteDifferencesReproduceTheClosedForms) {
-  for (auto c : {test::tilted_plane_case(60.0), test::sphere_case(), test::glass_slab_case(), test::flat_mirror_case()}) {
+  for (auto c :
+       {test::tilted_plane_case(60.0), test::sphere_case(), test::glass_slab_case(), test::flat_mirror_case()}) {
     SCOPED_TRACE(c.name);
     c.closed_form = nullptr;
     const test::CaseResult r = test::measure_case(c);

@@ -24,8 +24,9 @@ TEST(FootprintAccuracyReport, EveryCaseMeasuresEnoughPixelsAndPrintsItsRow) {
     csv << "case,method,pixels,rejected,j_median,j_p99,ellipse_median,ellipse_p99,level_median,level_p99,"
            "level_signed_median,minor_median,minor_p99\n";
   }
-  std::printf("\n| case | pixels (rejected) | method | J err median | J err p99 | ellipse err median | ellipse err p99 "
-              "| level err median | level err p99 | minor level err median | minor level err p99 |\n");
+  std::printf(
+      "\n| case | pixels (rejected) | method | J err median | J err p99 | ellipse err median | ellipse err p99 "
+      "| level err median | level err p99 | minor level err median | minor level err p99 |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const test::FootprintCase& c : test::all_footprint_cases()) {
     const test::CaseResult r = test::measure_case(c);

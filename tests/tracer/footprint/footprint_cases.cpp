@@ -73,7 +73,8 @@ std::optional<Jacobian> quad_jacobian(const ShapeDesc& q, const PinholeRay& r) {
   if (!(s > 0.0)) return std::nullopt;
   const QuadUv map = quad_uv(q);
   const glm::dvec3 p = r.e + s * r.D;
-  return Jacobian{map.at(p), map.along(hit_derivative(s, r.D, r.dDdx, n)), map.along(hit_derivative(s, r.D, r.dDdy, n))};
+  return Jacobian{map.at(p), map.along(hit_derivative(s, r.D, r.dDdx, n)),
+                  map.along(hit_derivative(s, r.D, r.dDdy, n))};
 }
 
 // Sphere uv (shapes_analytic.cpp): u = su phi / 2 pi, phi = atan2(-n_z, n_x) in [0, 2 pi); v = sv theta / pi,
@@ -168,7 +169,9 @@ FootprintCase sphere_case() {
     if (!(disc > 0.0)) return std::nullopt;
     const double t = (-b - std::sqrt(disc)) / a;
     const glm::dvec3 n = (r.e + t * r.D - sp.center) / sp.radius;
-    auto duv = [&](const glm::dvec3& dD) { return sphere_duv(n, hit_derivative(t, r.D, dD, n) / sp.radius, sp.uv_scale); };
+    auto duv = [&](const glm::dvec3& dD) {
+      return sphere_duv(n, hit_derivative(t, r.D, dD, n) / sp.radius, sp.uv_scale);
+    };
     return Jacobian{sphere_uv(n, sp.uv_scale), duv(r.dDdx), duv(r.dDdy)};
   };
   return c;
@@ -203,7 +206,8 @@ FootprintCase cylinder_inside_case() {
       const double dphi = (p.z * dp.x - p.x * dp.z) / (p.x * p.x + p.z * p.z);
       return glm::dvec2(cy.uv_scale.x * dphi / (2.0 * kPi), -cy.uv_scale.y * dp.y / len);
     };
-    return Jacobian{{cy.uv_scale.x * phi / (2.0 * kPi), cy.uv_scale.y * (cy.y_max - p.y) / len}, duv(r.dDdx), duv(r.dDdy)};
+    return Jacobian{
+        {cy.uv_scale.x * phi / (2.0 * kPi), cy.uv_scale.y * (cy.y_max - p.y) / len}, duv(r.dDdx), duv(r.dDdy)};
   };
   return c;
 }
@@ -215,11 +219,12 @@ FootprintCase cylinder_inside_case() {
 FootprintCase flat_mirror_case() {
   FootprintCase c = specular_case("flat-mirror", pinhole({0, 0, 4}, {0, 0, 0}, 30.0), MaterialDesc::Kind::Mirror);
   // Mirror through the origin with normal (1, 0, 1) / sqrt 2: the view (-z) leaves along +x.
-  add_quad(c.scene, kSpecular, glm::rotate(glm::dmat4(1.0), glm::radians(45.0), glm::dvec3(0, 1, 0)) * facing_plus_z({0, 0, 0}),
-           {40, 40});
+  add_quad(c.scene, kSpecular,
+           glm::rotate(glm::dmat4(1.0), glm::radians(45.0), glm::dvec3(0, 1, 0)) * facing_plus_z({0, 0, 0}), {40, 40});
   // The target: a plane at x = 5 facing -x (Rz(90) takes the quad's +y there), turned 20 degrees about y.
-  const glm::dmat4 wall = glm::rotate(glm::rotate(glm::translate(glm::dmat4(1.0), {5, 0, 0}), glm::radians(20.0), glm::dvec3(0, 1, 0)),
-                                      glm::radians(90.0), glm::dvec3(0, 0, 1));
+  const glm::dmat4 wall =
+      glm::rotate(glm::rotate(glm::translate(glm::dmat4(1.0), {5, 0, 0}), glm::radians(20.0), glm::dvec3(0, 1, 0)),
+                  glm::radians(90.0), glm::dvec3(0, 0, 1));
   ground(c.scene, kDiffuse, wall, 400.0, 2.0);
   c.step = 1;
   c.shape = 1;
@@ -277,8 +282,8 @@ FootprintCase glass_slab_case() {
 
 // A unit sphere of `kind` at the origin over a textured ground at height `ground_y`; the case is the
 // ground's uv after `step` specular events.
-FootprintCase sphere_over_ground_case(const char* name, const CameraDesc& cam, MaterialDesc::Kind kind,
-                                      double ground_y, int step) {
+FootprintCase sphere_over_ground_case(const char* name, const CameraDesc& cam, MaterialDesc::Kind kind, double ground_y,
+                                      int step) {
   FootprintCase c = specular_case(name, cam, kind);
   add_sphere(c.scene, kSpecular, {0, 0, 0}, 1.0);
   ground(c.scene, kDiffuse, glm::translate(glm::dmat4(1.0), {0, ground_y, 0}), 200.0, 1.0);

@@ -73,10 +73,10 @@ struct ErrorStats {
 
 struct CaseResult {
   std::string name;
-  int pixels = 0;    // pixels whose path reaches the case's hit
-  int rejected = 0;  // of those, pixels without a converged truth (left out of the statistics)
+  int pixels = 0;            // pixels whose path reaches the case's hit
+  int rejected = 0;          // of those, pixels without a converged truth (left out of the statistics)
   double uv_mismatch = 0.0;  // closed form only: largest |uv_closed_form - uv_traced| (same point?)
-  std::array<ErrorStats, kFootprintMethods> method;  // indexed like kAllFootprintMethods
+  std::array<ErrorStats, kFootprintMethods> method;                // indexed like kAllFootprintMethods
   std::array<std::vector<double>, kFootprintMethods> level_error;  // signed, per measured pixel
   std::array<std::vector<double>, kFootprintMethods> minor_error;  // signed, per measured pixel
 };

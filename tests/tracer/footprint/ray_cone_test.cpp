@@ -44,8 +44,7 @@ TEST(RayCone, CameraConeMatchesTheCentrePixelDifferential) {
   RayCone cone = camera_ray_cone(cam, H);
   // At the centre the pixel step moves the direction by 2h/H (the ray is the axis, |D| = 1); the cone's
   // width 2 t tan(gamma / 2) = 2 t h / H equals t |dd/dy| exactly.
-  for (double t : {0.5, 3.0, 100.0})
-    EXPECT_NEAR(cone_width_at(cone, t), t * glm::length(rd.dddy), 1e-12 * t);
+  for (double t : {0.5, 3.0, 100.0}) EXPECT_NEAR(cone_width_at(cone, t), t * glm::length(rd.dddy), 1e-12 * t);
   cam.type = CameraDesc::Type::Orthographic;
   cam.ortho_height = 4.8;
   EXPECT_DOUBLE_EQ(camera_ray_cone(cam, H).width, 0.1);
@@ -71,7 +70,7 @@ TEST(RayCone, TiltedPlaneStretchesAlongThePlaneOfIncidence) {
   Footprint aniso = cone_footprint(h, d, 0.1, true);
   EXPECT_NEAR(glm::length(aniso.dx), 0.1 / std::cos(theta), 1e-12);  // along u: w / cos(theta) = 0.2
   EXPECT_NEAR(std::abs(aniso.dx.x), 0.2, 1e-12);
-  EXPECT_NEAR(glm::length(aniso.dy), 0.1, 1e-12);                   // across: w
+  EXPECT_NEAR(glm::length(aniso.dy), 0.1, 1e-12);  // across: w
   Footprint iso = cone_footprint(h, d, 0.1, false);
   EXPECT_NEAR(glm::length(iso.dx), 0.2, 1e-12);
   EXPECT_NEAR(glm::length(iso.dy), 0.2, 1e-12);

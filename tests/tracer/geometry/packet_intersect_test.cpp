@@ -77,9 +77,10 @@ void compare(const Batch& batch, const EmbreeScene& geom, const std::vector<Ray>
       ++c.lanes;
       hit ? ++c.hits : ++c.misses;
       if (found[i] != hit || (hit && !same(single, packet[i]))) {
-        if (++c.mismatches <= 5) ADD_FAILURE() << scene << " " << kind << ": ray " << base + i << " (lane " << i << " of " << n << "): single "
-                      << (hit ? "hit" : "miss") << " t=" << single.t << ", packet " << (found[i] ? "hit" : "miss")
-                      << " t=" << packet[i].t;
+        if (++c.mismatches <= 5)
+          ADD_FAILURE() << scene << " " << kind << ": ray " << base + i << " (lane " << i << " of " << n << "): single "
+                        << (hit ? "hit" : "miss") << " t=" << single.t << ", packet " << (found[i] ? "hit" : "miss")
+                        << " t=" << packet[i].t;
       }
       if (hit && hits_out) hits_out->push_back(single);
     }

@@ -56,8 +56,8 @@ void expect_match(const Check& c, const std::string& what) {
   double scale = std::max(glm::length(c.analytic), glm::length(c.fd));
   double tol = kRel * scale + 1e-12;
   EXPECT_LE(glm::length(c.analytic - c.fd), tol)
-      << what << ": analytic (" << c.analytic.x << ", " << c.analytic.y << ", " << c.analytic.z << ") vs finite difference ("
-      << c.fd.x << ", " << c.fd.y << ", " << c.fd.z << ")";
+      << what << ": analytic (" << c.analytic.x << ", " << c.analytic.y << ", " << c.analytic.z
+      << ") vs finite difference (" << c.fd.x << ", " << c.fd.y << ", " << c.fd.z << ")";
   EXPECT_LE(glm::length(c.fd2 - c.fd) / 3.0, 0.1 * tol) << what << ": finite differences not converged";
 }
 
@@ -98,7 +98,8 @@ TEST(SpecularDifferentials, PlaneMirrorOneAndTwoBounces) {
   int mirror = test::add_material(s, MaterialDesc::Kind::Mirror);
   // A tilted mirror in front of the camera and a second one above, facing down, to bounce once more.
   test::add_quad(s, mirror, glm::rotate(glm::dmat4(1.0), glm::radians(20.0), glm::dvec3(1, 0.3, 0)), {8, 8});
-  test::add_quad(s, mirror, glm::rotate(glm::translate(glm::dmat4(1.0), {0, 4, 0}), glm::radians(180.0), glm::dvec3(1, 0, 0.2)),
+  test::add_quad(s, mirror,
+                 glm::rotate(glm::translate(glm::dmat4(1.0), {0, 4, 0}), glm::radians(180.0), glm::dvec3(1, 0, 0.2)),
                  {40, 40});
   check_path(s, {30.3, 45.6}, 1);
   check_path(s, {30.3, 45.6}, 2);
@@ -120,7 +121,8 @@ TEST(SpecularDifferentials, GlassSlabInAndOut) {
   SceneDescription s = base_scene();
   int glass = test::add_material(s, MaterialDesc::Kind::Glass, 1.5);
   // Top face (normal +y) at y = 0.5 and bottom face (normal -y) at y = 0.
-  test::add_quad(s, glass, glm::rotate(glm::translate(glm::dmat4(1.0), {0, 0.5, 0}), glm::radians(10.0), glm::dvec3(0, 0, 1)),
+  test::add_quad(s, glass,
+                 glm::rotate(glm::translate(glm::dmat4(1.0), {0, 0.5, 0}), glm::radians(10.0), glm::dvec3(0, 0, 1)),
                  {10, 10});
   test::add_quad(s, glass, glm::rotate(glm::dmat4(1.0), glm::radians(180.0), glm::dvec3(1, 0, 0)), {10, 10});
   check_path(s, {20.5, 50.25}, 1);

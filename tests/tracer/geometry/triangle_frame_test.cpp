@@ -77,8 +77,7 @@ TEST(TriangleFrame, DifferentVertexNormalsAreInterpolatedThenNormalized) {
     const glm::dvec2 e1{b.x - a.x, b.z - a.z}, e2{c.x - a.x, c.z - a.z}, q{hit.p.x - a.x, hit.p.z - a.z};
     const double det = e1.x * e2.y - e2.x * e1.y;
     const double b1 = (q.x * e2.y - e2.x * q.y) / det, b2 = (e1.x * q.y - q.x * e1.y) / det;
-    const glm::dvec3 interpolated =
-        (1.0 - b1 - b2) * n[0] + b1 * (first ? n[1] : n[2]) + b2 * (first ? n[2] : n[3]);
+    const glm::dvec3 interpolated = (1.0 - b1 - b2) * n[0] + b1 * (first ? n[1] : n[2]) + b2 * (first ? n[2] : n[3]);
     // Barycentrics from Moller-Trumbore against these: a few ulps of the 6-unit square.
     const glm::dvec3 expected = glm::normalize(interpolated);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(hit.ns[k], expected[k], 1e-14);

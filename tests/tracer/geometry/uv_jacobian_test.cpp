@@ -68,7 +68,7 @@ TEST(UvJacobian, SphereFacingTheCameraAtItsNearestPoint) {
   double step = (D - r) * 2 * std::tan(glm::radians(fov / 2)) / W;
   EXPECT_NEAR(diff.duvdx.x, step / (2 * M_PI * r), 1e-12);
   EXPECT_NEAR(diff.duvdy.y, step / (M_PI * r), 1e-12);  // v = theta / pi grows downwards like y
-  EXPECT_NEAR(hit->uv.x, 0.75, 1e-12);                   // phi = atan2(-z, x) = 3 pi / 2 at +z
+  EXPECT_NEAR(hit->uv.x, 0.75, 1e-12);                  // phi = atan2(-z, x) = 3 pi / 2 at +z
   EXPECT_NEAR(hit->uv.y, 0.5, 1e-12);
 }
 

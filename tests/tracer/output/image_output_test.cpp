@@ -279,7 +279,7 @@ TEST(ImageOutput, CheckOutputPath) {
   EXPECT_FALSE(fs::exists(dir + "/new"));
   EXPECT_NO_THROW(check_output_path(dir + "/new/deeper/x.exr", true));
   EXPECT_TRUE(fs::is_directory(dir + "/new/deeper"));
-  EXPECT_FALSE(fs::exists(dir + "/new/deeper/x.exr"));  // checking creates no file
+  EXPECT_FALSE(fs::exists(dir + "/new/deeper/x.exr"));   // checking creates no file
   EXPECT_THROW(check_output_path(dir + "/new"), Error);  // no extension
   fs::create_directories(dir + "/folder.exr");
   EXPECT_THROW(check_output_path(dir + "/folder.exr"), Error);

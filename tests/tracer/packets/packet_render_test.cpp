@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <string>
 
-
 #include "tests/support/simd_env.h"
 #include "tests/support/test_paths.h"
 #include "tracer/render/render.h"
@@ -31,8 +30,8 @@ RenderOptions small(const SceneDescription& s, int threads) {
 
 TEST(PacketRender, SameBitsAsTheSingleRayPathOnShippedScenes) {
   TT_SKIP_IF_SIMD_ENV_UNSUPPORTED();
-  const char* scenes[] = {"default.json", "mirror-sphere.json", "tunnel.json", "glass-slab.json",
-                          "gltf-box-textured.json", "checker-plane.json"};
+  const char* scenes[] = {"default.json",    "mirror-sphere.json",     "tunnel.json",
+                          "glass-slab.json", "gltf-box-textured.json", "checker-plane.json"};
   for (const char* name : scenes) {
     const SceneDescription s = load_scene_file((fs::path(test::source_dir()) / "scenes" / name).string());
     for (int threads : {1, 2}) {
@@ -121,9 +120,9 @@ TEST(PacketRender, SameBitsWithTheGaussianFilterCentredSamplesAndALens) {
         const OutputImage single = render(s, o);
         o.packets = true;
         const OutputImage packet = render(s, o);
-        EXPECT_EQ(single.data, packet.data) << (filter == PixelFilter::Box ? "box" : "gaussian") << " "
-                                            << (samples == PixelSamples::Centred ? "centred" : "jittered")
-                                            << (aovs ? " with AOVs" : "");
+        EXPECT_EQ(single.data, packet.data)
+            << (filter == PixelFilter::Box ? "box" : "gaussian") << " "
+            << (samples == PixelSamples::Centred ? "centred" : "jittered") << (aovs ? " with AOVs" : "");
       }
     }
   }

@@ -63,8 +63,8 @@ TEST(RayLanes, CameraLanesAreGenerateRayByRay) {
       for (int i = 0; i < n; ++i) {
         RayDifferential one = cam.generate(x[i], y[i], lx[i], ly[i]);
         one.scale_differentials(scale);
-        ASSERT_TRUE(same(one, lanes.get(i))) << "camera " << int(desc.type) << " aperture " << desc.aperture
-                                             << " lane " << i << " of " << n;
+        ASSERT_TRUE(same(one, lanes.get(i)))
+            << "camera " << int(desc.type) << " aperture " << desc.aperture << " lane " << i << " of " << n;
       }
     }
   }
@@ -108,7 +108,8 @@ void compare(const EmbreeScene& geom, const std::vector<RayDifferential>& rays, 
           ok = !found;
           break;
       }
-      if (!ok && ++bad <= 5) ADD_FAILURE() << what << ": ray " << base + i << " lane " << i << " kind " << int(hits.kind[i]);
+      if (!ok && ++bad <= 5)
+        ADD_FAILURE() << what << ": ray " << base + i << " lane " << i << " kind " << int(hits.kind[i]);
     }
   }
 }

@@ -29,7 +29,9 @@ OutputImage render(const SceneDescription& s, const std::string& filter, int spp
   return Renderer(s, o).run();
 }
 
-double psnr(const OutputImage& test, const OutputImage& ref) { return psnr_from_mse(mse_rgb(test, ref)).value_or(99.0); }
+double psnr(const OutputImage& test, const OutputImage& ref) {
+  return psnr_from_mse(mse_rgb(test, ref)).value_or(99.0);
+}
 
 TEST(Headline, EwaAtOneCentredSampleBeatsPointSamplingAt64WithTheGaussianPixel) {
   const SceneDescription s = load_scene_file(test::source_dir() + "/scenes/checker-plane.json");

@@ -31,10 +31,12 @@ struct SceneGen {
   json scene() {
     json s;
     json eye = vec3(-4, 4);
-    s["camera"] = pick(2) ? json{{"type", "perspective"}, {"eye", eye}, {"look_at", vec3(-0.5, 0.5)}, {"fov", uniform(5, 170)}}
-                          : json{{"type", "orthographic"}, {"eye", eye}, {"look_at", vec3(-0.5, 0.5)}, {"height", uniform(0.5, 6)}};
-    s["film"] = {{"width", 13 + pick(8)}, {"height", 9 + pick(8)}, {"spp", 1 + pick(3)}, {"seed", pick(1000)},
-                 {"max_depth", pick(6)}, {"filter", pick(2) ? "ewa" : "trilinear"}};
+    s["camera"] =
+        pick(2)
+            ? json{{"type", "perspective"}, {"eye", eye}, {"look_at", vec3(-0.5, 0.5)}, {"fov", uniform(5, 170)}}
+            : json{{"type", "orthographic"}, {"eye", eye}, {"look_at", vec3(-0.5, 0.5)}, {"height", uniform(0.5, 6)}};
+    s["film"] = {{"width", 13 + pick(8)}, {"height", 9 + pick(8)}, {"spp", 1 + pick(3)},
+                 {"seed", pick(1000)},    {"max_depth", pick(6)},  {"filter", pick(2) ? "ewa" : "trilinear"}};
     s["textures"] = {{{"name", "checks"}, {"type", "checker"}, {"checks", 1 + pick(8)}},
                      {{"name", "grid"}, {"type", "generated"}, {"pattern", "uv_grid"}, {"resolution", 32}},
                      {{"name", "zone"}, {"type", "generated"}, {"pattern", "zone_plate"}, {"resolution", 32}}};
@@ -48,9 +50,15 @@ struct SceneGen {
     for (int i = 0, n = 2 + pick(5); i < n; ++i) {
       json sh = {{"material", materials[pick(5)]}};
       switch (pick(4)) {
-        case 0: sh.update({{"type", "quad"}, {"size", uniform(0.1, 50)}, {"transform", {{{"rotate", {{"axis", vec3(-1, 1)}, {"degrees", uniform(0, 360)}}}}}}}); break;
+        case 0:
+          sh.update({{"type", "quad"},
+                     {"size", uniform(0.1, 50)},
+                     {"transform", {{{"rotate", {{"axis", vec3(-1, 1)}, {"degrees", uniform(0, 360)}}}}}}});
+          break;
         case 1: sh.update({{"type", "sphere"}, {"center", vec3(-2, 2)}, {"radius", uniform(0.01, 2)}}); break;
-        case 2: sh.update({{"type", "cylinder"}, {"radius", uniform(0.05, 2)}, {"y_min", -1.0}, {"y_max", uniform(-0.9, 3)}}); break;
+        case 2:
+          sh.update({{"type", "cylinder"}, {"radius", uniform(0.05, 2)}, {"y_min", -1.0}, {"y_max", uniform(-0.9, 3)}});
+          break;
         default: {
           json pos = json::array(), idx = json::array();
           for (int v = 0; v < 6; ++v) pos.push_back(vec3(-2, 2));
@@ -61,9 +69,10 @@ struct SceneGen {
       }
       s["shapes"].push_back(sh);
     }
-    s["lights"] = {{{"type", "ambient"}, {"intensity", uniform(0, 1)}},
-                   {{"type", "directional"}, {"direction", {uniform(-1, 1), -1.0, uniform(-1, 1)}}, {"intensity", uniform(0, 3)}},
-                   {{"type", "point"}, {"position", vec3(-3, 3)}, {"intensity", uniform(0, 10)}}};
+    s["lights"] = {
+        {{"type", "ambient"}, {"intensity", uniform(0, 1)}},
+        {{"type", "directional"}, {"direction", {uniform(-1, 1), -1.0, uniform(-1, 1)}}, {"intensity", uniform(0, 3)}},
+        {{"type", "point"}, {"position", vec3(-3, 3)}, {"intensity", uniform(0, 10)}}};
     return s;
   }
 };

@@ -55,11 +55,11 @@ TEST(RadianceLanes, SameBitsAsOneRayAtATimeOnEveryShippedScene) {
       bool reference;
     };
     const RayCone camera_cone = camera_ray_cone(s.camera, height);
-    for (const Setup& setup : {Setup{"trilinear", FootprintMethod::Differentials, false},
-                               Setup{"ewa", FootprintMethod::Differentials, false},
-                               Setup{"trilinear", FootprintMethod::Cones, false},
-                               Setup{"aniso", FootprintMethod::ConesAniso, false},
-                               Setup{"bilinear", FootprintMethod::Differentials, true}}) {
+    for (const Setup& setup :
+         {Setup{"trilinear", FootprintMethod::Differentials, false},
+          Setup{"ewa", FootprintMethod::Differentials, false}, Setup{"trilinear", FootprintMethod::Cones, false},
+          Setup{"aniso", FootprintMethod::ConesAniso, false},
+          Setup{"bilinear", FootprintMethod::Differentials, true}}) {
       const char* filter = setup.filter;
       std::vector<std::unique_ptr<SurfaceTexture>> textures(s.textures.size());
       SurfaceTextureOptions t;
@@ -98,8 +98,8 @@ TEST(RadianceLanes, SameBitsAsOneRayAtATimeOnEveryShippedScene) {
           if (!same(expected, L[i]) || (record && !same(expected_first, first[i]))) {
             if (++mismatches <= 5)
               ADD_FAILURE() << name << " " << filter << ": call " << call << " ray " << i << ": one at a time ("
-                            << expected.x << ", " << expected.y << ", " << expected.z << "), lanes (" << L[i].x
-                            << ", " << L[i].y << ", " << L[i].z << ")";
+                            << expected.x << ", " << expected.y << ", " << expected.z << "), lanes (" << L[i].x << ", "
+                            << L[i].y << ", " << L[i].z << ")";
           }
         }
       }

@@ -25,7 +25,8 @@ constexpr int kRes = 32;
 // quad is 4 x 2 so it covers the view at any tilt below 60 degrees.
 SceneDescription facing_plane(double tilt_deg) {
   nlohmann::json j = {
-      {"camera", {{"type", "orthographic"}, {"eye", {0, 0, 5}}, {"look_at", {0, 0, 0}}, {"up", {0, 1, 0}}, {"height", 2}}},
+      {"camera",
+       {{"type", "orthographic"}, {"eye", {0, 0, 5}}, {"look_at", {0, 0, 0}}, {"up", {0, 1, 0}}, {"height", 2}}},
       {"film", {{"width", kRes}, {"height", kRes}, {"max_depth", 1}}},
       {"textures", {{{"name", "c"}, {"type", "checker"}, {"checks", 2}, {"color_a", 1.0}, {"color_b", 0.0}}}},
       {"materials", {{{"name", "m"}, {"type", "diffuse"}, {"texture", "c"}}}},
@@ -35,7 +36,8 @@ SceneDescription facing_plane(double tilt_deg) {
          {"size", {4, 2}},
          {"uv_scale", {3, 3}},
          {"transform",
-          {{{"rotate", {{"axis", {1, 0, 0}}, {"degrees", 90}}}}, {{"rotate", {{"axis", {0, 1, 0}}, {"degrees", tilt_deg}}}}}}}}},
+          {{{"rotate", {{"axis", {1, 0, 0}}, {"degrees", 90}}}},
+           {{"rotate", {{"axis", {0, 1, 0}}, {"degrees", tilt_deg}}}}}}}}},
       {"lights", {{{"type", "ambient"}, {"intensity", 1}}}}};
   return parse_scene(j, "facing-plane.json", test::scratch_dir());
 }

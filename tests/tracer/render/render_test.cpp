@@ -132,8 +132,8 @@ TEST(Render, WritesEveryValueOfItsImage) {
         if (!aovs) o.aovs = {};
         if (crop) o.crop = PixelWindow{3, 5, 37, 29};
         const int w = crop ? 34 : 45, h = crop ? 24 : 30;
-        const std::string what = std::string(packets ? "packets" : "one ray") + (aovs ? ", AOVs" : ", colour") +
-                                 (crop ? ", crop" : "");
+        const std::string what =
+            std::string(packets ? "packets" : "one ray") + (aovs ? ", AOVs" : ", colour") + (crop ? ", crop" : "");
         constexpr float kSentinel = -7.25e29f;
         const Renderer renderer(s, o);
         { OutputImage poison = make_output_image(w, h, render_channels(o), kSentinel); }

@@ -42,8 +42,8 @@ using nlohmann::json;
 
 constexpr int kWidth = 128;
 constexpr int kRefSpp = 128;
-constexpr double kFloorMargin = 0.5;  // dB below the measured value
-constexpr double kStrictGap = 1.0;    // dB a "<" in an ordering needs
+constexpr double kFloorMargin = 0.5;                                    // dB below the measured value
+constexpr double kStrictGap = 1.0;                                      // dB a "<" in an ordering needs
 constexpr double kCentredAnisoDb = 36.71, kCentredReferenceDb = 36.66;  // measured: see the test
 
 const json& table() {
@@ -117,8 +117,8 @@ TEST_P(SceneQuality, EveryFilterAgainstTheReference) {
   if (want.contains("equal")) {
     for (const json& group : want["equal"])
       for (const json& f : group)
-        EXPECT_EQ(pixels[f.get<std::string>()], pixels[group[0].get<std::string>()]) << name << ": " << f << " vs "
-                                                                                    << group[0];
+        EXPECT_EQ(pixels[f.get<std::string>()], pixels[group[0].get<std::string>()])
+            << name << ": " << f << " vs " << group[0];
   }
 }
 

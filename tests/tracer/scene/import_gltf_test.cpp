@@ -104,7 +104,8 @@ TEST(ImportGltf, BrokenFilesGiveErrorsAndUnsupportedFeaturesWarnings) {
   EXPECT_THROW(import_gltf(kModels + "MissingBin/BoxTextured.gltf"), Error);
   std::vector<std::string> warnings;
   import_gltf(kModels + "simple_skin/simple_skin.gltf", &warnings);
-  EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) { return w.find("skin") != std::string::npos; }));
+  EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(),
+                          [](const std::string& w) { return w.find("skin") != std::string::npos; }));
 }
 
 // The first camera node: at its translation, looking down its -z, yfov in radians turned to degrees.
@@ -129,13 +130,14 @@ glm::dvec3 bilinear(const Image& im, glm::dvec2 uv) {
     const Texel t = im.at(std::clamp(i, 0, im.width - 1), std::clamp(j, 0, im.height - 1));
     return glm::dvec3(t.r, t.g, t.b);
   };
-  return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) + fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+  return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
+         fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
 }
 
 struct Square {
-  int shape;        // index into the imported shapes (nodes in file order)
-  int texture;      // 0 = UV.png, 1 = Arrow.png
-  double uv_extent; // the quad's uvs run from (0, 0) at its top-left to (e, e) at its bottom-right
+  int shape;         // index into the imported shapes (nodes in file order)
+  int texture;       // 0 = UV.png, 1 = Arrow.png
+  double uv_extent;  // the quad's uvs run from (0, 0) at its top-left to (e, e) at its bottom-right
 };
 
 class TextureTransformImage : public ::testing::Test {

@@ -58,7 +58,8 @@ TEST(ImportObj, MtlTextureOptionsMapToTheUvTransformAndWrap) {
   const std::string dir = test::scratch_dir();
   std::ofstream(dir + "/opt.mtl") << "newmtl m\nKd 0.5 0.5 0.5\nmap_Kd -s 2 3 1 -o 0.25 0.5 0 -clamp on "
                                      "/usr/share/assimp/models/OBJ/SpiderTex.jpg\n";
-  std::ofstream(dir + "/opt.obj") << "mtllib opt.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl m\nf 1/1 2/2 3/3\n";
+  std::ofstream(dir + "/opt.obj")
+      << "mtllib opt.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl m\nf 1/1 2/2 3/3\n";
   const ImportedModel m = load_obj_model(dir + "/opt.obj");
   ASSERT_EQ(m.textures.size(), 1u);
   const TextureDesc& t = m.textures[0];

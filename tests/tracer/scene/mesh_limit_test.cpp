@@ -32,7 +32,8 @@ TEST(MeshLimit, TotalsMayReachTheLimitExactlyButNotPassIt) {
   EXPECT_EQ(b.triangles(), 10u);
   EXPECT_EQ(refusal(b, 0, 1, "c.obj"),
             "c.obj: 1 triangle brings the scene to 11, more than the mesh limit of 10 triangles (--mesh-limit)");
-  EXPECT_EQ(refusal(b, 1, 0, "d"), "d: 1 vertex brings the scene to 11, more than the mesh limit of 10 vertices (--mesh-limit)");
+  EXPECT_EQ(refusal(b, 1, 0, "d"),
+            "d: 1 vertex brings the scene to 11, more than the mesh limit of 10 vertices (--mesh-limit)");
   // A refused mesh takes nothing: the totals are what the accepted meshes hold.
   EXPECT_EQ(b.vertices(), 10u);
   EXPECT_EQ(b.triangles(), 10u);

@@ -104,8 +104,9 @@ std::string scene_with_obj(const std::string& name, const std::string& obj) {
 }
 
 TEST(SceneFile, ObjWithNormalsOnSomeCornersIsFlatWithAWarning) {
-  const std::string path = scene_with_obj("partial", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\n"
-                                                      "f 1//1 2//1 3//1\nf 2 4 3\n");
+  const std::string path = scene_with_obj("partial",
+                                          "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\n"
+                                          "f 1//1 2//1 3//1\nf 2 4 3\n");
   const SceneDescription s = load_scene_file(path);
   EXPECT_TRUE(s.shapes[0].mesh.normals.empty());
   EXPECT_TRUE(s.shapes[0].mesh.uvs.empty());
@@ -160,7 +161,8 @@ TEST(SceneFile, TransformsComposeInTheOrderWritten) {
   // Row-major matrix: translation in elements 3, 7, 11.
   doc["shapes"][0]["transform"] = json::parse(R"([{"matrix": [1,0,0,5, 0,1,0,6, 0,0,1,7, 0,0,0,1]}])");
   // Rotate +90 degrees about +y (right-handed: x -> -z), then translate: the translation is not rotated.
-  doc["shapes"][1]["transform"] = json::parse(R"([{"rotate": {"axis": [0, 2, 0], "degrees": 90}}, {"translate": [1, 0, 0]}])");
+  doc["shapes"][1]["transform"] =
+      json::parse(R"([{"rotate": {"axis": [0, 2, 0], "degrees": 90}}, {"translate": [1, 0, 0]}])");
   const SceneDescription s = parse_scene(doc, "bad.json", ".");
   EXPECT_EQ(apply(s.shapes[0].transform, {0, 0, 0}), glm::dvec3(5, 6, 7));  // exact: integer sums
   const glm::dvec3 p = apply(s.shapes[1].transform, {1, 0, 0});
@@ -173,95 +175,180 @@ TEST(SceneFile, TransformsComposeInTheOrderWritten) {
 struct BadCase {
   const char* name;
   std::function<void(json&)> change;
-  const char* path;                   // the exact key path in the message
-  std::vector<const char*> phrases;   // what the message must also say
+  const char* path;                  // the exact key path in the message
+  std::vector<const char*> phrases;  // what the message must also say
 };
 
 const BadCase kBadCases[] = {
     {"UnknownKeySuggestsNearest",
-     [](json& d) { d["shapes"][1].erase("radius"); d["shapes"][1]["raduis"] = 1; },
-     "shapes[1].raduis", {"unknown key 'raduis'", "did you mean 'radius'?", "valid keys here: center, material"}},
-    {"UnknownTopLevelKey", [](json& d) { d["camra"] = d["camera"]; d.erase("camera"); },
-     "camra", {"unknown key 'camra'", "did you mean 'camera'?"}},
-    {"UnknownTransformStep", [](json& d) { d["shapes"][0]["transform"] = json::parse(R"([{"translat": [0, 1, 0]}])"); },
-     "shapes[0].transform[0].translat", {"did you mean 'translate'?"}},
-    {"WrongType", [](json& d) { d["shapes"][1]["radius"] = "one"; },
-     "shapes[1].radius", {"got \"one\"", "expected a radius > 0"}},
-    {"WrongTypeInsideAList", [](json& d) { d["camera"]["eye"][1] = "1"; },
-     "camera.eye[1]", {"got \"1\"", "expected a number"}},
-    {"ListTooShort", [](json& d) { d["camera"]["eye"] = json::array({0, 1}); },
-     "camera.eye", {"got [0,1]", "expected a list of 3 numbers"}},
-    {"MissingRequiredKey", [](json& d) { d["camera"].erase("eye"); },
-     "camera", {"missing required key 'eye'", "a list of 3 numbers"}},
-    {"MissingShapeType", [](json& d) { d["shapes"][0].erase("type"); },
-     "shapes[0]", {"missing required key 'type'", "quad, sphere, cylinder, mesh, gltf or obj"}},
-    {"UnknownShapeType", [](json& d) { d["shapes"][1]["type"] = "sphre"; },
-     "shapes[1].type", {"got \"sphre\"", "did you mean 'sphere'?"}},
-    {"UndefinedMaterial", [](json& d) { d["shapes"][0]["material"] = "flor"; },
-     "shapes[0].material", {"undefined material 'flor'", "did you mean 'floor'?", "defined materials: floor, chrome"}},
-    {"UndefinedTexture", [](json& d) { d["materials"][0]["texture"] = "checks"; },
-     "materials[0].texture", {"undefined texture 'checks'", "defined textures: grid"}},
-    {"DuplicateMaterialName", [](json& d) { d["materials"][1]["name"] = "floor"; },
-     "materials[1].name", {"duplicate material name \"floor\"", "first defined at materials[0]"}},
-    {"NegativeRadius", [](json& d) { d["shapes"][1]["radius"] = -1; },
-     "shapes[1].radius", {"got -1", "expected a radius > 0"}},
-    {"FovTooWide", [](json& d) { d["camera"]["fov"] = 180; },
-     "camera.fov", {"got 180", "in (0, 180)"}},
+     [](json& d) {
+       d["shapes"][1].erase("radius");
+       d["shapes"][1]["raduis"] = 1;
+     },
+     "shapes[1].raduis",
+     {"unknown key 'raduis'", "did you mean 'radius'?", "valid keys here: center, material"}},
+    {"UnknownTopLevelKey",
+     [](json& d) {
+       d["camra"] = d["camera"];
+       d.erase("camera");
+     },
+     "camra",
+     {"unknown key 'camra'", "did you mean 'camera'?"}},
+    {"UnknownTransformStep",
+     [](json& d) { d["shapes"][0]["transform"] = json::parse(R"([{"translat": [0, 1, 0]}])"); },
+     "shapes[0].transform[0].translat",
+     {"did you mean 'translate'?"}},
+    {"WrongType",
+     [](json& d) { d["shapes"][1]["radius"] = "one"; },
+     "shapes[1].radius",
+     {"got \"one\"", "expected a radius > 0"}},
+    {"WrongTypeInsideAList",
+     [](json& d) { d["camera"]["eye"][1] = "1"; },
+     "camera.eye[1]",
+     {"got \"1\"", "expected a number"}},
+    {"ListTooShort",
+     [](json& d) {
+       d["camera"]["eye"] = json::array({0, 1});
+     },
+     "camera.eye",
+     {"got [0,1]", "expected a list of 3 numbers"}},
+    {"MissingRequiredKey",
+     [](json& d) { d["camera"].erase("eye"); },
+     "camera",
+     {"missing required key 'eye'", "a list of 3 numbers"}},
+    {"MissingShapeType",
+     [](json& d) { d["shapes"][0].erase("type"); },
+     "shapes[0]",
+     {"missing required key 'type'", "quad, sphere, cylinder, mesh, gltf or obj"}},
+    {"UnknownShapeType",
+     [](json& d) { d["shapes"][1]["type"] = "sphre"; },
+     "shapes[1].type",
+     {"got \"sphre\"", "did you mean 'sphere'?"}},
+    {"UndefinedMaterial",
+     [](json& d) { d["shapes"][0]["material"] = "flor"; },
+     "shapes[0].material",
+     {"undefined material 'flor'", "did you mean 'floor'?", "defined materials: floor, chrome"}},
+    {"UndefinedTexture",
+     [](json& d) { d["materials"][0]["texture"] = "checks"; },
+     "materials[0].texture",
+     {"undefined texture 'checks'", "defined textures: grid"}},
+    {"DuplicateMaterialName",
+     [](json& d) { d["materials"][1]["name"] = "floor"; },
+     "materials[1].name",
+     {"duplicate material name \"floor\"", "first defined at materials[0]"}},
+    {"NegativeRadius",
+     [](json& d) { d["shapes"][1]["radius"] = -1; },
+     "shapes[1].radius",
+     {"got -1", "expected a radius > 0"}},
+    {"FovTooWide", [](json& d) { d["camera"]["fov"] = 180; }, "camera.fov", {"got 180", "in (0, 180)"}},
     {"FovZero", [](json& d) { d["camera"]["fov"] = 0; }, "camera.fov", {"got 0", "in (0, 180)"}},
     {"NoSamples", [](json& d) { d["film"]["spp"] = 0; }, "film.spp", {"got 0", "sample count in 1..65536"}},
     {"FilmTooWide", [](json& d) { d["film"]["width"] = 16385; }, "film.width", {"got 16385", "1..16384"}},
     {"FractionalHeight", [](json& d) { d["film"]["height"] = 10.5; }, "film.height", {"got 10.5", "an integer"}},
-    {"UnknownFilter", [](json& d) { d["film"]["filter"] = "trilinar"; },
-     "film.filter", {"got \"trilinar\"", "expected a filter name: ", "trilinear", "did you mean 'trilinear'?"}},
-    {"ZeroUp", [](json& d) { d["camera"]["up"] = json::array({0, 0, 0}); }, "camera.up", {"non-zero up vector"}},
-    {"UpAlongView", [](json& d) { d["camera"]["up"] = json::array({0, -1, -5}); },
-     "camera.up", {"not parallel to the view direction"}},
-    {"DefaultUpAlongView", [](json& d) { d["camera"]["eye"] = json::array({0, 5, 0}); },
-     "camera.up", {"got [0.0,1.0,0.0] (the default)", "not parallel to the view direction"}},
-    {"EyeBeyondRange", [](json& d) { d["camera"]["eye"] = json::array({1e308, 0, 0}); d["camera"]["look_at"] = json::array({-1e308, 0, 0}); },
-     "camera.look_at", {"fits in a double"}},
-    {"EyeAtLookAt", [](json& d) { d["camera"]["look_at"] = d["camera"]["eye"]; },
-     "camera.look_at", {"got [0,1,5]", "different from eye"}},
-    {"NegativeColour", [](json& d) { d["materials"][1]["reflectance"] = json::array({1, -0.5, 1}); },
-     "materials[1].reflectance[1]", {"got -0.5", "a number >= 0"}},
-    {"BadWrapMode", [](json& d) { d["textures"][0]["wrap"] = "repat"; },
-     "textures[0].wrap", {"got \"repat\"", "a wrap mode (repeat, clamp, mirror, black)"}},
-    {"BadMipFilter", [](json& d) { d["textures"][0]["mip_filter"] = "lanczos"; },
-     "textures[0].mip_filter", {"got \"lanczos\"", "a pyramid low-pass filter: box, tent, lanczos3 or kaiser"}},
+    {"UnknownFilter",
+     [](json& d) { d["film"]["filter"] = "trilinar"; },
+     "film.filter",
+     {"got \"trilinar\"", "expected a filter name: ", "trilinear", "did you mean 'trilinear'?"}},
+    {"ZeroUp",
+     [](json& d) {
+       d["camera"]["up"] = json::array({0, 0, 0});
+     },
+     "camera.up",
+     {"non-zero up vector"}},
+    {"UpAlongView",
+     [](json& d) {
+       d["camera"]["up"] = json::array({0, -1, -5});
+     },
+     "camera.up",
+     {"not parallel to the view direction"}},
+    {"DefaultUpAlongView",
+     [](json& d) {
+       d["camera"]["eye"] = json::array({0, 5, 0});
+     },
+     "camera.up",
+     {"got [0.0,1.0,0.0] (the default)", "not parallel to the view direction"}},
+    {"EyeBeyondRange",
+     [](json& d) {
+       d["camera"]["eye"] = json::array({1e308, 0, 0});
+       d["camera"]["look_at"] = json::array({-1e308, 0, 0});
+     },
+     "camera.look_at",
+     {"fits in a double"}},
+    {"EyeAtLookAt",
+     [](json& d) { d["camera"]["look_at"] = d["camera"]["eye"]; },
+     "camera.look_at",
+     {"got [0,1,5]", "different from eye"}},
+    {"NegativeColour",
+     [](json& d) {
+       d["materials"][1]["reflectance"] = json::array({1, -0.5, 1});
+     },
+     "materials[1].reflectance[1]",
+     {"got -0.5", "a number >= 0"}},
+    {"BadWrapMode",
+     [](json& d) { d["textures"][0]["wrap"] = "repat"; },
+     "textures[0].wrap",
+     {"got \"repat\"", "a wrap mode (repeat, clamp, mirror, black)"}},
+    {"BadMipFilter",
+     [](json& d) { d["textures"][0]["mip_filter"] = "lanczos"; },
+     "textures[0].mip_filter",
+     {"got \"lanczos\"", "a pyramid low-pass filter: box, tent, lanczos3 or kaiser"}},
     {"MipFilterOnTheProceduralChecker",
      [](json& d) { d["textures"][0] = json::parse(R"({"name": "grid", "type": "checker", "mip_filter": "tent"})"); },
-     "textures[0].mip_filter", {"unknown key 'mip_filter'", "valid keys here: checks"}},
+     "textures[0].mip_filter",
+     {"unknown key 'mip_filter'", "valid keys here: checks"}},
     {"KeyNotForThisPattern",
      [](json& d) { d["textures"][0]["pattern"] = "zone_plate"; },
-     "textures[0].checks", {"does not apply to pattern 'zone_plate'"}},
-    {"MoreChecksThanTexels", [](json& d) { d["textures"][0]["checks"] = 65; },
-     "textures[0].checks", {"got 65", "at most the resolution (64)"}},
+     "textures[0].checks",
+     {"does not apply to pattern 'zone_plate'"}},
+    {"MoreChecksThanTexels",
+     [](json& d) { d["textures"][0]["checks"] = 65; },
+     "textures[0].checks",
+     {"got 65", "at most the resolution (64)"}},
     {"MissingImageFile",
      [](json& d) { d["textures"][0] = json::parse(R"({"name": "grid", "type": "image", "file": "no-such.png"})"); },
-     "textures[0].file", {"got \"no-such.png\"", "no file", "no-such.png"}},
+     "textures[0].file",
+     {"got \"no-such.png\"", "no file", "no-such.png"}},
     {"ZeroRotationAxis",
      [](json& d) { d["shapes"][1]["transform"] = json::parse(R"([{"rotate": {"axis": [0, 0, 0], "degrees": 30}}])"); },
-     "shapes[1].transform[0].rotate.axis", {"non-zero rotation axis"}},
+     "shapes[1].transform[0].rotate.axis",
+     {"non-zero rotation axis"}},
     {"TwoOpsInOneStep",
      [](json& d) { d["shapes"][1]["transform"] = json::parse(R"([{"translate": [0, 0, 0], "scale": 2}])"); },
-     "shapes[1].transform[0]", {"expected one of {\"translate\""}},
-    {"ZeroScale", [](json& d) { d["shapes"][1]["transform"] = json::parse(R"([{"scale": [1, 0, 1]}])"); },
-     "shapes[1].transform[0].scale", {"non-zero scale factors"}},
+     "shapes[1].transform[0]",
+     {"expected one of {\"translate\""}},
+    {"ZeroScale",
+     [](json& d) { d["shapes"][1]["transform"] = json::parse(R"([{"scale": [1, 0, 1]}])"); },
+     "shapes[1].transform[0].scale",
+     {"non-zero scale factors"}},
     {"ProjectiveMatrix",
-     [](json& d) { d["shapes"][1]["transform"] = json::parse(R"([{"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,1,1]}])"); },
-     "shapes[1].transform[0].matrix", {"last row is 0, 0, 0, 1"}},
+     [](json& d) {
+       d["shapes"][1]["transform"] = json::parse(R"([{"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,1,1]}])");
+     },
+     "shapes[1].transform[0].matrix",
+     {"last row is 0, 0, 0, 1"}},
     {"CylinderUpsideDown",
-     [](json& d) { d["shapes"][1] = json::parse(R"({"type": "cylinder", "material": "chrome", "radius": 1, "y_min": 2, "y_max": 1})"); },
-     "shapes[1].y_max", {"got 1.0", "greater than y_min (2.0)"}},
-    {"MeshIndexOutOfRange", [](json& d) { d["shapes"][2]["indices"][2] = 3; },
-     "shapes[2].indices[2]", {"got 3", "below the 3 positions"}},
-    {"MeshIndicesNotTriangles", [](json& d) { d["shapes"][2]["indices"].push_back(0); },
-     "shapes[2].indices", {"got 4 indices", "multiple of 3"}},
-    {"MeshWithoutIndices", [](json& d) { d["shapes"][2].erase("indices"); },
-     "shapes[2]", {"missing required key 'indices'"}},
+     [](json& d) {
+       d["shapes"][1] =
+           json::parse(R"({"type": "cylinder", "material": "chrome", "radius": 1, "y_min": 2, "y_max": 1})");
+     },
+     "shapes[1].y_max",
+     {"got 1.0", "greater than y_min (2.0)"}},
+    {"MeshIndexOutOfRange",
+     [](json& d) { d["shapes"][2]["indices"][2] = 3; },
+     "shapes[2].indices[2]",
+     {"got 3", "below the 3 positions"}},
+    {"MeshIndicesNotTriangles",
+     [](json& d) { d["shapes"][2]["indices"].push_back(0); },
+     "shapes[2].indices",
+     {"got 4 indices", "multiple of 3"}},
+    {"MeshWithoutIndices",
+     [](json& d) { d["shapes"][2].erase("indices"); },
+     "shapes[2]",
+     {"missing required key 'indices'"}},
     {"ZeroLightDirection",
      [](json& d) { d["lights"][0] = json::parse(R"({"type": "directional", "direction": [0, 0, 0]})"); },
-     "lights[0].direction", {"non-zero direction"}},
+     "lights[0].direction",
+     {"non-zero direction"}},
     {"NotAnObject", [](json& d) { d = json::array(); }, "(top level)", {"got []", "a scene object"}},
 };
 
@@ -292,8 +379,8 @@ TEST(SceneFile, AnyWrongValueAnywhereGivesAnErrorNotACrash) {
   const json base = base_scene();
   std::vector<json::json_pointer> pointers;
   collect_pointers(base, json::json_pointer(), pointers);
-  const json replacements[] = {"text", -1, 0, 1e300, -1e300, 2.5, json::array(), json::object(), json::array({1, 2, 3}),
-                               nullptr, true};
+  const json replacements[] = {
+      "text", -1, 0, 1e300, -1e300, 2.5, json::array(), json::object(), json::array({1, 2, 3}), nullptr, true};
   int loaded = 0, rejected = 0;
   for (const auto& ptr : pointers) {
     if (ptr.empty()) continue;
@@ -305,7 +392,8 @@ TEST(SceneFile, AnyWrongValueAnywhereGivesAnErrorNotACrash) {
         ++loaded;
       } catch (const Error& e) {
         ++rejected;
-        ASSERT_EQ(std::string(e.what()).rfind("bad.json: ", 0), 0u) << ptr.to_string() << " = " << r.dump() << ": " << e.what();
+        ASSERT_EQ(std::string(e.what()).rfind("bad.json: ", 0), 0u)
+            << ptr.to_string() << " = " << r.dump() << ": " << e.what();
       } catch (const std::exception& e) {
         FAIL() << ptr.to_string() << " = " << r.dump() << " escaped as: " << e.what();
       }
@@ -360,14 +448,16 @@ TEST(SceneFile, NumberBeyondDoubleRangeIsAnError) {
   // JSON cannot say NaN or infinity; a literal too large for a double must not turn into one.
   const std::string text = "{\"camera\":\n  {\"eye\": [0, 1e400, 0]}}";
   const std::string msg = message_of([&] { parse_json_text(text, "bad.json"); });
-  EXPECT_EQ(msg, "bad.json:2:15: malformed JSON: the number 1e400 is beyond the double range; expected a finite number");
+  EXPECT_EQ(msg,
+            "bad.json:2:15: malformed JSON: the number 1e400 is beyond the double range; expected a finite number");
 }
 
 TEST(SceneFile, OverflowingTransformIsAnError) {
   json doc = base_scene();
   doc["shapes"][1]["transform"] = json::parse(R"([{"scale": 1e200}, {"scale": 1e200}])");
   const std::string msg = message_of([&] { parse_scene(doc, "bad.json", "."); });
-  EXPECT_EQ(msg, "bad.json: shapes[1].transform: the composed transform overflows; expected factors of a sensible size");
+  EXPECT_EQ(msg,
+            "bad.json: shapes[1].transform: the composed transform overflows; expected factors of a sensible size");
 }
 
 TEST(SceneFile, MissingSceneFileNamesIt) {
