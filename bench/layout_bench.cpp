@@ -1,10 +1,11 @@
 // Row-major against tiled levels where the layout should matter most: scattered lookups on a texture far
-// larger than the caches. filters_bench's sets use a 1024^2 texture, whose pyramid (21 MiB) sits in this
-// machine's 32 MiB L3, so a scattered lookup there waits on L3 and the tiled layout saves little. Here the
-// texture is 4096^2 (a 341 MiB pyramid, ten times the L3) and every footprint is 1 to 2 texels wide, so
-// trilinear and ewa read levels 0 and 1 at random places: each lookup waits on DRAM and on the TLB, and
-// what a layout saves in lines (2 x 2 blocks a line) and pages (a bilinear read's two rows in one 1 KiB
-// tile instead of two rows 64 KiB apart) shows, and what the smaller texel storages save in bytes.
+// larger than the caches. filters_bench's sets use a 1024^2 texture, whose pyramid (21 MiB) can sit in a
+// server's L3 (32 MiB on the machine of docs/cache.md, "Beyond the caches"), where a scattered lookup waits
+// on L3 and the tiled layout saves little. Here the texture is 4096^2 (a 341 MiB pyramid, ten times such
+// an L3) and every footprint is 1 to 2 texels wide, so trilinear and ewa read levels 0 and 1 at random
+// places: each lookup waits on DRAM and on the TLB, and what a layout saves in lines (2 x 2 blocks a line)
+// and pages (a bilinear read's two rows in one 1 KiB tile instead of two rows 64 KiB apart) shows, and what
+// the smaller texel storages save in bytes.
 // A second set, `shuffled`, is filters_bench's shuffled set with its footprints scaled to the same size in
 // texels as there (see shuffled_plane).
 //   layout_bench --benchmark_filter=...   rows {scattered,shuffled}/{trilinear,ewa}/{row,tiled}/
@@ -47,7 +48,7 @@ const std::vector<Footprint>& scattered() {
 
 // filters_bench's shuffled set (the receding plane's footprints in random order) with every Jacobian scaled
 // by 1024 / 4096: each footprint covers the texels it covers on the 1024^2 texture, so the lookups read
-// the levels of the same size in texels but now four times wider and taller than filters_bench's.
+// the levels of the same size in texels, but here four times wider and taller than filters_bench's.
 const std::vector<Footprint>& shuffled_plane() {
   static const std::vector<Footprint> s = [] {
     std::vector<Footprint> out = bench::lookup_set("shuffled");

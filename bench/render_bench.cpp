@@ -6,12 +6,12 @@
 //   BM_RawIntersect/threads:T rtcIntersect1 on exactly those camera rays (the same pixel-sample positions),
 //                            tiled over TBB the same way, doing nothing with the hits
 //   BM_RawIntersect16/threads:T the same rays through rtcIntersect16 (coherent flag) in the render's
-//                            packets (8 x 8 blocks, two rows a packet), doing nothing with the hits
+//                            packets where AVX-512 is the SIMD path (8 x 8 blocks, two rows a packet),
+//                            doing nothing with the hits
 //   BM_RawIntersect8/threads:T  the same through rtcIntersect8, a row a packet (the render's packets where
 //                            AVX-512 is not the SIMD path: EmbreeScene::packet_width)
-// All report rays/s; the ratio BM_Render / BM_RawIntersect is worked out from the medians (docs/simd.md,
-// "Packets"). Targets: BM_Render >= 50% of BM_RawIntersect on one thread (>= 1.5x with packets, the
-// issue's aim), and BM_Render on two threads >= 1.8x one thread.
+// All report rays/s. docs/simd.md ("Packets") works out the ratio BM_Render / BM_RawIntersect and the
+// render's 2-thread scaling from the medians, and holds them to their targets.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -102,7 +102,7 @@ std::vector<RTCRay> camera_rays(const SceneDescription& s) {
 }
 
 constexpr int kTile = 16;  // the render's tiles
-constexpr int kBlock = 8;  // and its blocks, of kBlock * kBlock / 16 packets
+constexpr int kBlock = 8;  // and its blocks, of kBlock * kBlock / W packets of width W (8 or 16)
 
 // Runs trace_tile(ctx, x0, y0) over the render's tiles on TBB, timing whole passes over the image.
 template <typename TraceTile>

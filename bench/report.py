@@ -194,7 +194,7 @@ HEADLINE_READING = (
 def mip_section(scenes):
     """The pyramid low-pass filters: error with trilinear and ewa, and build time per megapixel."""
     lines = ["## Pyramid low-pass filters (`--mip-filter`)", "",
-             "Each pyramid and rip-map filter (`texture/prefilter/mip_filter.h`) under `trilinear` and `ewa` at 1 spp. "
+             "Each pyramid and rip-map filter (`texture/prefilter/pyramid_kernel.h`) under `trilinear` and `ewa` at 1 spp. "
              "Build time: `tracer texinfo --json --mip-filter NAME` on a 2048² noise texture, median of the runs, "
              "per megapixel of level 0.", ""]
     any_rows = False

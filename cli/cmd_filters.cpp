@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "texture/filters/filter_registry.h"
-#include "texture/prefilter/mip_filter.h"
+#include "texture/prefilter/pyramid_kernel.h"
 #include "cli/commands.h"
 
 namespace tt {
@@ -23,7 +23,7 @@ void add_filters_command(CLI::App& app) {
       return;
     }
     for (const FilterEntry& e : filter_catalog()) std::printf("%-15s %s\n", e.name.c_str(), e.summary.c_str());
-    std::printf("\npyramid low-pass filters (--mip-filter): %s\n", std::string(kMipFilterNames).c_str());
+    std::printf("\npyramid low-pass filters (--mip-filter): %s\n", std::string(kPyramidKernelNames).c_str());
   });
 }
 

@@ -32,19 +32,19 @@ void FilterOptionsCli::add(CLI::App& cmd, unsigned groups, Defaults defaults) {
               [](const FilterOptionsCli& c, FilterOptions& o) { o.wrap = parse_wrap_mode(c.wrap_); });
   }
   if (groups & kPyramid) {
-    add_entry(
-        opt(cmd.add_option("--mip-filter", mip_filter_,
-                           "low-pass filter the pyramid and rip-map are built with: " + std::string(kMipFilterNames) +
-                               (scene ? " (overrides every texture's; default: each texture's own, box unless "
-                                        "it names one)"
-                                      : ""))),
-        [](const FilterOptionsCli& c, FilterOptions& o) {
-          auto mf = parse_mip_filter(c.mip_filter_);
-          if (!mf)
-            throw Error("--mip-filter: unknown filter '" + c.mip_filter_ + "' (valid: " + std::string(kMipFilterNames) +
-                        ")");
-          o.mip_filter = *mf;
-        });
+    add_entry(opt(cmd.add_option(
+                  "--mip-filter", mip_filter_,
+                  "low-pass filter the pyramid and rip-map are built with: " + std::string(kPyramidKernelNames) +
+                      (scene ? " (overrides every texture's; default: each texture's own, box unless "
+                               "it names one)"
+                             : ""))),
+              [](const FilterOptionsCli& c, FilterOptions& o) {
+                auto mf = parse_pyramid_kernel(c.mip_filter_);
+                if (!mf)
+                  throw Error("--mip-filter: unknown filter '" + c.mip_filter_ +
+                              "' (valid: " + std::string(kPyramidKernelNames) + ")");
+                o.mip_filter = *mf;
+              });
   }
   if (groups & kStorage) {
     add_entry(opt(cmd.add_option("--texel-layout", texel_layout_,

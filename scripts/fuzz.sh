@@ -26,10 +26,10 @@ for t in "${targets[@]}"; do
   exe="$build/tests/fuzz/$t"
   # Kept inputs are replayed strictly: fuzz_image loads with a 64 MiB texture budget, so one allocation
   # above that is the loader (or a library under it) allocating from a header the budget did not see, as
-  # OpenImageIO's float conversion buffer did (tests/fuzz/regressions/fuzz_image/exr-oom-header). The
-  # fuzzing run keeps libFuzzer's own limits (2 GiB of RSS, 2 GiB in one allocation): libpng, OpenEXR and
-  # other readers reserve up to that from sizes they read before failing on the missing bytes, and a
-  # tighter limit would fail CI on their headers, not on this project's code.
+  # OpenImageIO's float conversion buffer does when asked for floats (tests/fuzz/regressions/fuzz_image/
+  # exr-oom-header). The fuzzing run keeps libFuzzer's own limits (2 GiB of RSS, 2 GiB in one allocation):
+  # libpng, OpenEXR and other readers reserve up to that from sizes they read before failing on the
+  # missing bytes, and a tighter limit would fail CI on their headers, not on this project's code.
   replay_limit=2048
   [ "$t" != fuzz_image ] || replay_limit=64
   regressions=(tests/fuzz/regressions/$t/*)

@@ -21,7 +21,7 @@ tt_test_suite(texture_tests LIBS texture OpenImageIO::OpenImageIO SOURCES
   texture/core/texel_format_test.cpp texture/core/texel_layout_test.cpp texture/core/wrap_test.cpp
   texture/image/checkerboard_test.cpp texture/image/color_load_test.cpp texture/image/declared_sizes_test.cpp
   texture/image/fuzz_image_regression_test.cpp texture/image/generated_images_test.cpp
-  texture/prefilter/mip_filter_test.cpp texture/prefilter/pyramid_test.cpp texture/prefilter/ripmap_test.cpp
+  texture/prefilter/pyramid_kernel_test.cpp texture/prefilter/pyramid_test.cpp texture/prefilter/ripmap_test.cpp
   texture/prefilter/sat_tent_test.cpp texture/prefilter/sat_test.cpp
   texture/filters/aniso_test.cpp texture/filters/ewa_block_test.cpp texture/filters/ewa_test.cpp
   texture/filters/filter_range_test.cpp texture/filters/oiio_filter_test.cpp texture/filters/reference_test.cpp

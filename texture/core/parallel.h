@@ -18,9 +18,8 @@
 // any acquire of ours can have happened (the closure is where the hand-off's address is kept). TSan
 // usually matches such a report to TBB's header frames and the suppressions drop it, but once the
 // writer's stack has aged out of its history (`failed to restore the stack`) the report names only our
-// reading frame, so it got through now and then on a loaded machine. Those two reads, and nothing
-// else, are therefore made with TSan's read checks off (read_task_owned below), into locals the body
-// then uses.
+// reading frame, so it can get through on a loaded machine. Those two reads, and nothing else, are
+// therefore made with TSan's read checks off (read_task_owned below), into locals the body then uses.
 //
 // What is then left for TSan to report is what it should: two workers touching the same data without
 // synchronisation, and the spawning thread racing with a worker outside the loop's hand-off.

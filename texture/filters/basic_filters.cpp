@@ -48,9 +48,8 @@ namespace {
 #include "texture/simd/fast_read.inc"
 
 // reduce_uv in one SSE2 register (u low); repeat on both axes, the common case, without the switch.
-// Tried: the reduction itself in packed lanes (a truncation pair, a compare and a range check); the
-// trilinear lookup got slower (33.4 -> 38.7 us per 1024 on the plane set), the aniso one faster (185 ->
-// 177), against 29.5 and 171 for this.
+// The reduction itself in packed lanes (a truncation pair, a compare and a range check) was tried and is
+// slower than this for both trilinear and aniso (docs/simd.md).
 inline __m128d reduce_pair(glm::dvec2 uv, WrapMode w) {
   if (w.u == Wrap::Repeat && w.v == Wrap::Repeat) [[likely]]
     return _mm_set_pd(reduce_coordinate(uv.y, Wrap::Repeat), reduce_coordinate(uv.x, Wrap::Repeat));
@@ -105,9 +104,8 @@ BilinearFilter::BilinearFilter(TexturePtr tex, const FilterOptions& opt)
       fast_({&tex_->base()}, wrap_),
       read_(fast_.read(tex_->width(), tex_->height())) {}
 
-// The AVX2 read alone in lookup, the rest out of line: one function for both made the compiler save three
-// registers and set up a frame on every call, the fast one included (27 of 230 instructions a trilinear
-// lookup).
+// The AVX2 read alone in lookup, the rest out of line: one function for both would make the compiler save
+// three registers and set up a frame on every call, the fast one included (docs/simd.md).
 Texel BilinearFilter::lookup(const Footprint& fp, LookupStats* stats) const {
 #if TT_X86_KERNELS
   if (fast_.wide() && !stats && !detail::active_counter) [[likely]]
@@ -134,8 +132,7 @@ TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
       read_(fast_.read(tex_->width(), tex_->height())),
       levels_(pyramid_->levels()) {}
 
-// at_lod's body, inlined into lookup as well: no call, argument moves or spill of the blend (trilinear
-// plane 29.5 -> 29.2 us per 1024).
+// at_lod's body, inlined into lookup as well: no call, argument moves or spill of the blend.
 [[gnu::always_inline]] inline Texel TrilinearFilter::at_lod_inline(glm::dvec2 uv, double lod,
                                                                    LookupStats* stats) const {
   // The counting mode needs every read through note_read, and statistics the general path's bookkeeping.
@@ -153,9 +150,9 @@ TrilinearFilter::TrilinearFilter(TexturePtr tex, const FilterOptions& opt)
   return at_levels(b, reduce_uv(uv, wrap_), stats);
 }
 
-// uv + s axis component by component, scalar: GCC's SLP vectoriser paired the halves through the stack
-// (two 8-byte stores, then a 16-byte load, which no store forwards: a stall a probe, a third of the
-// batched aniso lookup's profile on an AMD EPYC). Clang does not pair them.
+// uv + s axis component by component, scalar: GCC's SLP vectoriser pairs the halves through the stack
+// (two 8-byte stores, then a 16-byte load, which no store forwards: a stall a probe; docs/simd.md).
+// Clang does not pair them.
 #if defined(__GNUC__) && !defined(__clang__)
 [[gnu::optimize("no-tree-slp-vectorize")]]
 #endif

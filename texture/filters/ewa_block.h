@@ -10,8 +10,8 @@
 // The weight. exp(-alpha r^2) = 2^y, y = -alpha log2(e) r^2 in [-alpha log2(e), 0], split as y = n + f,
 // n = round(y), f in [-1/2, 1/2]: 2^f is a degree-5 polynomial (fitted by weighted least squares to
 // 2^f's relative error on 4000 Chebyshev nodes; in float, Horner's rule, at most 2.2e-7 relative over the
-// interval), 2^n is added to the float's exponent bits. No table and no gather: the line scan's table
-// (ewa_filter.h, Speed) is accurate to 6e-6, so the two paths' weights agree to well within that.
+// interval), 2^n is added to the float's exponent bits. No table and no gather; the line scan
+// (ewa_filter.h, Speed) takes the same weight through the lines kernel below.
 //
 // Order. Each of 8 position lanes keeps its own running sums over the lines; they are combined at the end
 // as a 256-bit vector would combine them (texel sums: lanes 0+2+4+6 and 1+3+5+7 in that order, then the

@@ -36,7 +36,7 @@ namespace {
 
 // floor and ceil to an integer for finite |x| < 2^63 (texel coordinates here), the same values as
 // int64_t(std::floor(x)) and int64_t(std::ceil(x)): without SSE4.1 (the baseline build) those are calls
-// into libm, two a scan line and two a level (1.7 % of the isotropic set's profile).
+// into libm, two a scan line and two a level.
 inline int64_t floor_to_int(double x) {
   const auto i = int64_t(x);  // truncates towards zero
   return x < double(i) ? i - 1 : i;

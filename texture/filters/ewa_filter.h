@@ -77,7 +77,7 @@ class EwaFilter final : public TextureFilter {
   // One level's ellipse as scan lines: r^2 = a i^2 + 2 B i o + c o^2 about the centre (ci, co) in texel
   // indices, lines o0..o1 along the outer axis (columns when by_columns, else rows).
   // No default values: scan() sets every member, and lookup() leaves the coarse level's unset when it
-  // reads one level only (zeroing ~100 bytes a lookup showed in the profile).
+  // reads one level only, so no lookup pays for zeroing ~100 bytes it never reads.
   struct Scan {
     const Image* img;
     glm::dvec2 uv;

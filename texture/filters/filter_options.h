@@ -7,7 +7,7 @@
 //   wrap               per axis, where taps beyond [0, 1) go: repeat, clamp, mirror, black
 //                      (texture/core/wrap.h). A scene texture's own wrap replaces it.
 //   mip_filter         the low-pass filter pyramid and rip-map levels are built with
-//                      (texture/prefilter/mip_filter.h). A scene texture's own choice replaces it.
+//                      (texture/prefilter/pyramid_kernel.h). A scene texture's own choice replaces it.
 //   max_aniso          aniso and ewa: the longest major / minor ratio honoured; beyond it the minor axis
 //                      is lengthened (blur) rather than reading more texels.
 //   ewa_alpha          ewa: the Gaussian's falloff exp(-alpha r^2) on the unit ellipse.
@@ -23,13 +23,13 @@
 #include "texture/core/texel_format.h"
 #include "texture/core/texel_layout.h"
 #include "texture/core/wrap.h"
-#include "texture/prefilter/mip_filter.h"
+#include "texture/prefilter/pyramid_kernel.h"
 
 namespace tt {
 
 struct FilterOptions {
   WrapMode wrap;
-  MipFilter mip_filter = MipFilter::Box;
+  PyramidKernel mip_filter = PyramidKernel::Box;
   int max_aniso = 16;
   double ewa_alpha = 2.0;
   double ewa_radius = 1.0;

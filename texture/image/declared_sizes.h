@@ -2,9 +2,9 @@
 // A check of the sizes an image file declares for its own records, made before the library that reads
 // the format sees the file. OpenEXR 3.1 allocates every header attribute's value at the size written in
 // front of it (a 32-bit count, up to 2 GiB) before reading the bytes, and libpng does the same for every
-// chunk: a 336-byte PNG whose tEXt chunk claims 2 GiB costs 2.2 GB of memory and 3 s before libpng finds
-// the file ends. Both formats are lists of (size, record) pairs, so walking them with the file's length
-// in hand finds such a size while holding no more than one record.
+// chunk: a 336-byte PNG whose tEXt chunk claims 2 GiB makes libpng allocate about that, and take seconds,
+// before it finds the file ends. Both formats are lists of (size, record) pairs, so walking them with the
+// file's length in hand finds such a size while holding no more than one record.
 //
 // OpenImageIO 2.4's JPEG reader takes the IPTC block of an APP13 "Photoshop 3.0" segment, and each IIM
 // dataset in it, at the size they declare, reading past the segment (libjpeg's heap copy of it) when the

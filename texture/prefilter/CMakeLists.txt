@@ -1,3 +1,3 @@
 tt_library(tt_texture_prefilter
-  SOURCES mip_filter.cpp pyramid.cpp ripmap.cpp sat_table.cpp sat_tent_table.cpp texture.cpp
+  SOURCES pyramid_kernel.cpp pyramid.cpp ripmap.cpp sat_table.cpp sat_tent_table.cpp texture.cpp
   PUBLIC tt_texture_image PRIVATE OpenImageIO::OpenImageIO OpenEXR::OpenEXR)

@@ -10,8 +10,8 @@
 // same) or [-1, 2] (clamp), so a bilinear read's first index floor(u W - 1/2) and the one after it stay
 // inside; and an EWA line (texture/filters/ewa_filter.h) inside the range reads its texels through a pointer into
 // the table, wrapped, instead of copying them. The margin is for the coarsest levels, 1 or 2 texels wide,
-// whose EWA lines run over several periods (on the receding plane, the lines a copy was left with once the
-// range was [-n - 1, 2n]). For a black axis only the entries of [0, n) are parts (outside, wrap_index has
+// whose EWA lines run over several periods (on the receding plane, a range of [-n - 1, 2n] alone would
+// leave such lines to be copied). For a black axis only the entries of [0, n) are parts (outside, wrap_index has
 // no texel; the entries there repeat the clamp's and must not be read). Trilinear's fast bilinear read: four loads from
 // two pairs of adjacent entries, no multiply, no Morton bits and no wrap compare.
 //

@@ -16,10 +16,10 @@ constexpr float kHuge = std::numeric_limits<float>::max();
 const Texel kNoRingingAbove(kHuge, kHuge, kHuge, 1.0f);  // RGB unbounded above, alpha at most 1
 }  // namespace
 
-Image downsample(const Image& src, int new_w, int new_h, MipFilter filter, WrapMode wrap) {
+Image downsample(const Image& src, int new_w, int new_h, PyramidKernel filter, WrapMode wrap) {
   const auto tx = resample_taps(filter, src.width, new_w, wrap.u);
   const auto ty = resample_taps(filter, src.height, new_h, wrap.v);
-  const bool ringing = filter == MipFilter::Lanczos3 || filter == MipFilter::Kaiser;
+  const bool ringing = filter == PyramidKernel::Lanczos3 || filter == PyramidKernel::Kaiser;
   // Accumulate in double so that long taps (4096 -> 1) stay exact to float precision.
   auto apply = [](const std::vector<ResampleTap>& taps, auto&& texel_at) {
     glm::dvec4 sum(0.0);
@@ -36,7 +36,7 @@ Image downsample(const Image& src, int new_w, int new_h, MipFilter filter, WrapM
   parallel_for(0, new_h, [&](int y) {
     for (int x = 0; x < new_w; ++x) {
       Texel t(apply(ty[size_t(y)], [&](int i) -> const Texel& { return mid.at(x, i); }));
-      // Negative lobes can ring below zero: light and coverage cannot be negative (see mip_filter.h).
+      // Negative lobes can ring below zero: light and coverage cannot be negative (see pyramid_kernel.h).
       if (ringing) t = glm::clamp(t, Texel(0.0f), kNoRingingAbove);
       dst.at(x, y) = t;
     }
@@ -49,7 +49,7 @@ int mip_level_count(int w, int h) {
   return int(std::bit_width(m));  // floor(log2(m)) + 1
 }
 
-MipPyramid::MipPyramid(const Image& base, MipFilter filter, WrapMode wrap, TexelLayout layout, TexelFormat format)
+MipPyramid::MipPyramid(const Image& base, PyramidKernel filter, WrapMode wrap, TexelLayout layout, TexelFormat format)
     : base_(&base), filter_(filter) {
   const auto start = std::chrono::steady_clock::now();
   const int n = mip_level_count(base.width, base.height);

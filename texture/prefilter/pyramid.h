@@ -11,7 +11,7 @@
 // (pbrt-v4 resamples NPOT textures up to a power of two and leaves black margins; this does not resample).
 // The filter is separable (x, then y); building from the previous level costs 4/3 of one pass in all.
 //
-// Other low-pass filters (tent, lanczos3, kaiser: see mip_filter.h) are selectable. Every level is built
+// Other low-pass filters (tent, lanczos3, kaiser: see pyramid_kernel.h) are selectable. Every level is built
 // from the previous one, not from level 0: each halving then needs a kernel of fixed width in fine texels
 // (6 taps per axis for lanczos3) and the whole pyramid costs a fixed multiple of level 0, where filtering
 // level k from level 0 would need kernels 2^k times wider, O(N log N) in all. The cascade of halvings is
@@ -20,15 +20,15 @@
 #include <vector>
 
 #include "texture/image/image.h"
-#include "texture/prefilter/mip_filter.h"
+#include "texture/prefilter/pyramid_kernel.h"
 
 namespace tt {
 
 // Resizes `src` to new_w x new_h (down only, any ratio) with the given low-pass filter; taps beyond the
 // edge follow `wrap`. Box ignores the wrap: its taps never leave the image.
-Image downsample(const Image& src, int new_w, int new_h, MipFilter filter, WrapMode wrap);
+Image downsample(const Image& src, int new_w, int new_h, PyramidKernel filter, WrapMode wrap);
 inline Image box_downsample(const Image& src, int new_w, int new_h) {
-  return downsample(src, new_w, new_h, MipFilter::Box, {});
+  return downsample(src, new_w, new_h, PyramidKernel::Box, {});
 }
 
 // Number of levels for a w x h base: floor(log2(max(w, h))) + 1.
@@ -39,7 +39,7 @@ class MipPyramid {
   // Builds levels 1..n-1; level 0 is `base` itself, which must outlive the pyramid. With a layout or a
   // format other than `base`'s, every level (level 0 included, as a copy) is stored in `layout` and
   // `format`. Levels are built from the float32 finer level, then rounded through `format` once.
-  explicit MipPyramid(const Image& base, MipFilter filter = MipFilter::Box, WrapMode wrap = {},
+  explicit MipPyramid(const Image& base, PyramidKernel filter = PyramidKernel::Box, WrapMode wrap = {},
                       TexelLayout layout = TexelLayout::RowMajor, TexelFormat format = TexelFormat::Float32);
 
   int levels() const { return int(coarser_.size()) + 1; }
@@ -47,13 +47,13 @@ class MipPyramid {
 
   size_t texel_count() const;  // all levels, level 0 included
   size_t bytes() const;        // all levels, level 0 included
-  MipFilter filter() const { return filter_; }
+  PyramidKernel filter() const { return filter_; }
   double build_ms() const { return build_ms_; }  // wall time of the constructor
 
  private:
   const Image* base_;
   Image base_copy_;  // level 0 in another layout or format than the texture's
-  MipFilter filter_;
+  PyramidKernel filter_;
   double build_ms_ = 0.0;
   std::vector<Image> coarser_;
 };

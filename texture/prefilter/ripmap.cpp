@@ -6,7 +6,7 @@
 
 namespace tt {
 
-RipMap::RipMap(const Image& base, MipFilter filter, WrapMode wrap, TexelLayout layout, TexelFormat format)
+RipMap::RipMap(const Image& base, PyramidKernel filter, WrapMode wrap, TexelLayout layout, TexelFormat format)
     : base_(&base), nu_(mip_level_count(base.width, 1)), nv_(mip_level_count(1, base.height)) {
   images_.resize(size_t(nu_) * size_t(nv_));
   for (int j = 0; j < nv_; ++j)

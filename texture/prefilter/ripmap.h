@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "texture/image/image.h"
-#include "texture/prefilter/mip_filter.h"
+#include "texture/prefilter/pyramid_kernel.h"
 
 namespace tt {
 
@@ -21,7 +21,7 @@ class RipMap {
   // R(0, 0) is `base` itself, which must outlive the rip-map.
   // With a layout or format other than `base`'s, every image (R(0, 0) included, as a copy) is stored in
   // `layout` and `format`, each built from float32 neighbours and rounded once (as MipPyramid).
-  explicit RipMap(const Image& base, MipFilter filter = MipFilter::Box, WrapMode wrap = {},
+  explicit RipMap(const Image& base, PyramidKernel filter = PyramidKernel::Box, WrapMode wrap = {},
                   TexelLayout layout = TexelLayout::RowMajor, TexelFormat format = TexelFormat::Float32);
 
   int levels_u() const { return nu_; }

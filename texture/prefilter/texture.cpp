@@ -14,8 +14,8 @@
 
 namespace tt {
 
-const MipPyramid& Texture::pyramid(MipFilter filter, WrapMode wrap, TexelLayout layout, TexelFormat format) const {
-  if (filter == MipFilter::Box) wrap = {};
+const MipPyramid& Texture::pyramid(PyramidKernel filter, WrapMode wrap, TexelLayout layout, TexelFormat format) const {
+  if (filter == PyramidKernel::Box) wrap = {};
   std::lock_guard lock(pyramids_mutex_);
   auto& slot = pyramids_[{filter, wrap.u, wrap.v, layout, format}];
   if (!slot) slot = std::make_unique<MipPyramid>(base_, filter, wrap, layout, format);

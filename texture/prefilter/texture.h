@@ -35,7 +35,7 @@ class Texture {
   // its pyramid is one whatever the wrap). Built on first request, then shared; safe from any thread.
   // `layout` orders the texels of every level and `format` stores them (level 0 included: a tiled or
   // non-float32 pyramid holds its own copy).
-  const MipPyramid& pyramid(MipFilter filter = MipFilter::Box, WrapMode wrap = {},
+  const MipPyramid& pyramid(PyramidKernel filter = PyramidKernel::Box, WrapMode wrap = {},
                             TexelLayout layout = TexelLayout::RowMajor,
                             TexelFormat format = TexelFormat::Float32) const;
 
@@ -43,7 +43,8 @@ class Texture {
   Image base_;
   TextureInfo info_;
   mutable std::mutex pyramids_mutex_;
-  mutable std::map<std::tuple<MipFilter, Wrap, Wrap, TexelLayout, TexelFormat>, std::unique_ptr<MipPyramid>> pyramids_;
+  mutable std::map<std::tuple<PyramidKernel, Wrap, Wrap, TexelLayout, TexelFormat>, std::unique_ptr<MipPyramid>>
+      pyramids_;
 };
 
 using TexturePtr = std::shared_ptr<const Texture>;

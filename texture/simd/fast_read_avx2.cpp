@@ -4,7 +4,7 @@
 // (the coordinate's period, then the texel's) is a truncation, a conversion back and a compare, and the
 // period's comes with a branch on |u| < 2^52. SSE4.1's roundpd takes both axes' floors in one
 // instruction, the VEX forms need no register copies, and the wrap modes and non-finite coordinates
-// become selects: 280 -> 215 simulated instructions a trilinear lookup.
+// become selects (docs/simd.md has the instruction counts).
 //
 // The same operations in the same order as the baseline reads, so the same bits: the bilinear read and
 // the log2 are the baseline's own source (texture/simd/fast_read.inc, texture/core/log2_normal.inc, included here
@@ -92,9 +92,8 @@ inline __m128d reduce(const FastRead& r, __m128d u) {
   return _mm256_castpd256_pd128(reduce_pair(r, _mm256_set_m128d(u, u)));
 }
 
-// Tried: both levels' reads in one pass of 256-bit registers (fine low, coarse high): 215 -> 210 simulated
-// instructions, but slower (CPU us per 1024 on the plane set 30.3 -> 32.6): the inserts and permutes join
-// what were two independent chains.
+// One read per level, not both in one pass of 256-bit registers (fine low, coarse high): that was tried and
+// is slower, for fewer instructions (docs/simd.md): its inserts and permutes join two independent chains.
 inline __m128 at_blend(const FastRead& r, const double* uv, Blend b) {
   const __m128d reduced = reduce(r, _mm_loadu_pd(uv));
   __m128 v = bilinear_fast(r.levels[b.fine], reduced);

@@ -195,9 +195,9 @@ void finish(const tt::simd::PyramidView& p, const Block& b, int count, float* ou
 // log2 of a positive normal double without a division: x = 2^e m, m in [1, 2); c_i the point of
 // texture/core/log2_table.h nearest m (i from m's first fraction bits), r = m (1 / c_i) - 1, |r| <= 2^-8; then
 // log2 x = (log2 c_i + e) + r p(r), p the series of log2(1 + r) / r through r^6 by Estrin's scheme. Two
-// table gathers replace the division the atanh series needed (and its degree-10 polynomial). Separate
-// multiplies and adds, no fused ones: lod.h's log2_normal repeats these operations in this order, so the
-// scalar trilinear lookup picks the same lod to the bit.
+// table gathers take the place of a division (an atanh series would need one, and a degree-10
+// polynomial). Separate multiplies and adds, no fused ones: lod.h's log2_normal repeats these operations in
+// this order, so the scalar trilinear lookup picks the same lod to the bit.
 D log2_normal(D x) {
   const Q bits = V::castpd_q(x);
   const D biased = V::castq_pd(V::or_q(V::srli_q<52>(bits), V::set1_q(0x4330000000000000LL)));  // 2^52 + exponent

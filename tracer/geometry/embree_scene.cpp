@@ -84,9 +84,9 @@ void analytic_query(const Args* args) {
 void analytic_intersect(const RTCIntersectFunctionNArguments* args) { analytic_query<false>(args); }
 void analytic_occluded(const RTCOccludedFunctionNArguments* args) { analytic_query<true>(args); }
 
-// Up to this many triangles of a scene keep their TriangleBasis (160 bytes each, so at most 10 MB): the
-// quads, spheres' stand-ins and small models every scene here has. Beyond it the basis is recomputed per
-// hit, which costs a square root and five divisions a ray but no memory.
+// Up to this many triangles of a scene keep their TriangleBasis and LaneTriangle (about 520 bytes the two,
+// so at most ~34 MB): the quads and small models every scene here has. Beyond it the basis is recomputed
+// per hit, which costs a square root and five divisions a ray but no memory.
 constexpr size_t kBasisTriangles = size_t(1) << 16;
 
 // Moller-Trumbore in double: t and barycentrics (b1, b2) of o + t d on the triangle's plane, with the

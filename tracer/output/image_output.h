@@ -27,8 +27,8 @@ namespace tt {
 
 // std::allocator, except that value-initialisation (resize, the size constructor) leaves the elements
 // unwritten. The renderer writes every value of its image from the tiles, in parallel, so each core
-// touches its own values first; a serial zero fill before them was most of a small frame's serial time
-// on 2 threads (docs/simd.md, "Three more steps").
+// touches its own values first; a serial zero fill before them would be a serial pass over the whole frame
+// (docs/simd.md, "Three more steps", has its cost).
 template <class T>
 struct UninitializedAllocator : std::allocator<T> {
   template <class U>

@@ -4,7 +4,7 @@
 //
 // The written form is "x0,y0,x1,y1" with x1 and y1 exclusive, so a 256x256 image splits into
 // "0,0,128,128" and "128,0,256,128" with no pixel counted twice, and width = x1 - x0. (`tracer compare
-// --crop` predates this and takes x,y,w,h.)
+// --crop` takes x,y,w,h instead.)
 #include <optional>
 #include <string>
 #include <string_view>

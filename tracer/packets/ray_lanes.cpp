@@ -52,11 +52,11 @@ SurfaceHit HitLanes::frame(int i) const {
 // compute_differentials and hit_footprint (surface_hit.cpp) with every early return turned into a
 // validity flag: the valid lanes compute exactly what the one-ray code computes, the others take the
 // fallback J = identity, as there.
-void frame_footprint_lanes(const RayLanes& r, const HitLanes& h, int n, FootprintLanes& out) {
+void frame_uv_derivatives(const RayLanes& r, const HitLanes& h, int n, UvDerivativeLanes& out) {
   lanes::kernels().footprints(r, h, n, out.dx, out.dy);
 }
 
-FootprintColumns footprint_columns(const HitLanes& h, const FootprintLanes& d) {
+FootprintColumns footprint_columns(const HitLanes& h, const UvDerivativeLanes& d) {
   return {h.uv[0], h.uv[1], d.dx[0], d.dx[1], d.dy[0], d.dy[1]};
 }
 

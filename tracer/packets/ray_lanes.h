@@ -60,15 +60,15 @@ struct HitLanes {
   SurfaceHit frame(int i) const;
 };
 
-// The footprint of each Frame lane's hit for its ray's differentials, field by field so that a batch can
-// filter them without packing (BatchLookup's columns): hit_footprint(hit, compute_differentials(ray,
-// hit)) lane by lane, to the bit, is footprint_columns(hits, out)[i]. The uv stays in the hits, the uv
-// derivatives go to `out`; other lanes' values are unspecified.
-struct FootprintLanes {
+// The uv derivatives of each Frame lane's hit for its ray's differentials, kept field by field; with the
+// uv in the hits they are the lanes' footprints as FootprintColumns (footprint_columns), which a batch
+// filters without packing: hit_footprint(hit, compute_differentials(ray, hit)) lane by lane, to the bit,
+// is footprint_columns(hits, out)[i]. Other lanes' values are unspecified.
+struct UvDerivativeLanes {
   alignas(64) double dx[2][kLanes];  // (du/dx, dv/dx)
   alignas(64) double dy[2][kLanes];  // (du/dy, dv/dy)
 };
-void frame_footprint_lanes(const RayLanes& rays, const HitLanes& hits, int n, FootprintLanes& out);
-FootprintColumns footprint_columns(const HitLanes& hits, const FootprintLanes& d);
+void frame_uv_derivatives(const RayLanes& rays, const HitLanes& hits, int n, UvDerivativeLanes& out);
+FootprintColumns footprint_columns(const HitLanes& hits, const UvDerivativeLanes& d);
 
 }  // namespace tt

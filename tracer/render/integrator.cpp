@@ -72,8 +72,8 @@ glm::dvec3 Integrator::radiance(const RayDifferential& ray, const RayCone& cone,
 void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int n, const RayCone& cone, glm::dvec3* L,
                                 FirstHit* first, uint64_t& rays_traced) const {
   const bool arrays = lanes_in_arrays();
-  FootprintLanes derivatives;  // left uninitialised: written for every Frame lane, read only there
-  if (arrays) frame_footprint_lanes(rays, hits, n, derivatives);
+  UvDerivativeLanes derivatives;  // left uninitialised: written for every Frame lane, read only there
+  if (arrays) frame_uv_derivatives(rays, hits, n, derivatives);
   const FootprintColumns fp = footprint_columns(hits, derivatives);
   // Lanes shaded here: Frame lanes on diffuse surfaces (shade()'s diffuse branch) when the footprints are
   // the arrays'. Their textured ones are filtered texture by texture (a block nearly always sees one).
@@ -141,7 +141,7 @@ void Integrator::radiance_lanes(const RayLanes& rays, const HitLanes& hits, int 
   }
   if (ambient_only_) {
     // direct() when every light is ambient: no shadow rays, the sides do not matter. (The count is added
-    // once: incremented through the reference, lane after lane waited on the store before.)
+    // once: incremented through the reference, each lane would wait on the previous lane's store.)
     rays_traced += uint64_t(count);
     for (int k = 0; k < count; ++k) {
       const int i = here[k];

@@ -28,7 +28,7 @@
 
 #include "texture/filters/filter.h"
 #include "tracer/scene/pixel_filter.h"
-#include "texture/prefilter/mip_filter.h"
+#include "texture/prefilter/pyramid_kernel.h"
 #include "tracer/output/image_output.h"
 #include "tracer/footprint/ray_cone.h"
 #include "tracer/scene/scene_description.h"
@@ -40,8 +40,8 @@ namespace tt {
 // Centred: at the stratum's centre. Each sample's texture footprint is the pre-image of its stratum
 // (the differentials are scaled to it), so centred samples make the footprints tile the pixel and the
 // filtered texture approximates the box pixel filter; jitter shifts each footprint off its stratum by up
-// to half a stratum, which is blur and noise the filter cannot remove. At 1 spp on the checker plane
-// that is the difference between 24.3 and 42.8 dB for aniso (docs/benchmarks.md). The reference is
+// to half a stratum, which is blur and noise the filter cannot remove: at 1 spp on the checker plane most
+// of aniso's error (docs/benchmarks.md, "checker-plane": aniso against aniso centred). The reference is
 // always jittered (it has no footprint).
 enum class PixelSamples { Jittered, Centred };
 

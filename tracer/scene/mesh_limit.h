@@ -4,12 +4,11 @@
 // triangles from one budget, and the mesh that would take either total past the limit is refused with
 // its size before its data is copied or any Embree geometry is built.
 //
-// The default, 2^24 = 16,777,216 triangles (and as many vertices), is measured, not guessed: loading a
-// 2-million-triangle OBJ and building its BVH peaks at ~390 MB above the program's own ~140 MB (about
-// 195 bytes per triangle: the parsed file, the indexed mesh in doubles and Embree's buffers and BVH), so
-// the default scene at its limit needs about 3.3 GB, the same order as the 4 GiB texture budget. A file
-// that claims more is far more likely broken or hostile than a model this renderer should trace; a real
-// one passes `--mesh-limit` with a larger number.
+// The default, 2^24 = 16,777,216 triangles (and as many vertices), is measured, not guessed
+// (docs/scene-format.md, "Meshes"): a scene at the limit needs a few GB (the parsed file, the indexed mesh
+// in doubles, Embree's buffers and BVH), the same order as the 4 GiB texture budget. A file that claims
+// more is far more likely broken or hostile than a model this renderer should trace; a real one passes
+// `--mesh-limit` with a larger number.
 #include <cstdint>
 #include <string>
 

@@ -18,7 +18,7 @@
 #include "texture/core/color_space.h"
 #include "texture/core/wrap.h"
 #include "texture/filters/filter_options.h"
-#include "texture/prefilter/mip_filter.h"
+#include "texture/prefilter/pyramid_kernel.h"
 
 namespace tt {
 
@@ -68,7 +68,7 @@ struct TextureDesc {
   WrapMode wrap;
   // Image and generated textures: the low-pass filter of their pyramid and rip-map (the scene file's
   // `mip_filter`); unset means box. A render's --mip-filter, when given, overrides it for every texture.
-  std::optional<MipFilter> mip_filter;
+  std::optional<PyramidKernel> mip_filter;
   UvTransform uv;
   int checks = 8;           // checks per uv unit along each axis (Checker, GeneratedChecker, UvGrid)
   int resolution = 512;     // generated images: width = height

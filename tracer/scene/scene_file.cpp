@@ -15,7 +15,7 @@
 
 #include "texture/core/error.h"
 #include "texture/filters/filter_registry.h"
-#include "texture/prefilter/mip_filter.h"
+#include "texture/prefilter/pyramid_kernel.h"
 #include "tracer/scene/json_path.h"
 #include "tracer/scene/model_scene.h"
 #include "tracer/scene/obj_geometry.h"
@@ -274,7 +274,7 @@ class SceneReader {
                                     "): a check or grid cell needs at least one texel");
     if (j.contains("wrap")) t.wrap = wrap(j["wrap"]);
     if (j.contains("mip_filter"))
-      t.mip_filter = parse_mip_filter(j["mip_filter"].get<std::string>());  // schema-checked
+      t.mip_filter = parse_pyramid_kernel(j["mip_filter"].get<std::string>());  // schema-checked
     if (j.contains("uv_transform")) t.uv = uv_transform(j["uv_transform"], child(at, "uv_transform"));
     return t;
   }

@@ -173,7 +173,7 @@ TEST(TexelFormat, PyramidAndRipMapLevelsAreTheFloat32LevelsRounded) {
   const Image base = test::random_image(37, 20, 4);
   for (TexelFormat f : kPacked)
     for (TexelLayout l : kLayouts) {
-      const MipPyramid ref(base), mip(base, MipFilter::Box, {}, l, f);
+      const MipPyramid ref(base), mip(base, PyramidKernel::Box, {}, l, f);
       ASSERT_EQ(mip.levels(), ref.levels());
       for (int i = 0; i < mip.levels(); ++i) {
         const Image &a = mip.level(i), &b = ref.level(i);
@@ -183,7 +183,7 @@ TEST(TexelFormat, PyramidAndRipMapLevelsAreTheFloat32LevelsRounded) {
           for (int x = 0; x < a.width; ++x)
             ASSERT_TRUE(same_bits(a.texel(a.index(x, y)), round_through(b.at(x, y), f))) << i << " " << x << "," << y;
       }
-      const RipMap rref(base), rip(base, MipFilter::Box, {}, l, f);
+      const RipMap rref(base), rip(base, PyramidKernel::Box, {}, l, f);
       for (int j = 0; j < rip.levels_v(); ++j)
         for (int i = 0; i < rip.levels_u(); ++i) {
           const Image &a = rip.image(i, j), &b = rref.image(i, j);
@@ -297,8 +297,8 @@ TEST(TexelFormat, ArbitraryTexelsStayWithinTheRoundingErrorOfTheLevels) {
 TEST(TexelFormat, StorageShrinksByTheFormatsBytes) {
   const Image img = test::random_image(64, 64, 2);
   const size_t f32 = MipPyramid(img).bytes();
-  EXPECT_EQ(MipPyramid(img, MipFilter::Box, {}, TexelLayout::RowMajor, TexelFormat::Half).bytes() * 2, f32);
-  EXPECT_EQ(MipPyramid(img, MipFilter::Box, {}, TexelLayout::RowMajor, TexelFormat::Srgb8).bytes() * 4, f32);
+  EXPECT_EQ(MipPyramid(img, PyramidKernel::Box, {}, TexelLayout::RowMajor, TexelFormat::Half).bytes() * 2, f32);
+  EXPECT_EQ(MipPyramid(img, PyramidKernel::Box, {}, TexelLayout::RowMajor, TexelFormat::Srgb8).bytes() * 4, f32);
 }
 
 }  // namespace

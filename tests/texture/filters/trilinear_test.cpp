@@ -17,7 +17,8 @@
 namespace tt {
 namespace {
 
-// An isotropic footprint `pixels_across` pixels wide on a square texture of size n: J = I / pixels_across.
+// An isotropic footprint `texels_per_pixel` level-0 texels wide on a square texture of size n:
+// J = I * texels_per_pixel / n (so its lod is log2(texels_per_pixel)).
 Footprint iso(glm::dvec2 uv, double texels_per_pixel, int n) {
   double d = texels_per_pixel / n;
   return {uv, {d, 0.0}, {0.0, d}};

@@ -49,9 +49,9 @@ TEST(FuzzImageRegressions, EveryKeptInputLoadsOrFailsWithAnError) {
 }
 
 // An 8 x 8 EXR whose header has a mangled displayWindow name and whose one chunk offset points into
-// the header. Asked for float texels, OpenImageIO converted through a scratch buffer of 64 MiB (for any
-// scanline file) and the fuzzer's memory limit stopped it; now the texels are read in their own format
-// and the broken chunk is reported.
+// the header. Asked for float texels, OpenImageIO converts through a scratch buffer of 64 MiB (for any
+// scanline file), which the fuzzer's memory limit stops; the loader reads the texels in their own format
+// instead (texture/prefilter/texture.cpp), so the broken chunk is reported.
 TEST(FuzzImageRegressions, ExrWithBrokenChunkOffsetIsAClearError) {
   const std::string path =
       save_like_the_fuzzer(fs::path(test::source_dir()) / "tests/fuzz/regressions/fuzz_image/exr-oom-header");
@@ -66,8 +66,9 @@ TEST(FuzzImageRegressions, ExrWithBrokenChunkOffsetIsAClearError) {
 }
 
 // A JPEG whose APP13 IPTC block declares 102 bytes in a segment that holds 14 after the block's header.
-// OpenImageIO 2.4 copies the declared bytes out of libjpeg's copy of the segment (the fuzzer's
-// AddressSanitizer build caught the read past it); the walk before it now refuses the file.
+// OpenImageIO 2.4 copies the declared bytes out of libjpeg's copy of the segment, reading past it (the
+// fuzzer's AddressSanitizer build caught that); the walk before it (texture/image/declared_sizes.h) refuses
+// the file.
 TEST(FuzzImageRegressions, JpegIptcBlockLongerThanItsSegmentIsAClearError) {
   const std::string path =
       save_like_the_fuzzer(fs::path(test::source_dir()) / "tests/fuzz/regressions/fuzz_image/jpeg-iptc-block-overrun");

@@ -128,8 +128,9 @@ TEST(PacketRender, SameBitsWithTheGaussianFilterCentredSamplesAndALens) {
   }
 }
 
-// The reference mode (level-0 bilinear, the checker's point value, no footprint) in packets: its blocks
-// take the per-lane path and radiance_stream, like the cones above.
+// The reference mode (level-0 bilinear, the checker's point value, no footprint) in packets: as with the
+// cones above, every lane of its blocks shades through the breadth-first walk (Integrator::radiance_lanes,
+// radiance_stream).
 TEST(PacketRender, SameBitsInTheReferenceMode) {
   TT_SKIP_IF_SIMD_ENV_UNSUPPORTED();
   for (const char* name : {"default.json", "glass-slab.json"}) {

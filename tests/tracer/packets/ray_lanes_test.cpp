@@ -1,7 +1,7 @@
 // The packet path in arrays (tracer/packets/ray_lanes.h, lane_kernels.h) against the one-ray code, lane by lane
 // and bit for bit: the camera (pinhole, thin lens, orthographic), the first hit (EmbreeScene::
 // intersect_lanes against intersect(), on the geometry of every shipped scene, camera rays at random film
-// points and rays aimed at triangle edges), and the footprint (frame_footprint_lanes against
+// points and rays aimed at triangle edges), and the footprint (frame_uv_derivatives against
 // hit_footprint(compute_differentials)). Each for the kernels of every vector width the CPU runs
 // (tests/CMakeLists.txt runs these again under TT_SIMD=scalar and TT_SIMD=avx2; the default run takes
 // the widest the CPU has). Exact equality is the contract: the packet render must make the single-ray image.
@@ -74,7 +74,7 @@ struct Counts {
   long frame = 0, hit = 0, miss = 0;
 };
 
-// Lanes of `rays` through intersect_lanes and frame_footprint_lanes, each compared with the one-ray code.
+// Lanes of `rays` through intersect_lanes and frame_uv_derivatives, each compared with the one-ray code.
 void compare(const EmbreeScene& geom, const std::vector<RayDifferential>& rays, Counts& c, const std::string& what) {
   RayLanes lanes;
   HitLanes hits;
@@ -83,8 +83,8 @@ void compare(const EmbreeScene& geom, const std::vector<RayDifferential>& rays, 
     const int n = int(std::min<size_t>(kLanes - base / kLanes % 5, rays.size() - base));  // partial blocks too
     for (int i = 0; i < n; ++i) lanes.set(i, rays[base + i]);
     geom.intersect_lanes(lanes, n, hits);
-    FootprintLanes derivatives;
-    frame_footprint_lanes(lanes, hits, n, derivatives);
+    UvDerivativeLanes derivatives;
+    frame_uv_derivatives(lanes, hits, n, derivatives);
     const FootprintColumns fps = footprint_columns(hits, derivatives);  // what radiance_lanes filters
     for (int i = 0; i < n; ++i) {
       SurfaceHit single;
@@ -152,8 +152,8 @@ TEST(RayLanes, HitsAndFootprintsAreTheOneRayResultsOnEveryShippedScene) {
     compare(geom, edges, all, entry.path().filename().string() + " edges");
   }
   EXPECT_GE(scenes, 8);
-  // Every kind occurred (28,463 Frame, 39,412 Hit and 36,015 Miss lanes when written: spheres, cylinders,
-  // background and the edge rays go to the one-ray code).
+  // Every kind occurred (spheres, cylinders, background and the edge rays go to the one-ray code); the
+  // counts are recorded as properties of the test.
   EXPECT_GT(all.frame, 10000);
   EXPECT_GT(all.hit, 0);
   EXPECT_GT(all.miss, 0);

@@ -1,10 +1,10 @@
 // The benchmark's headline as a regression test: on the checker plane (scenes/checker-plane.json), with
 // the film's Gaussian pixel filter, `ewa` at one sample per pixel centre has less error against the
 // high-sample reference than point sampling at 64 samples per pixel (docs/filters.md, docs/benchmarks.md).
-// The gap grows with resolution: 5.4 dB at 256^2 against a 1024-spp reference (42.66 against 37.24 dB),
-// 2.0 dB at 128^2 (38.16 against 36.20). Here, 128^2 against a 256-spp reference (whose own noise, about
-// point sampling at 256 spp, lowers both figures): ewa 37.32, point 64 35.54, the classic kernel (alpha 2,
-// radius 1) 32.46 dB. The classic kernel must not pass: it is what the matched kernel fixed.
+// The gap grows with resolution (docs/filters.md, "A Gaussian pixel to match"). Here, 128^2 against a
+// 256-spp reference (whose own noise, about point sampling at 256 spp, lowers both figures): ewa 37.32,
+// point 64 35.54, the classic kernel (alpha 2, radius 1) 32.46 dB. The classic kernel must not pass: it
+// under-filters against the Gaussian pixel, and the test must tell the two kernels apart.
 #include <gtest/gtest.h>
 
 #include "tests/support/test_paths.h"
@@ -40,7 +40,7 @@ TEST(Headline, EwaAtOneCentredSampleBeatsPointSamplingAt64WithTheGaussianPixel) 
   const double point64 = psnr(render(s, "point", 64, PixelSamples::Jittered), ref);
   const double classic = psnr(render(s, "ewa", 1, PixelSamples::Centred, 2.0, 1.0), ref);
   // The renders are deterministic, so the margin guards against regressions, not noise: 1 dB of the 1.78
-  // measured; the fix it protects was worth 4.9 dB (classic to matched).
+  // measured; the classic kernel is 4.9 dB below the matched one.
   EXPECT_GT(ewa, point64 + 1.0) << "ewa " << ewa << " dB, point 64 spp " << point64 << " dB, classic ewa " << classic;
   EXPECT_LT(classic, point64) << "the classic kernel " << classic << " dB against point 64 " << point64;
 }

@@ -69,10 +69,10 @@ TEST(SceneRender, PerTextureMipFilterBuildsThatTexturesPyramid) {
   o.filter = "trilinear";
   o.aovs = {};
   const OutputImage box = render(s, o);
-  o.filtering.mip_filter = MipFilter::Lanczos3;  // the default of textures that name none
+  o.filtering.mip_filter = PyramidKernel::Lanczos3;  // the default of textures that name none
   const OutputImage by_default = render(s, o);
-  o.filtering.mip_filter = MipFilter::Box;
-  for (TextureDesc& t : s.textures) t.mip_filter = MipFilter::Lanczos3;
+  o.filtering.mip_filter = PyramidKernel::Box;
+  for (TextureDesc& t : s.textures) t.mip_filter = PyramidKernel::Lanczos3;
   const OutputImage by_texture = render(s, o);
   EXPECT_EQ(by_texture.data, by_default.data);  // the same pyramids, so the same bits
   EXPECT_NE(by_texture.data, box.data);

@@ -1,7 +1,7 @@
 // RenderOptions::texel_layout and texel_format reach every image texture's pyramid and rip-map levels.
 // The tiled layout stores the same texels in another order (levels padded to whole 8 x 8 tiles) and
 // every filter reads them with the same arithmetic, so the image is the row-major one bit for bit, on both render paths
-// (the packet path's batched trilinear and aniso now read tiled levels in their SIMD kernels; the clamp-wrapped zone
+// (the packet path's batched trilinear and aniso read tiled levels in their SIMD kernels; the clamp-wrapped zone
 // plate takes their scalar fallback). Half levels round each level texel to 11 significant bits, |h - f| <= 2^-11 |f|
 // for |f| >= 2^-14 (below it, half's subnormals err by up to 2^-25 absolutely); a filtered value is a weighted mean of
 // level texels (non-negative weights summing to 1, the same weights in both storages), and the shipped textures' texels

@@ -151,7 +151,7 @@ TEST(SceneFile, MipFilterIsPerTextureAndUnsetByDefault) {
   json doc = base_scene();
   EXPECT_FALSE(parse_scene(doc, "a.json", ".").textures[0].mip_filter.has_value());
   doc["textures"][0]["mip_filter"] = "kaiser";
-  EXPECT_EQ(parse_scene(doc, "a.json", ".").textures[0].mip_filter, MipFilter::Kaiser);
+  EXPECT_EQ(parse_scene(doc, "a.json", ".").textures[0].mip_filter, PyramidKernel::Kaiser);
 }
 
 glm::dvec3 apply(const glm::dmat4& m, glm::dvec3 p) { return glm::dvec3(m * glm::dvec4(p, 1.0)); }

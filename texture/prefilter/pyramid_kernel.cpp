@@ -1,4 +1,4 @@
-#include "texture/prefilter/mip_filter.h"
+#include "texture/prefilter/pyramid_kernel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,20 +6,20 @@
 
 namespace tt {
 
-std::optional<MipFilter> parse_mip_filter(std::string_view name) {
-  if (name == "box") return MipFilter::Box;
-  if (name == "tent") return MipFilter::Tent;
-  if (name == "lanczos3") return MipFilter::Lanczos3;
-  if (name == "kaiser") return MipFilter::Kaiser;
+std::optional<PyramidKernel> parse_pyramid_kernel(std::string_view name) {
+  if (name == "box") return PyramidKernel::Box;
+  if (name == "tent") return PyramidKernel::Tent;
+  if (name == "lanczos3") return PyramidKernel::Lanczos3;
+  if (name == "kaiser") return PyramidKernel::Kaiser;
   return std::nullopt;
 }
 
-std::string_view to_string(MipFilter f) {
+std::string_view to_string(PyramidKernel f) {
   switch (f) {
-    case MipFilter::Box: return "box";
-    case MipFilter::Tent: return "tent";
-    case MipFilter::Lanczos3: return "lanczos3";
-    case MipFilter::Kaiser: return "kaiser";
+    case PyramidKernel::Box: return "box";
+    case PyramidKernel::Tent: return "tent";
+    case PyramidKernel::Lanczos3: return "lanczos3";
+    case PyramidKernel::Kaiser: return "kaiser";
   }
   return "?";
 }
@@ -47,14 +47,14 @@ constexpr double kKaiserBeta = 4.0;
 // Integral of the kernel over [a, b] (coarse-texel units). Box and tent in closed form, so their weights
 // are exact; the smooth sinc kernels by 8-point Gauss-Legendre on pieces no wider than 1/8 coarse texel,
 // split at 0 and at the support ends, which is accurate to ~1e-12 for these analytic kernels.
-double kernel_integral(MipFilter f, double a, double b) {
-  const double R = mip_kernel_radius(f);
+double kernel_integral(PyramidKernel f, double a, double b) {
+  const double R = pyramid_kernel_radius(f);
   a = std::max(a, -R);
   b = std::min(b, R);
   if (b <= a) return 0.0;
   switch (f) {
-    case MipFilter::Box: return b - a;
-    case MipFilter::Tent: {
+    case PyramidKernel::Box: return b - a;
+    case PyramidKernel::Tent: {
       auto F = [](double t) { return t >= 0 ? t - 0.5 * t * t : t + 0.5 * t * t; };  // antiderivative, F(0) = 0
       return F(b) - F(a);
     }
@@ -70,7 +70,7 @@ double kernel_integral(MipFilter f, double a, double b) {
     double sum = 0.0;
     for (int p = 0; p < pieces; ++p) {
       const double mid = lo + (p + 0.5) * h;
-      for (int k = 0; k < 8; ++k) sum += wg[k] * mip_kernel(f, mid + 0.5 * h * xg[k]);
+      for (int k = 0; k < 8; ++k) sum += wg[k] * pyramid_kernel(f, mid + 0.5 * h * xg[k]);
     }
     return 0.5 * h * sum;
   };
@@ -80,24 +80,24 @@ double kernel_integral(MipFilter f, double a, double b) {
 
 }  // namespace
 
-double mip_kernel_radius(MipFilter f) {
+double pyramid_kernel_radius(PyramidKernel f) {
   switch (f) {
-    case MipFilter::Box: return 0.5;
-    case MipFilter::Tent: return 1.0;
-    case MipFilter::Lanczos3:
-    case MipFilter::Kaiser: return 3.0;
+    case PyramidKernel::Box: return 0.5;
+    case PyramidKernel::Tent: return 1.0;
+    case PyramidKernel::Lanczos3:
+    case PyramidKernel::Kaiser: return 3.0;
   }
   return 0.5;
 }
 
-double mip_kernel(MipFilter f, double t) {
-  const double R = mip_kernel_radius(f), a = std::abs(t);
+double pyramid_kernel(PyramidKernel f, double t) {
+  const double R = pyramid_kernel_radius(f), a = std::abs(t);
   if (a >= R) return 0.0;
   switch (f) {
-    case MipFilter::Box: return 1.0;
-    case MipFilter::Tent: return 1.0 - a;
-    case MipFilter::Lanczos3: return sinc(t) * sinc(t / 3.0);
-    case MipFilter::Kaiser: {
+    case PyramidKernel::Box: return 1.0;
+    case PyramidKernel::Tent: return 1.0 - a;
+    case PyramidKernel::Lanczos3: return sinc(t) * sinc(t / 3.0);
+    case PyramidKernel::Kaiser: {
       const double q = t / R;
       return sinc(t) * bessel_i0(kKaiserBeta * std::sqrt(1.0 - q * q)) / bessel_i0(kKaiserBeta);
     }
@@ -105,10 +105,10 @@ double mip_kernel(MipFilter f, double t) {
   return 0.0;
 }
 
-std::vector<std::vector<ResampleTap>> resample_taps(MipFilter f, int n, int m, Wrap wrap) {
+std::vector<std::vector<ResampleTap>> resample_taps(PyramidKernel f, int n, int m, Wrap wrap) {
   std::vector<std::vector<ResampleTap>> taps(static_cast<size_t>(m));
-  const double r = double(n) / double(m), R = mip_kernel_radius(f) * r;  // support in fine texels
-  const bool renormalise = f == MipFilter::Lanczos3 || f == MipFilter::Kaiser;
+  const double r = double(n) / double(m), R = pyramid_kernel_radius(f) * r;  // support in fine texels
+  const bool renormalise = f == PyramidKernel::Lanczos3 || f == PyramidKernel::Kaiser;
   for (int i = 0; i < m; ++i) {
     const double c = (i + 0.5) * r;
     auto& out = taps[size_t(i)];

@@ -1,5 +1,7 @@
 #pragma once
-// The low-pass filters a pyramid (or rip-map) level can be built with.
+// The low-pass kernels a pyramid (or rip-map) level can be built with: what the user names with
+// `--mip-filter` or a scene texture's "mip_filter" (FilterOptions::mip_filter). Not a texture filter:
+// these build the levels that the filters of texture/filters then read.
 //
 // Each is a kernel k(t) in units of the *coarser* level's texel spacing, and a coarse texel's value is
 // the integral of k over the finer texels:
@@ -30,15 +32,15 @@
 
 namespace tt {
 
-enum class MipFilter { Box, Tent, Lanczos3, Kaiser };
+enum class PyramidKernel { Box, Tent, Lanczos3, Kaiser };
 
-std::optional<MipFilter> parse_mip_filter(std::string_view name);  // "box" | "tent" | "lanczos3" | "kaiser"
-std::string_view to_string(MipFilter f);
-inline constexpr std::string_view kMipFilterNames = "box, tent, lanczos3, kaiser";
+std::optional<PyramidKernel> parse_pyramid_kernel(std::string_view name);  // "box" | "tent" | "lanczos3" | "kaiser"
+std::string_view to_string(PyramidKernel f);
+inline constexpr std::string_view kPyramidKernelNames = "box, tent, lanczos3, kaiser";
 
 // The kernel and its support radius, in coarse-texel units.
-double mip_kernel(MipFilter f, double t);
-double mip_kernel_radius(MipFilter f);
+double pyramid_kernel(PyramidKernel f, double t);
+double pyramid_kernel_radius(PyramidKernel f);
 
 // One fine texel's share of a coarse texel. index is already wrapped into [0, n), or -1 (black: reads 0).
 struct ResampleTap {
@@ -47,6 +49,6 @@ struct ResampleTap {
 };
 
 // The taps of every coarse texel of an axis resampled from n to m texels (m <= n).
-std::vector<std::vector<ResampleTap>> resample_taps(MipFilter f, int n, int m, Wrap wrap);
+std::vector<std::vector<ResampleTap>> resample_taps(PyramidKernel f, int n, int m, Wrap wrap);
 
 }  // namespace tt
