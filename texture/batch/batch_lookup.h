@@ -27,7 +27,7 @@
 // take the scalar loop, with the same results.
 //
 // Dispatch. The library is built for baseline x86-64; the AVX2 and AVX-512 kernels live in their own
-// translation units (texture/simd/) built with those instruction sets and are called only for a path
+// translation units (texture/filters/simd/) built with those instruction sets and are called only for a path
 // texture/core/simd_path.h reports as supported. Tests and benchmarks pass a path explicitly to compare
 // all of them in one process.
 #include <memory>

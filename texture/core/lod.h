@@ -38,7 +38,7 @@ inline double lod_from_width(double width_texels) {
 }
 
 // log2 of a positive normal double without libm and without a division, by the operations of the batch
-// kernels' log2 (texture/simd/trilinear_kernel.inc, log2_normal) in their order, from the constants of
+// kernels' log2 (texture/filters/simd/trilinear_kernel.inc, log2_normal) in their order, from the constants of
 // texture/core/log2_table.h: x = 2^e m, m in [1, 2); c_i the table's point nearest m, r = m (1 / c_i) - 1,
 // |r| <= 2^-8; log2 x = (log2 c_i + e) + r p(r), p the series of log2(1 + r) / r through r^6, summed by
 // Estrin's scheme. Within 2^-50 (|log2 x| + 1) of log2(x) (tests/texture/filters/trilinear_test.cpp has the
@@ -47,7 +47,7 @@ inline double lod_from_width(double width_texels) {
 // Always inlined, as footprint_lod below: each caller compiles its own copy under its own floating-point
 // flags, so no unit's copy (a -march=native build may contract it into FMAs) stands in for
 // basic_filters.cpp's, which is built with -ffp-contract=off like the kernels. Its body is in an .inc of
-// its own, which texture/simd/fast_read_avx2.cpp includes too, inside an anonymous namespace.
+// its own, which texture/filters/simd/fast_read_avx2.cpp includes too, inside an anonymous namespace.
 #include "texture/core/log2_normal.inc"
 
 // log2 of any double: log2_normal for the positive normal finite ones, std::log2 (libm) for the rest

@@ -1,5 +1,5 @@
 // lod.h's log2_normal (see there), in a file of its own so that a translation unit built with another
-// instruction set (texture/simd/fast_read_avx2.cpp) can include the same source inside an anonymous
+// instruction set (texture/filters/simd/fast_read_avx2.cpp) can include the same source inside an anonymous
 // namespace: its copy then has internal linkage and cannot stand in for the baseline one. Needs
 // texture/core/log2_table.h and <cstring>, <cstdint>, <cstddef>.
 [[gnu::always_inline]] inline double log2_normal(double x) {

@@ -1,5 +1,5 @@
 #pragma once
-// The constants of the lod's log2 (texture/core/lod.h and texture/simd/trilinear_kernel.inc,
+// The constants of the lod's log2 (texture/core/lod.h and texture/filters/simd/trilinear_kernel.inc,
 // both log2_normal), made by the compiler so that every translation unit, the AVX ones included, reads the
 // same bits and no code is emitted: the generator is consteval, the table an inline constexpr variable.
 //

@@ -45,7 +45,7 @@ Texel MipNearestFilter::lookup(const Footprint& fp, LookupStats* stats) const {
 
 namespace {
 
-#include "texture/simd/fast_read.inc"
+#include "texture/filters/simd/fast_read.inc"
 
 // reduce_uv in one SSE2 register (u low); repeat on both axes, the common case, without the switch.
 // The reduction itself in packed lanes (a truncation pair, a compare and a range check) was tried and is

@@ -13,7 +13,7 @@
 #include "texture/filters/filter.h"
 #include "texture/prefilter/level_parts.h"
 #include "texture/core/lod.h"
-#include "texture/simd/kernels.h"
+#include "texture/filters/simd/kernels.h"
 #include "texture/prefilter/texture.h"
 
 namespace tt {
@@ -24,7 +24,7 @@ namespace tt {
 // image's parts fit in 32 bits. Not copyable: the levels point into the tables, and read() into the levels.
 //
 // Two builds of the read: baseline x86-64 (basic_filters.cpp) and, taken where the CPU has AVX2 (unless
-// TT_SIMD=scalar), texture/simd/fast_read_avx2.cpp, whose floors are single SSE4.1 instructions. Same bits.
+// TT_SIMD=scalar), texture/filters/simd/fast_read_avx2.cpp, whose floors are single SSE4.1 instructions. Same bits.
 class FastLevels {
  public:
   using Level = simd::FastLevel;  // rows and cols from LevelParts::row0, col0

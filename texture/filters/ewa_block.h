@@ -16,9 +16,9 @@
 // Order. Each of 8 position lanes keeps its own running sums over the lines; they are combined at the end
 // as a 256-bit vector would combine them (texel sums: lanes 0+2+4+6 and 1+3+5+7 in that order, then the
 // two; weights: (0+4)+(2+6) and (1+5)+(3+7), then the two). The scalar kernel here and the AVX2 one
-// (texture/simd/ewa_block_avx2.cpp) perform the same roundings in that order, so they agree bit for bit;
+// (texture/filters/simd/ewa_block_avx2.cpp) perform the same roundings in that order, so they agree bit for bit;
 // this file is built with -ffp-contract=off for that.
-#include "texture/simd/kernels.h"
+#include "texture/filters/simd/kernels.h"
 
 namespace tt {
 

@@ -11,7 +11,7 @@ static_assert(sizeof(Footprint) == 6 * sizeof(double) && offsetof(Footprint, dx)
               offsetof(Footprint, dy) == 4 * sizeof(double));
 static_assert(sizeof(Texel) == 4 * sizeof(float));
 
-// The tiled address the kernels compute (texture/simd/trilinear_kernel.inc: tiled_row, tiled_col) is this
+// The tiled address the kernels compute (texture/filters/simd/trilinear_kernel.inc: tiled_row, tiled_col) is this
 // layout's, with the tile side written out.
 static_assert(kTileShift == 3, "the trilinear kernels' tiled addressing assumes 8 x 8 tiles");
 

@@ -1,6 +1,6 @@
 #pragma once
 // What the filters with SIMD kernels share to build their batch plans (batch_plan.h): the kernels of a
-// SIMD path (texture/simd/kernels.h), and a view of the levels they read, checked against what they
+// SIMD path (texture/filters/simd/kernels.h), and a view of the levels they read, checked against what they
 // can read.
 //
 // The kernels read float32 RGBA levels with fewer than 2^31 stored texels, row-major without padding or
@@ -15,7 +15,7 @@
 #include "texture/filters/batch_plan.h"
 #include "texture/image/image.h"
 #include "texture/prefilter/pyramid.h"
-#include "texture/simd/kernels.h"
+#include "texture/filters/simd/kernels.h"
 
 namespace tt {
 

@@ -1,7 +1,7 @@
 // The fast bilinear read (texture/filters/basic_filters.h, FastLevels), included inside an anonymous namespace by
-// texture/filters/basic_filters.cpp (baseline x86-64) and texture/simd/fast_read_avx2.cpp (AVX2), so that each
+// texture/filters/basic_filters.cpp (baseline x86-64) and texture/filters/simd/fast_read_avx2.cpp (AVX2), so that each
 // has its own copy with internal linkage and neither can stand in for the other. Needs <immintrin.h> (or
-// <emmintrin.h> and, with __SSE4_1__, <smmintrin.h>) and texture/simd/kernels.h.
+// <emmintrin.h> and, with __SSE4_1__, <smmintrin.h>) and texture/filters/simd/kernels.h.
 //
 // A texel's four channels in one SSE register. glm's vec4 arithmetic compiles to four scalar operations
 // a line; the packed ones round each lane exactly as those do (IEEE single; no fused multiply-add: both

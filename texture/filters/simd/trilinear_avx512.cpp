@@ -13,7 +13,7 @@
 #include <cstdint>
 
 #include "texture/core/log2_table.h"  // constants only: no code to share with baseline units
-#include "texture/simd/kernels.h"
+#include "texture/filters/simd/kernels.h"
 
 namespace {
 
@@ -85,7 +85,7 @@ using I = V::I;
 using M = V::M;
 using Q = V::Q;
 
-#include "texture/simd/trilinear_kernel.inc"
+#include "texture/filters/simd/trilinear_kernel.inc"
 
 }  // namespace
 

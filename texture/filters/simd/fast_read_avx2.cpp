@@ -1,4 +1,4 @@
-// The single lookups' fast reads for CPUs with AVX2 (texture/simd/kernels.h): bilinear, trilinear and the
+// The single lookups' fast reads for CPUs with AVX2 (texture/filters/simd/kernels.h): bilinear, trilinear and the
 // anisotropic probes' sum. The baseline ones (texture/filters/basic_filters.cpp) spend most of their instructions
 // on floors: baseline x86-64 has no rounding instruction, so each of the four floors a level pair needs
 // (the coordinate's period, then the texel's) is a truncation, a conversion back and a compare, and the
@@ -7,7 +7,7 @@
 // become selects (docs/simd.md has the instruction counts).
 //
 // The same operations in the same order as the baseline reads, so the same bits: the bilinear read and
-// the log2 are the baseline's own source (texture/simd/fast_read.inc, texture/core/log2_normal.inc, included here
+// the log2 are the baseline's own source (texture/filters/simd/fast_read.inc, texture/core/log2_normal.inc, included here
 // inside an anonymous namespace), the reduction and the lod below repeat texture/core/wrap.h's
 // reduce_coordinate and texture/core/lod.h's footprint_lod and blend_levels. The fast-path tests
 // (tests/texture/filters/trilinear_test.cpp, aniso_test.cpp) compare each with the general path; ctest runs them
@@ -20,13 +20,13 @@
 #include <cstring>
 
 #include "texture/core/log2_table.h"  // constants only
-#include "texture/simd/kernels.h"
+#include "texture/filters/simd/kernels.h"
 
 namespace {
 
 using tt::kLog2Table;
 #include "texture/core/log2_normal.inc"
-#include "texture/simd/fast_read.inc"
+#include "texture/filters/simd/fast_read.inc"
 
 using tt::simd::FastRead;
 
@@ -107,7 +107,7 @@ inline __m256 texel_pair(const float* a, const float* b) {
   return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(a)), _mm_loadu_ps(b), 1);
 }
 
-// bilinear_fast (texture/simd/fast_read.inc) for two probes: the same operations, probe 0's texels in the low
+// bilinear_fast (texture/filters/simd/fast_read.inc) for two probes: the same operations, probe 0's texels in the low
 // four floats of each vector, probe 1's in the high.
 inline __m256 bilinear_pair(const tt::simd::FastLevel& l, __m256d reduced) {
   const __m256d size = _mm256_broadcast_pd(reinterpret_cast<const __m128d*>(&l.width));

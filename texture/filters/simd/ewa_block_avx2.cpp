@@ -1,4 +1,4 @@
-// EWA's small-ellipse block (texture/simd/kernels.h, texture/filters/ewa_block.h) with 8 positions of a line in
+// EWA's small-ellipse block (texture/filters/simd/kernels.h, texture/filters/ewa_block.h) with 8 positions of a line in
 // one 256-bit vector: r^2, the inside test and the weight of all 8 at once, then the texels two at a time
 // (one per 128-bit half). Built with -mavx2 -mfma -ffp-contract=off (texture/CMakeLists.txt); reached
 // only through ewa_block_kernel(), after the CPU check.
@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "texture/simd/kernels.h"
+#include "texture/filters/simd/kernels.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// The sat kernel (texture/simd/kernels.h): box means from a summed-area table, one item at a time with
+// The sat kernel (texture/filters/simd/kernels.h): box means from a summed-area table, one item at a time with
 // its 4 channels in a 256-bit vector of doubles. Built with -mavx2 -mfma -ffp-contract=off
 // (texture/CMakeLists.txt); called only after the CPU check of texture/batch/batch_lookup.cpp.
 //
@@ -17,7 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "texture/simd/kernels.h"
+#include "texture/filters/simd/kernels.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 #pragma once
 // The boundary between the batched lookups (texture/batch/batch_lookup.cpp, baseline x86-64) and the SIMD
-// kernels (texture/simd/*_avx2.cpp, *_avx512.cpp, compiled with those instruction sets).
+// kernels (texture/filters/simd/*_avx2.cpp, *_avx512.cpp, compiled with those instruction sets).
 //
 // Only plain structs and function declarations cross it: nothing here may be an inline function, a
 // template or a type with inline members, because a kernel translation unit's copy of such code is
@@ -154,7 +154,7 @@ struct TexelBits {
   double lo, hi;
 };
 
-// The fast reads with SSE4.1's floor and AVX's three-operand forms (texture/simd/fast_read_avx2.cpp), bit
+// The fast reads with SSE4.1's floor and AVX's three-operand forms (texture/filters/simd/fast_read_avx2.cpp), bit
 // for bit basic_filters.cpp's baseline ones; the filters take them where the CPU has AVX2.
 //   bilinear_read_avx2        BilinearFilter::lookup at uv = (uv[0], uv[1]), on levels[0]
 //   trilinear_read_avx2       TrilinearFilter::lookup of the footprint fp (tt::Footprint's 6 doubles)
