@@ -4,7 +4,7 @@ ASAN_BUILD ?= build-asan
 JOBS       ?= $(shell nproc)
 CMAKE_GEN  := -G Ninja
 
-.PHONY: deps configure-tracer tracer configure build render test configure-asan sanitize bench bench-smoke clean fuzz tsan format
+.PHONY: deps configure-tracer tracer configure build render test configure-asan sanitize bench bench-smoke clean fuzz tsan format format-check
 
 # `make render` builds the `tracer` command alone (no GoogleTest, no Google Benchmark); `make build` and
 # `make test` turn the test suites and the benchmarks on in the same folder, so nothing is built twice.
@@ -65,10 +65,14 @@ bench-smoke: build
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD) out
 
-# The tree's C++ style (.clang-format) applied to every tracked source.
+# The tree's C++ style (.clang-format): `format` applies it to every tracked source, `format-check` (CI)
+# fails naming each file and line that differs from it.
 format:
-	@command -v clang-format >/dev/null || { echo "format: needs clang-format (apt-get install clang-format)" >&2; exit 1; }
+	@bash scripts/install-deps.sh format
 	@git ls-files '*.cpp' '*.h' '*.inc' | xargs clang-format -i
+format-check:
+	@bash scripts/install-deps.sh format
+	@git ls-files '*.cpp' '*.h' '*.inc' | xargs clang-format --dry-run --Werror
 
 # Each libFuzzer target (scene loader, image loader, lookup parser) for FUZZ_SECONDS, all at once, in the
 # sanitizer build's folder; kept regression inputs are replayed first. Any crash fails.

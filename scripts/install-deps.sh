@@ -4,6 +4,7 @@
 #   tests   GoogleTest
 #   bench   Google Benchmark, Python for the sweep and its venv, valgrind (bench/cache_measure.sh)
 #   fuzz    clang and its sanitizer and libFuzzer runtimes (the sanitizer and fuzz builds)
+#   format  clang-format (make format, make format-check)
 # Idempotent: when every package is present it installs nothing and touches no package list.
 set -euo pipefail
 
@@ -18,7 +19,8 @@ for group in "$@"; do
     tests) packages+=(libgtest-dev) ;;
     bench) packages+=(libbenchmark-dev python3 python3-venv valgrind) ;;
     fuzz) packages+=(clang libclang-rt-14-dev) ;;
-    *) echo "install-deps: unknown group '$group' (expected tests, bench or fuzz)" >&2; exit 2 ;;
+    format) packages+=(clang-format) ;;
+    *) echo "install-deps: unknown group '$group' (expected tests, bench, fuzz or format)" >&2; exit 2 ;;
   esac
 done
 

@@ -7,9 +7,9 @@
 // become selects (docs/simd.md has the instruction counts).
 //
 // The same operations in the same order as the baseline reads, so the same bits: the bilinear read and
-// the log2 are the baseline's own source (texture/filters/simd/fast_read.inc, texture/core/log2_normal.inc, included here
-// inside an anonymous namespace), the reduction and the lod below repeat texture/core/wrap.h's
-// reduce_coordinate and texture/core/lod.h's footprint_lod and blend_levels. The fast-path tests
+// the log2 are the baseline's own source (texture/filters/simd/fast_read.inc, texture/core/log2_normal.inc, included
+// here inside an anonymous namespace), the reduction and the lod below repeat texture/core/wrap.h's reduce_coordinate
+// and texture/core/lod.h's footprint_lod and blend_levels. The fast-path tests
 // (tests/texture/filters/trilinear_test.cpp, aniso_test.cpp) compare each with the general path; ctest runs them
 // under TT_SIMD=scalar as well. Built with -mavx2 -mfma -ffp-contract=off; nothing here is inline code of
 // the project's headers.
