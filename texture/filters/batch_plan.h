@@ -8,9 +8,12 @@
 #include <span>
 
 #include "texture/core/footprint.h"
+#include "texture/core/simd_path.h"
 #include "texture/image/image.h"
 
 namespace tt {
+
+class TextureFilter;
 
 class BatchPlan {
  public:
@@ -21,5 +24,14 @@ class BatchPlan {
   // chunk at a time; a kernel that reads the fields in place overrides it.
   virtual void run(const FootprintColumns& fps, size_t n, std::span<Texel> out) const;
 };
+
+// What TextureFilter::lookup_batch and BatchLookup both run: out[i] = filter.lookup(fps[i]) through `plan`
+// when there is one, else one lookup at a time. Error unless out has room for exactly the footprints.
+void run_batch(const TextureFilter& filter, const BatchPlan* plan, std::span<const Footprint> fps,
+               std::span<Texel> out);
+void run_batch(const TextureFilter& filter, const BatchPlan* plan, const FootprintColumns& fps, size_t n,
+               std::span<Texel> out);
+// Error unless this CPU and build have `path`.
+void require_simd_path(SimdPath path);
 
 }  // namespace tt

@@ -187,6 +187,11 @@ OutputImage render(const SceneDescription& scene, const RenderOptions& opt, Rend
 
 namespace {
 
+// The window of the full image a render makes: its crop, or all of it.
+PixelWindow render_window(const RenderOptions& opt) {
+  return opt.crop.value_or(PixelWindow{0, 0, opt.width, opt.height});
+}
+
 // A thread's arrays for the packet path's blocks, kept for the whole frame: nothing inside a tile runs
 // TBB work, so a thread never holds two ranges at once (a nested parallel loop would need its own).
 struct LaneScratch {
@@ -213,7 +218,7 @@ class FrameWork {
         geometry_(geometry),
         integrator_(integrator),
         img_(img),
-        win_(opt.crop.value_or(PixelWindow{0, 0, opt.width, opt.height})),
+        win_(render_window(opt)),
         sampler_(opt.seed, opt.spp),
         scale_(spp_footprint_scale(opt.spp)),
         inv_scale_(1.0 / scale_),
@@ -229,7 +234,6 @@ class FrameWork {
           for (size_t c = 0; c < g.channels.size(); ++c) offsets_.push_back(value_offset(name) + int(c));
     aovs_ = !offsets_.empty();
     tiles_x_ = (win_.width() + kTile - 1) / kTile;
-    channels_ = img.channels.size();
   }
 
   int tiles() const { return tiles_x_ * ((win_.height() + kTile - 1) / kTile); }
@@ -373,7 +377,7 @@ class FrameWork {
     px[1] = float(sum.L.y * inv_spp_);
     px[2] = float(sum.L.z * inv_spp_);
     for (size_t c = 0; c < offsets_.size(); ++c) px[3 + c] = float(sum.aov[offsets_[c]] * inv_spp_);
-    for (size_t c = 0; c < channels_; ++c) {
+    for (size_t c = 0; c < img_.channels.size(); ++c) {
       if (!std::isfinite(px[c])) {
         px[c] = 0.0f;  // e.g. a float overflow of a huge depth; counted, never written
         ++counts.nonfinite;
@@ -404,14 +408,13 @@ class FrameWork {
   std::vector<int> offsets_;  // for each AOV channel, its index in the kAovValues list
   bool aovs_ = false;
   int tiles_x_ = 0;
-  size_t channels_ = 0;
 };
 
 }  // namespace
 
 OutputImage Renderer::run(RenderStats* stats) const {
   const auto start = std::chrono::steady_clock::now();
-  const PixelWindow win = options_.crop.value_or(PixelWindow{0, 0, options_.width, options_.height});
+  const PixelWindow win = render_window(options_);
   OutputImage img = make_unwritten_output_image(win.width(), win.height(), render_channels(options_));
   const FrameWork frame(scene_, options_, *built_->camera, *built_->geometry, *built_->integrator, img);
   tbb::enumerable_thread_specific<std::unique_ptr<LaneScratch>> scratch;
